@@ -1,0 +1,45 @@
+"""The `dcr` command line: each area of the package registers its own subcommands."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+# Modules that define `register(subparsers)`; heavy imports (torch, numba) stay inside handlers.
+COMMAND_MODULES = (
+    "depth_completion_ros.sim.commands",
+    "depth_completion_ros.completion.commands",
+    "depth_completion_ros.mapping.commands",
+    "depth_completion_ros.evaluation.commands",
+)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="dcr",
+        description="depth_completion_ros: simulate NCD-style data, train and evaluate depth completion, build and score maps.",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    for name in COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name != name:
+                raise
+            continue
+        module.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except (ValueError, FileNotFoundError) as exc:
+        print(f"dcr {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

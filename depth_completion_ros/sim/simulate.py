@@ -1,0 +1,159 @@
+"""`dcr simulate`: write an NCD-style bag plus the exact ground truth real datasets cannot give."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import trimesh
+import yaml
+from numpy.lib.format import open_memmap
+from scipy.spatial import cKDTree
+from tqdm import tqdm
+
+from ..bagio.writer import BagWriter
+from ..msgs import OUSTER_POINT_DTYPE, array_to_cloud, array_to_image, camera_to_camera_info, matrix_to_odometry
+from ..sensors.se3 import pose_to_xyz_quat
+from .rigs import Rig
+from .sequence import CAMERA_HZ, CAMERA_OFFSET_NS, LIDAR_HZ, Sequence
+
+ODOM_HZ = 50.0
+SURVEY_DENSITY = 2500.0  # points per m^2: 2 cm mean spacing, like the Leica survey of NCD
+SURVEY_RADIUS = 50.0  # survey what the map can see: surfaces within max range of the trajectory
+ODOM_TOPIC = "/ground_truth/odom"
+
+
+def ouster_points(scan: dict) -> np.ndarray:
+    """The organised Ouster OS1 point array (NCD-era layout, ring uint8) of a rendered scan."""
+    points = np.zeros(scan["range"].shape, dtype=OUSTER_POINT_DTYPE)
+    points["x"], points["y"], points["z"] = scan["xyz"][..., 0], scan["xyz"][..., 1], scan["xyz"][..., 2]
+    points["intensity"] = scan["intensity"]
+    points["t"] = scan["t"]
+    points["reflectivity"] = scan["reflectivity"]
+    points["ring"] = scan["ring"]
+    points["ambient"] = (scan["reflectivity"] // 4).astype(np.uint16)
+    points["range"] = np.rint(scan["range"] * 1000).astype(np.uint32)
+    return points
+
+
+def simulate(out: Path, rig: Rig, seed: int, duration: float, fmt: str, style: str | None = None,
+             survey_radius: float = SURVEY_RADIUS) -> Path:
+    """Render the sequence into a bag at `out` and ground truth into `out/ground_truth`. Returns the bag path."""
+    out = Path(out)
+    if out.exists():
+        raise ValueError(f"{out} already exists; remove it or choose another --out")
+    seq = Sequence(rig, seed, duration, style)
+    lidar_stamps = seq.stamps(LIDAR_HZ)
+    camera_stamps = seq.stamps(CAMERA_HZ, CAMERA_OFFSET_NS)
+    odom_stamps = seq.stamps(ODOM_HZ)
+    bag_dir = out if fmt != "ros1" else out / f"{out.name}.bag"
+    gt = out / "ground_truth"
+    events = sorted([(t, "lidar") for t in lidar_stamps] + [(t, "camera") for t in camera_stamps]
+                    + [(t, "odom") for t in odom_stamps])
+    if fmt == "ros1":
+        out.mkdir(parents=True)
+    with BagWriter(bag_dir, fmt) as bag:
+        (gt / "depth").mkdir(parents=True)
+        depth_files = {
+            m.name: open_memmap(gt / "depth" / f"{m.name}.npy", "w+", np.float32, (len(camera_stamps), *m.camera.shape))
+            for m in rig.cameras
+        }
+        types = bag.types
+        camera_index = 0
+        for stamp, kind in tqdm(events, desc=f"simulate {rig.name} seed {seed}", unit="msg"):
+            if kind == "lidar":
+                cloud = array_to_cloud(ouster_points(seq.lidar_scan(stamp)), rig.lidar.frame_id, stamp, types)
+                bag.write(rig.lidar_topic, "sensor_msgs/msg/PointCloud2", cloud, stamp)
+            elif kind == "odom":
+                odom = matrix_to_odometry(seq.trajectory.at(stamp), "map", rig.lidar.frame_id, stamp, types)
+                bag.write(ODOM_TOPIC, "nav_msgs/msg/Odometry", odom, stamp)
+            else:
+                for mount in rig.cameras:
+                    image, depth = seq.camera_frame(mount, stamp)
+                    depth_files[mount.name][camera_index] = depth
+                    msg = array_to_image(image, "mono8", mount.camera.frame_id, stamp, types)
+                    bag.write(mount.image_topic, "sensor_msgs/msg/Image", msg, stamp)
+                    info = camera_to_camera_info(mount.camera, stamp, types)
+                    bag.write(mount.info_topic, "sensor_msgs/msg/CameraInfo", info, stamp)
+                camera_index += 1
+        for memmap in depth_files.values():
+            memmap.flush()
+    np.save(gt / "depth" / "stamps_ns.npy", camera_stamps)
+    write_ground_truth(gt, seq, lidar_stamps, survey_radius)
+    return bag_dir
+
+
+def write_poses_csv(path: Path, stamps_ns: np.ndarray, poses: np.ndarray):
+    """Poses in the Newer College registered_poses.csv format: sec,nsec,x,y,z,qx,qy,qz,qw."""
+    with open(path, "w") as f:
+        f.write("#sec,nsec,x,y,z,qx,qy,qz,qw\n")
+        for stamp, T in zip(stamps_ns, poses):
+            xyz, q = pose_to_xyz_quat(T)
+            f.write(f"{stamp // 1_000_000_000},{stamp % 1_000_000_000},"
+                    + ",".join(f"{v:.9f}" for v in (*xyz, *q)) + "\n")
+
+
+def survey_cloud(seq: Sequence, stamps_ns: np.ndarray, radius: float = SURVEY_RADIUS, chunk: int = 4_000_000) -> np.ndarray:
+    """Dense points (>= 2500 per m^2) on the surfaces seen from the trajectory within `radius`.
+
+    Like a terrestrial laser survey: surfaces are sampled uniformly, then a sample is kept only if a
+    ray from one of its three nearest survey stations (every metre along the path) reaches it.
+    """
+    mesh = seq.world.mesh
+    positions = seq.trajectory.at(stamps_ns)[:, :3, 3]
+    steps = np.linalg.norm(np.diff(positions, axis=0), axis=1)
+    along = np.concatenate([[0.0], np.cumsum(steps)])
+    stations = positions[np.unique(np.searchsorted(along, np.arange(0.0, along[-1] + 1e-9, 1.0)))]
+    tree = cKDTree(stations)
+    tri = mesh.triangles
+    near = np.min([tree.query(tri[:, k])[0] for k in range(3)], axis=0) <= radius
+    faces = np.flatnonzero(near)
+    rng = np.random.default_rng(seq.seed + 303)
+    face_of = np.repeat(faces, rng.poisson(mesh.area_faces[faces] * SURVEY_DENSITY))
+    kept = []
+    for start in range(0, len(face_of), chunk):
+        f = face_of[start:start + chunk]
+        r1, r2 = rng.random(len(f)), rng.random(len(f))
+        flip = r1 + r2 > 1
+        r1[flip], r2[flip] = 1 - r1[flip], 1 - r2[flip]
+        a, b, c = tri[f, 0], tri[f, 1], tri[f, 2]
+        pts = a + r1[:, None] * (b - a) + r2[:, None] * (c - a)
+        seen = np.zeros(len(pts), dtype=bool)
+        _, nearest = tree.query(pts, k=min(3, len(stations)))
+        for station in np.atleast_2d(nearest.T):
+            todo = ~seen
+            origin = stations[station[todo]]
+            ray = pts[todo] - origin
+            dist = np.linalg.norm(ray, axis=1)
+            hit = seq.raycaster.distances(origin, ray / dist[:, None])
+            seen[todo] = (dist <= radius) & (hit >= dist - 0.01)
+        kept.append(pts[seen].astype(np.float32))
+    return np.concatenate(kept) if kept else np.zeros((0, 3), np.float32)
+
+
+def write_ground_truth(gt: Path, seq: Sequence, lidar_stamps: np.ndarray, survey_radius: float):
+    rig = seq.rig
+    write_poses_csv(gt / "registered_poses.csv", lidar_stamps, seq.trajectory.at(lidar_stamps))
+    seq.world.mesh.export(gt / "world.ply")
+    trimesh.PointCloud(survey_cloud(seq, lidar_stamps, survey_radius)).export(gt / "survey_cloud.ply")
+    calibration = {
+        "rig": rig.name,
+        "seed": seq.seed,
+        "world_style": seq.style,
+        "lidar": {"model": rig.lidar.name, "frame_id": rig.lidar.frame_id, "topic": rig.lidar_topic,
+                  "rings": rig.lidar.rings, "columns": rig.lidar.columns},
+        "odometry_topic": ODOM_TOPIC,
+        "cameras": {
+            m.name: {
+                "frame_id": m.camera.frame_id, "image_topic": m.image_topic, "info_topic": m.info_topic,
+                "width": m.camera.width, "height": m.camera.height,
+                "K": m.camera.K.ravel().tolist(), "D": m.camera.D.tolist(), "P": m.camera.P.ravel().tolist(),
+                "T_lidar_cam": m.T_lidar_cam.ravel().tolist(),
+            }
+            for m in rig.cameras
+        },
+        "dense_depth": {"sky_m": 256.0, "files": {m.name: f"depth/{m.name}.npy" for m in rig.cameras},
+                        "stamps": "depth/stamps_ns.npy"},
+    }
+    with open(gt / "calibration.yaml", "w") as f:
+        yaml.safe_dump(calibration, f, sort_keys=False)
