@@ -80,11 +80,16 @@ class PinholeCamera:
         return xd, yd
 
     def undistort_pixels(self, uv: np.ndarray) -> np.ndarray:
-        """Map distorted pixel coordinates to the ideal pinhole pixels of K (OpenCV's iterative inverse)."""
+        """Map distorted pixel coordinates to the ideal pinhole pixels of K (OpenCV's iterative inverse).
+
+        OpenCV's default of 5 iterations leaves errors of ~0.2 px at the corners of a wide-angle
+        lens, so iterate until the step is below 1e-10 (normalised coordinates).
+        """
         uv = np.asarray(uv, dtype=np.float64).reshape(-1, 1, 2)
         if not self.is_distorted:
             return uv.reshape(-1, 2).copy()
-        return cv2.undistortPoints(uv, self.K, self.D, P=self.K).reshape(-1, 2)
+        criteria = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 100, 1e-10)
+        return cv2.undistortPoints(uv, self.K, self.D, R=None, P=self.K, criteria=criteria).reshape(-1, 2)
 
     def pixel_rays(self) -> np.ndarray:
         """Unit-z ray directions (H x W x 3, z = 1) through every pixel centre of the rectified image."""

@@ -84,15 +84,20 @@ LIDARS = {m.name: m for m in (OS1_64, HDL_64E)}
 def rings_from_scan_order(points: np.ndarray, expected_rings: int | None = None) -> np.ndarray:
     """Ring index of each point of a cloud stored ring by ring (KITTI .bin).
 
-    Each ring is one contiguous azimuth sweep, so a new ring starts where the azimuth jumps back
-    by more than half a turn. Small jitter at the seam is ignored by requiring the jump to be large.
+    Each ring is one contiguous azimuth sweep that starts where the scan was cut, which need not
+    be behind the sensor (KITTI cuts near the forward direction). So azimuth is measured as the
+    angle swept since half a step before the first point (a ring may start a hair before it), and
+    a new ring starts where that angle jumps back by more than half a turn.
     """
     points = np.asarray(points)
+    if points.ndim != 2 or points.shape[1] < 2 or len(points) == 0:
+        raise ValueError(f"rings_from_scan_order needs N x 2+ points, N > 0; got shape {points.shape}")
     az = np.arctan2(points[:, 1], points[:, 0])
-    jumps = np.diff(az)
-    # Sweep direction from the median step: wraps are large steps against it.
-    direction = np.sign(np.median(jumps)) or -1.0
-    wraps = (jumps * direction) < -np.pi
+    # Sweep direction and angular step from the median step; wraps are large steps against it.
+    step = np.median(np.diff(az)) if len(az) > 1 else 0.0
+    direction = np.sign(step) or 1.0
+    swept = np.mod(direction * (az - az[0]) + 0.5 * abs(step), 2 * np.pi)
+    wraps = np.diff(swept) < -np.pi
     rings = np.concatenate([[0], np.cumsum(wraps)])
     if expected_rings is not None and rings[-1] + 1 != expected_rings:
         raise ValueError(f"recovered {rings[-1] + 1} rings from scan order, expected {expected_rings}")

@@ -11,9 +11,9 @@ from numpy.lib.format import open_memmap
 from scipy.spatial import cKDTree
 from tqdm import tqdm
 
+from ..bagio.poses import write_poses_csv
 from ..bagio.writer import BagWriter
 from ..msgs import OUSTER_POINT_DTYPE, array_to_cloud, array_to_image, camera_to_camera_info, matrix_to_odometry
-from ..sensors.se3 import pose_to_xyz_quat
 from .rigs import Rig
 from .sequence import CAMERA_HZ, CAMERA_OFFSET_NS, LIDAR_HZ, Sequence
 
@@ -81,16 +81,6 @@ def simulate(out: Path, rig: Rig, seed: int, duration: float, fmt: str, style: s
     np.save(gt / "depth" / "stamps_ns.npy", camera_stamps)
     write_ground_truth(gt, seq, lidar_stamps, survey_radius)
     return bag_dir
-
-
-def write_poses_csv(path: Path, stamps_ns: np.ndarray, poses: np.ndarray):
-    """Poses in the Newer College registered_poses.csv format: sec,nsec,x,y,z,qx,qy,qz,qw."""
-    with open(path, "w") as f:
-        f.write("#sec,nsec,x,y,z,qx,qy,qz,qw\n")
-        for stamp, T in zip(stamps_ns, poses):
-            xyz, q = pose_to_xyz_quat(T)
-            f.write(f"{stamp // 1_000_000_000},{stamp % 1_000_000_000},"
-                    + ",".join(f"{v:.9f}" for v in (*xyz, *q)) + "\n")
 
 
 def survey_cloud(seq: Sequence, stamps_ns: np.ndarray, radius: float = SURVEY_RADIUS, chunk: int = 4_000_000) -> np.ndarray:
