@@ -1,0 +1,73 @@
+"""`dcr map`: run the reconstruction pipeline offline over a bag (no DDS), as the paper's experiments."""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from ..bagio.frames import read_odometry, scan_frames
+from ..mapping import MapConfig, OccupancyMap
+from ..pipeline import PipelineConfig, ReconstructionPipeline
+from ..sim.calibration import load_calibration
+
+LIDAR_RATE_HZ = 5.0  # the paper integrates lidar at 5 Hz
+
+
+def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", model: str = "default",
+              rho: float = 2.0, calibration: Path | None = None, map_config: MapConfig | None = None) -> dict:
+    """Integrate every selected frame of `bag` and write OUT/map.npz, OUT/mesh.ply and OUT/summary.json."""
+    bag = Path(bag)
+    calib = load_calibration(calibration or bag / "ground_truth")
+    selected = calib.cameras if cameras == "all" else [c for c in calib.cameras if c.name == cameras]
+    if not selected:
+        raise ValueError(f"no camera {cameras!r} in the calibration (have {[c.name for c in calib.cameras]})")
+    config = PipelineConfig(input=input_kind)
+    completer = None
+    if config.input == "completed":
+        from ..completion.inference import make_completer
+
+        completer = make_completer(model)
+    occupancy = OccupancyMap(map_config or MapConfig(rejection_ratio=rho))
+    pipeline = ReconstructionPipeline(occupancy, calib.lidar, config, completer)
+    trajectory = read_odometry(bag, calib.odometry_topic)
+    camera_topics = {c.name: (c.image_topic, c.info_topic) for c in selected} if pipeline.uses_cameras else {}
+    extrinsics = {c.name: c.T_lidar_cam for c in selected}
+    every = max(1, round(10.0 / LIDAR_RATE_HZ))
+    timings = {"scan_s": [], "camera_s": []}
+    frames = 0
+    for frame in tqdm(scan_frames(bag, calib.lidar_topic, camera_topics, every), desc=f"map {input_kind}", unit="scan"):
+        if not trajectory.covers(frame.stamp_ns):
+            continue
+        T_world_lidar = trajectory.at(frame.stamp_ns)
+        t0 = time.perf_counter()
+        pipeline.integrate_scan(frame.xyz, frame.rings, T_world_lidar)
+        timings["scan_s"].append(time.perf_counter() - t0)
+        for name, (stamp, image, camera) in frame.images.items():
+            if not trajectory.covers(stamp):
+                continue
+            T_world_cam = trajectory.at(stamp) @ extrinsics[name]
+            t0 = time.perf_counter()
+            pipeline.integrate_camera(image, camera, T_world_cam, frame.xyz, frame.rings, T_world_lidar)
+            timings["camera_s"].append(time.perf_counter() - t0)
+        frames += 1
+    if frames == 0:
+        raise ValueError(f"{bag}: no scans inside the pose trajectory")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    occupancy.save(out / "map.npz")
+    occupancy.write_mesh(out / "mesh.ply")
+    summary = {
+        "bag": str(bag), "input": input_kind, "cameras": [c.name for c in selected] if pipeline.uses_cameras else [],
+        "model": model if pipeline.uses_cameras else None, "rho": rho, "scans": frames,
+        "camera_frames": len(timings["camera_s"]),
+        "mean_scan_s": float(np.mean(timings["scan_s"])),
+        "mean_camera_s": float(np.mean(timings["camera_s"])) if timings["camera_s"] else None,
+        "free_volume_m3": occupancy.free_volume(), "occupied_volume_m3": occupancy.occupied_volume(),
+        "memory_mb": occupancy.memory_bytes() / 2**20, "map_config": occupancy.config.to_dict(),
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    return summary

@@ -1,0 +1,120 @@
+"""`dcr bench-map`: our octree against OctoMap on the same simulated scans."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+
+def register(subparsers):
+    p = subparsers.add_parser(
+        "bench-map",
+        help="time and size the occupancy octree against OctoMap on simulated campus scans",
+        description="Integrates the same simulated OS1-64 scans (and their 16-beam subsets) into our octree and "
+                    "into OctoMap at the same resolution and range, and times completed 848x480 depth images.",
+    )
+    p.add_argument("--scans", type=int, default=10, help="scans (and depth images) to time our octree on")
+    p.add_argument("--octomap-scans", type=int, default=1,
+                   help="of those, how many OctoMap integrates (seconds each: it traces every ray)")
+    p.add_argument("--seed", type=int, default=0, help="simulated world and trajectory")
+    p.add_argument("--json", type=Path, help="write the results here as JSON")
+    p.set_defaults(func=_bench_map)
+
+
+def _bench_map(args: argparse.Namespace) -> int:
+    import numpy as np
+    import octomap
+
+    from ..sensors import beam_mask, points_from_range_image, transform_points
+    from ..sim.render import render_range_image
+    from ..sim.rigs import get_rig
+    from ..sim.sequence import Sequence
+    from .config import MapConfig
+    from .octree import OccupancyMap
+    from .sensor_model import linear_sigma
+
+    if args.scans < 1 or not 1 <= args.octomap_scans <= args.scans:
+        raise ValueError("need --scans >= 1 and 1 <= --octomap-scans <= --scans")
+    config = MapConfig()
+    rate_hz = 5.0  # the paper integrates lidar at 5 Hz
+    seq = Sequence(get_rig("ncd"), args.seed, args.scans / rate_hz + 0.5)
+    lidar, mount = seq.rig.lidar, seq.rig.cameras[0]
+    stamps = seq.stamps(rate_hz)[: args.scans]
+    poses = [seq.trajectory.at(s) for s in stamps]
+    scans = [render_range_image(seq.raycaster, T, lidar) for T in poses]
+    sparse = beam_mask(np.arange(lidar.rings), keep_every=4)[:, None]
+    modes = {"scan64": scans, "scan16": [np.where(sparse, r, 0.0) for r in scans]}
+
+    warm = OccupancyMap(config)  # compile (or load the cached) kernels before timing anything
+    warm.integrate_scan(scans[0], lidar, poses[0])
+    frames = [seq.camera_frame(mount, s)[1] for s in stamps]
+    warm.integrate_depth(frames[0], linear_sigma(frames[0], config), mount.camera, poses[0] @ mount.T_lidar_cam)
+
+    results = {}
+    for mode, ranges in modes.items():
+        ours = OccupancyMap(config)
+        elapsed, cpu = [], []
+        for r, T in zip(ranges, poses):
+            t0, c0 = time.perf_counter(), time.process_time()
+            ours.integrate_scan(r, lidar, T)
+            elapsed.append(time.perf_counter() - t0)
+            cpu.append(time.process_time() - c0)
+        same = OccupancyMap(config)  # exactly the scans OctoMap gets, for memory and free space
+        for r, T in zip(ranges[: args.octomap_scans], poses):
+            same.integrate_scan(r, lidar, T)
+        memory, free = same.memory_bytes(), same.free_volume()
+        tree = octomap.OcTree(config.resolution)
+        octo_elapsed = []
+        for r, T in zip(ranges[: args.octomap_scans], poses):
+            ok = np.isfinite(r) & (r >= lidar.min_range) & (r <= config.max_range)
+            points = transform_points(T, points_from_range_image(np.where(ok, r, 0.0), lidar)[ok].astype(np.float64))
+            t0 = time.perf_counter()
+            tree.insertPointCloud(points, T[:3, 3].astype(np.float64), maxrange=config.max_range)
+            octo_elapsed.append(time.perf_counter() - t0)
+        free_leaves = np.array([(*leaf.getCoordinate(), leaf.getSize()) for leaf in tree.begin_leafs()
+                                if not tree.isNodeOccupied(leaf)]).reshape(-1, 4)
+        octo_volume = free_leaves[:, 3] ** 3
+        octo_free = float(octo_volume.sum())
+        shared = float(octo_volume[same.classify(free_leaves[:, :3]) == -1].sum())
+        results.update({
+            f"{mode}_s": float(np.mean(elapsed)),
+            f"{mode}_cpu_s": float(np.mean(cpu)),  # all threads: what the scan costs on a busy machine
+            f"{mode}_octomap_s": float(np.mean(octo_elapsed)),
+            f"{mode}_speedup": float(np.mean(octo_elapsed) / np.mean(elapsed)),
+            f"{mode}_memory_mb": memory / 1e6,
+            f"{mode}_octomap_memory_mb": tree.memoryUsage() / 1e6,
+            f"{mode}_free_volume_m3": free,
+            f"{mode}_octomap_free_volume_m3": octo_free,
+            f"{mode}_free_volume_ratio": free / octo_free,
+            f"{mode}_octomap_free_also_ours": shared / octo_free,
+        })
+        r = {k[len(mode) + 1:]: v for k, v in results.items() if k.startswith(mode)}
+        print(f"{mode}: ours {r['s']:.3f} s/scan ({r['cpu_s']:.3f} s CPU), OctoMap {r['octomap_s']:.2f} s/scan "
+              f"(x{r['speedup']:.0f}); after {args.octomap_scans} scan(s): memory {r['memory_mb']:.1f} MB vs "
+              f"{r['octomap_memory_mb']:.1f} MB, free {free:.0f} m^3 vs {octo_free:.0f} m^3 (ratio "
+              f"{r['free_volume_ratio']:.2f}; {100 * r['octomap_free_also_ours']:.0f}% of OctoMap's free space is free "
+              f"in ours)")
+
+    ours = OccupancyMap(config)
+    elapsed, cpu = [], []
+    for depth, T in zip(frames, poses):
+        sigma = linear_sigma(depth, config)  # a completed image: dense depth with a per-pixel sigma
+        t0, c0 = time.perf_counter(), time.process_time()
+        ours.integrate_depth(depth, sigma, mount.camera, T @ mount.T_lidar_cam)
+        elapsed.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    results["depth_image_s"] = float(np.mean(elapsed))
+    results["depth_image_cpu_s"] = float(np.mean(cpu))
+    print(f"depth image {mount.camera.width}x{mount.camera.height}: ours {results['depth_image_s']:.3f} s/image "
+          f"({results['depth_image_cpu_s']:.3f} s CPU)")
+    results["memory_mb"] = results["scan64_memory_mb"]
+    results["octomap_memory_mb"] = results["scan64_octomap_memory_mb"]
+    results["free_volume_ratio"] = results["scan64_free_volume_ratio"]
+    results.update(scans=args.scans, octomap_scans=args.octomap_scans, seed=args.seed,
+                   resolution=config.resolution, max_range=config.max_range, threads=config.threads)
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(results, indent=2) + "\n")
+    return 0

@@ -1,0 +1,801 @@
+"""Numba kernels of the multi-resolution occupancy octree (supereight2 MultiresOFusion layout).
+
+Storage is a set of flat arrays that the kernels grow by doubling and hand back:
+
+- nodes: child (int32), mean (float32), weight (uint8). A node of scale s > BLOCK_SCALE (a cube of
+  2^s voxels) is either a leaf whose value holds for its whole cube (child = -1) or the parent of
+  8 contiguous nodes child..child+7 (octant = x | y << 1 | z << 2). A node of scale BLOCK_SCALE
+  is a leaf or owns block `child`.
+- blocks: offset (int64) into the cell arrays and scale (int8) s in 0..3: the block's 8^3 voxels
+  stored as (8 >> s)^3 cells of 2^s voxels, the coarsest the sensor resolves there.
+- cells: mean (float32) and weight (uint8), cell (i, j, k) at offset + i + n * (j + n * k).
+
+The fused value is supereight's weighted mean with a weight cap; weight 0 means never observed
+and the log-odds is mean * weight. counts = [nodes, blocks, cells] used followed by the same
+three counts of garbage left by pruning and block refinement; compact() reclaims it.
+
+Integration is projective, in two phases as in supereight2: carve() walks the tree top-down
+against a min/max pyramid of the image, frees whole nodes that lie in front of every surface
+they project onto, splits the rest and lists the blocks near surfaces; update_blocks() then
+applies the inverse sensor model to every cell of those blocks and can run on several threads
+(each block is touched by one job only); release_uniform_blocks() turns blocks that no ray
+changed back into leaves.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .sensor_model import inverse_sensor_model
+
+ROOT_SCALE = 10  # a root cube is 2^10 voxels a side (66.6 m at 0.065 m); roots tile the world
+BLOCK_SCALE = 3  # 8^3 voxel blocks
+PINHOLE = 0
+SPHERICAL = 1
+_HALF_DIAGONAL = math.sqrt(3.0) / 2.0
+
+
+@njit(cache=True, nogil=True)
+def grown(arr, needed):
+    """`arr` itself if it holds `needed` entries, else a copy with at least double the capacity."""
+    n = arr.shape[0]
+    if needed <= n:
+        return arr
+    out = np.empty(max(needed, 2 * n, 1024), arr.dtype)
+    out[:n] = arr
+    return out
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _fuse(mean, weight, i, value, cap):
+    w = np.float32(weight[i])
+    mean[i] = (mean[i] * w + value) / (w + np.float32(1.0))
+    if weight[i] < cap:
+        weight[i] += 1
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _ceil_log2(n):
+    k = 0
+    while (1 << k) < n:
+        k += 1
+    return k
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _ring_of(sin_edges, s):
+    """Row whose elevation band holds sin(elevation) s; sin_edges descend from the top edge."""
+    lo = 0
+    hi = sin_edges.shape[0] - 2
+    while lo < hi:
+        mid = (lo + hi) >> 1
+        if sin_edges[mid + 1] <= s:
+            hi = mid
+        else:
+            lo = mid + 1
+    return lo
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _azimuth_turns(x, y):
+    """(pi - atan2(y, x)) / (2 pi) in [0, 1]: a polynomial atan (error < 2e-5 rad), 3x faster than libm."""
+    ax = abs(x)
+    ay = abs(y)
+    big = max(ax, ay)
+    if big == 0.0:
+        return 0.5
+    t = min(ax, ay) / big
+    t2 = t * t
+    a = t * (0.99986600 + t2 * (-0.33029950 + t2 * (0.18014100 + t2 * (-0.08513300 + t2 * 0.02083510))))
+    if ay > ax:
+        a = 0.5 * math.pi - a
+    if x < 0.0:
+        a = math.pi - a
+    if y < 0.0:
+        a = -a
+    return (math.pi - a) * (0.5 / math.pi)
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _project(kind, sp, sin_edges, x, y, z):
+    """Pixel index (-1 outside the image) and measurement (depth z or range) of a sensor-frame point.
+
+    sp = [width, height, pixel angle, fx, fy, cx, cy] for a pinhole (pixel centres at integer
+    coordinates) or [width, height, pixel angle, top, bottom elevation] for a spherical lidar.
+    """
+    width = np.int64(sp[0])
+    height = np.int64(sp[1])
+    if kind == PINHOLE:
+        if z <= 0.0:
+            return -1, z
+        col = np.int64(math.floor(sp[3] * x / z + sp[5] + 0.5))
+        row = np.int64(math.floor(sp[4] * y / z + sp[6] + 0.5))
+        if col < 0 or col >= width or row < 0 or row >= height:
+            return -1, z
+        return row * width + col, z
+    m = math.sqrt(x * x + y * y + z * z)
+    if m <= 0.0:
+        return -1, m
+    s = z / m
+    if s > sin_edges[0] or s < sin_edges[height]:
+        return -1, m
+    col = np.int64(_azimuth_turns(x, y) * width)
+    if col >= width:
+        col -= width
+    return _ring_of(sin_edges, s) * width + col, m
+
+
+@njit(cache=True, nogil=True)
+def build_pyramid(front, back, height, width):
+    """Anisotropic pooling pyramid of the per-pixel front (min) and back (max) bounds.
+
+    Level (kr, kc) pools tiles of 2^kr rows by 2^kc columns of the image padded to powers of two
+    (padding is neutral: +inf front, -inf back).
+    """
+    lr = _ceil_log2(height)
+    lc = _ceil_log2(width)
+    hp = 1 << lr
+    wp = 1 << lc
+    offsets = np.empty((lr + 1, lc + 1), np.int64)
+    total = 0
+    for kr in range(lr + 1):
+        for kc in range(lc + 1):
+            offsets[kr, kc] = total
+            total += (hp >> kr) * (wp >> kc)
+    fp = np.empty(total, np.float32)
+    bp = np.empty(total, np.float32)
+    for r in range(hp):
+        for c in range(wp):
+            i = r * wp + c
+            if r < height and c < width:
+                fp[i] = front[r * width + c]
+                bp[i] = back[r * width + c]
+            else:
+                fp[i] = np.inf
+                bp[i] = -np.inf
+    for kr in range(lr + 1):
+        if kr > 0:
+            src = offsets[kr - 1, 0]
+            dst = offsets[kr, 0]
+            for r in range(hp >> kr):
+                for c in range(wp):
+                    a = src + 2 * r * wp + c
+                    fp[dst + r * wp + c] = min(fp[a], fp[a + wp])
+                    bp[dst + r * wp + c] = max(bp[a], bp[a + wp])
+        for kc in range(1, lc + 1):
+            src = offsets[kr, kc - 1]
+            dst = offsets[kr, kc]
+            w_src = wp >> (kc - 1)
+            w_dst = wp >> kc
+            for r in range(hp >> kr):
+                for c in range(w_dst):
+                    a = src + r * w_src + 2 * c
+                    fp[dst + r * w_dst + c] = min(fp[a], fp[a + 1])
+                    bp[dst + r * w_dst + c] = max(bp[a], bp[a + 1])
+    return fp, bp, offsets
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _pool(fp, bp, offsets, r0, r1, c0, c1, m_lo, m_hi):
+    """Conservative (min front, max back) over pixel rows r0..r1 and columns c0..c1.
+
+    Reads the level whose tiles are an eighth of the extent or less, so the pooled area exceeds
+    the rectangle by under 25% per side and few nodes are split needlessly. Stops early once the
+    node [m_lo, m_hi] is known to be neither wholly free (front <= m_hi) nor wholly behind
+    (back > m_lo): it will be split whatever the other tiles hold.
+    """
+    kr = max(_ceil_log2(r1 - r0 + 1) - 3, 0)
+    kc = max(_ceil_log2(c1 - c0 + 1) - 3, 0)
+    w = (1 << (offsets.shape[1] - 1)) >> kc
+    base = offsets[kr, kc]
+    fmin = np.inf
+    bmax = -np.inf
+    for tr in range(r0 >> kr, (r1 >> kr) + 1):
+        for tc in range(c0 >> kc, (c1 >> kc) + 1):
+            i = base + tr * w + tc
+            fmin = min(fmin, fp[i])
+            bmax = max(bmax, bp[i])
+        if fmin <= m_hi and bmax > m_lo:
+            break
+    return fmin, bmax
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _footprint(kind, sp, sin_edges, fp, bp, offsets, x, y, z, radius):
+    """Measurement interval of a node's bounding sphere and the pooled bounds of its pixels.
+
+    Returns (m_lo, m_hi, front, back): the node is entirely in front of every surface it sees
+    when m_hi < front, and entirely behind them (or sees no ray) when m_lo >= back. front is
+    -inf when part of the sphere lies outside the image, so such nodes are never freed whole.
+    """
+    width = np.int64(sp[0])
+    height = np.int64(sp[1])
+    if kind == PINHOLE:
+        z_lo = z - radius
+        z_hi = z + radius
+        if z_hi <= 0.0:
+            return z_lo, z_hi, np.inf, -np.inf
+        partial = False
+        if z_lo <= 1e-6:
+            # The sphere reaches behind the image plane: it sees pixels only if it reaches inside
+            # all four side planes of the frustum (through the optical centre and the image edges).
+            fx, fy, cx, cy = sp[3], sp[4], sp[5], sp[6]
+            for a, b, c in ((fx, 0.0, cx + 0.5), (-fx, 0.0, width - 0.5 - cx), (0.0, fy, cy + 0.5),
+                            (0.0, -fy, height - 0.5 - cy)):
+                if a * x + b * y + c * z < -radius * math.sqrt(a * a + b * b + c * c):
+                    return z_lo, z_hi, np.inf, -np.inf
+            r0, r1, c0, c1 = 0, height - 1, 0, width - 1
+            partial = True
+        else:
+            fx, fy, cx, cy = sp[3], sp[4], sp[5], sp[6]
+            u_lo = fx * min((x - radius) / z_lo, (x - radius) / z_hi) + cx
+            u_hi = fx * max((x + radius) / z_lo, (x + radius) / z_hi) + cx
+            v_lo = fy * min((y - radius) / z_lo, (y - radius) / z_hi) + cy
+            v_hi = fy * max((y + radius) / z_lo, (y + radius) / z_hi) + cy
+            c0 = np.int64(math.floor(u_lo + 0.5))
+            c1 = np.int64(math.floor(u_hi + 0.5))
+            r0 = np.int64(math.floor(v_lo + 0.5))
+            r1 = np.int64(math.floor(v_hi + 0.5))
+            if c1 < 0 or c0 >= width or r1 < 0 or r0 >= height:
+                return z_lo, z_hi, np.inf, -np.inf
+            if c0 < 0 or r0 < 0 or c1 >= width or r1 >= height:
+                partial = True
+                c0, r0 = max(c0, 0), max(r0, 0)
+                c1, r1 = min(c1, width - 1), min(r1, height - 1)
+        fmin, bmax = _pool(fp, bp, offsets, r0, r1, c0, c1, z_lo, z_hi)
+        return z_lo, z_hi, (-np.inf if partial else fmin), bmax
+
+    d = math.sqrt(x * x + y * y + z * z)
+    m_lo = max(d - radius, 0.0)
+    m_hi = d + radius
+    if d <= radius:
+        fmin, bmax = _pool(fp, bp, offsets, 0, height - 1, 0, width - 1, m_lo, m_hi)
+        return m_lo, m_hi, -np.inf, bmax
+    top, bottom = sp[3], sp[4]
+    sin_a = radius / d
+    alpha = math.asin(sin_a)
+    el = math.asin(min(max(z / d, -1.0), 1.0))
+    el_hi = el + alpha
+    el_lo = el - alpha
+    if el_lo > top or el_hi < bottom:
+        return m_lo, m_hi, np.inf, -np.inf
+    partial = el_hi > top or el_lo < bottom
+    r0 = _ring_of(sin_edges, math.sin(min(el_hi, top)))
+    r1 = _ring_of(sin_edges, math.sin(max(el_lo, bottom)))
+    cos_el = math.cos(el)
+    full = sin_a >= cos_el
+    cf = np.int64(0)
+    cl = width - 1
+    if not full:
+        beta = math.asin(sin_a / cos_el)
+        az = math.atan2(y, x)
+        scale = width / (2.0 * math.pi)
+        cf = np.int64(math.floor((math.pi - az - beta) * scale))
+        cl = np.int64(math.floor((math.pi - az + beta) * scale))
+        full = cl - cf + 1 >= width
+    if full:
+        fmin, bmax = _pool(fp, bp, offsets, r0, r1, 0, width - 1, m_lo, m_hi)
+    else:
+        cf %= width
+        cl %= width
+        if cf <= cl:
+            fmin, bmax = _pool(fp, bp, offsets, r0, r1, cf, cl, m_lo, m_hi)
+        else:
+            f1, b1 = _pool(fp, bp, offsets, r0, r1, cf, width - 1, m_lo, m_hi)
+            f2, b2 = _pool(fp, bp, offsets, r0, r1, 0, cl, m_lo, m_hi)
+            fmin, bmax = min(f1, f2), max(b1, b2)
+    return m_lo, m_hi, (-np.inf if partial else fmin), bmax
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _integration_scale(distance, pixel_angle, resolution):
+    """Cell scale (0..BLOCK_SCALE) nearest to one pixel's footprint (supereight2's 1.5 / 3 / 6 steps)."""
+    ratio = distance * pixel_angle / resolution
+    s = 0
+    while s < BLOCK_SCALE and ratio >= 1.5 * (1 << s):
+        s += 1
+    return s
+
+
+@njit(cache=True, nogil=True)
+def _free_subtree(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
+                  counts, n, s, l_min, cap):
+    """Fuse l_min into every leaf and cell under node n, which lies wholly in front of the surface.
+
+    Then prune: when everything under n is free, n becomes one leaf holding the least free
+    (largest log-odds) of its former leaves, a conservative summary.
+    """
+    if node_child[n] < 0:
+        _fuse(node_mean, node_weight, n, l_min, cap)
+        return
+    stack_node = np.empty(8 * (s - BLOCK_SCALE + 1) + 1, np.int64)
+    stack_scale = np.empty_like(stack_node)
+    stack_node[0] = n
+    stack_scale[0] = s
+    top = 1
+    all_free = True
+    best = -np.inf
+    best_mean = np.float32(0.0)
+    best_weight = np.uint8(0)
+    n_nodes = 0
+    n_blocks = 0
+    n_cells = 0
+    while top > 0:
+        top -= 1
+        m = stack_node[top]
+        sm = stack_scale[top]
+        c = node_child[m]
+        if c < 0:
+            _fuse(node_mean, node_weight, m, l_min, cap)
+            value = node_mean[m] * node_weight[m]
+            if value >= 0.0:
+                all_free = False
+            if value > best:
+                best, best_mean, best_weight = value, node_mean[m], node_weight[m]
+        elif sm == BLOCK_SCALE:
+            off = block_offset[c]
+            ncell = (8 >> block_scale[c]) ** 3
+            for i in range(off, off + ncell):
+                _fuse(cell_mean, cell_weight, i, l_min, cap)
+                value = cell_mean[i] * cell_weight[i]
+                if value >= 0.0:
+                    all_free = False
+                if value > best:
+                    best, best_mean, best_weight = value, cell_mean[i], cell_weight[i]
+            n_blocks += 1
+            n_cells += ncell
+        else:
+            for o in range(8):
+                stack_node[top] = c + o
+                stack_scale[top] = sm - 1
+                top += 1
+            n_nodes += 8
+    if all_free:
+        node_child[n] = -1
+        node_mean[n] = best_mean
+        node_weight[n] = best_weight
+        counts[3] += n_nodes
+        counts[4] += n_blocks
+        counts[5] += n_cells
+
+
+@njit(cache=True, nogil=True)
+def carve(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight, counts,
+          roots, root_corners, kind, sp, sin_edges, T_sw, resolution, meas, sigma, tau, fp, bp, offsets,
+          l_min, cap):
+    """Phase 1 of an integration: free what is wholly in front, split, allocate and list near-surface blocks.
+
+    Returns the (possibly reallocated) storage arrays followed by the jobs for update_blocks():
+    block ids, their nodes and their min-corner voxel coordinates (N x 3). Jobs come in
+    allocation order: blocks and cells allocated by this call have increasing ids and offsets.
+    """
+    R = T_sw[:3, :3]
+    t = T_sw[:3, 3]
+    depth = roots.shape[0] + 8 * (ROOT_SCALE - BLOCK_SCALE + 1)
+    st_node = np.empty(depth, np.int64)
+    st_scale = np.empty(depth, np.int64)
+    st_corner = np.empty((depth, 3), np.int64)
+    jobs = np.empty(1024, np.int64)
+    job_node = np.empty(1024, np.int64)
+    job_corner = np.empty((1024, 3), np.int64)
+    n_jobs = 0
+    top = 0
+    for k in range(roots.shape[0]):
+        st_node[top] = roots[k]
+        st_scale[top] = ROOT_SCALE
+        st_corner[top] = root_corners[k]
+        top += 1
+    while top > 0:
+        top -= 1
+        n = st_node[top]
+        s = st_scale[top]
+        x0, y0, z0 = st_corner[top, 0], st_corner[top, 1], st_corner[top, 2]
+        size = 1 << s
+        wx = (x0 + 0.5 * size) * resolution
+        wy = (y0 + 0.5 * size) * resolution
+        wz = (z0 + 0.5 * size) * resolution
+        px = R[0, 0] * wx + R[0, 1] * wy + R[0, 2] * wz + t[0]
+        py = R[1, 0] * wx + R[1, 1] * wy + R[1, 2] * wz + t[1]
+        pz = R[2, 0] * wx + R[2, 1] * wy + R[2, 2] * wz + t[2]
+        m_lo, m_hi, front, back = _footprint(kind, sp, sin_edges, fp, bp, offsets, px, py, pz,
+                                             size * resolution * _HALF_DIAGONAL)
+        if m_lo >= back:
+            continue
+        if m_hi < front:
+            _free_subtree(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
+                          counts, n, s, l_min, cap)
+            continue
+        if s > BLOCK_SCALE:
+            c = node_child[n]
+            if c < 0:
+                c = counts[0]
+                node_child = grown(node_child, c + 8)
+                node_mean = grown(node_mean, c + 8)
+                node_weight = grown(node_weight, c + 8)
+                for o in range(8):
+                    node_child[c + o] = -1
+                    node_mean[c + o] = node_mean[n]
+                    node_weight[c + o] = node_weight[n]
+                node_child[n] = c
+                counts[0] = c + 8
+            half = size >> 1
+            for o in range(8):
+                st_node[top] = c + o
+                st_scale[top] = s - 1
+                st_corner[top, 0] = x0 + (o & 1) * half
+                st_corner[top, 1] = y0 + ((o >> 1) & 1) * half
+                st_corner[top, 2] = z0 + ((o >> 2) & 1) * half
+                top += 1
+            continue
+        si = _integration_scale(math.sqrt(px * px + py * py + pz * pz), sp[2], resolution)
+        b = node_child[n]
+        if b < 0 or block_scale[b] > si:
+            n_new = 8 >> si
+            off = counts[2]
+            cell_mean = grown(cell_mean, off + n_new ** 3)
+            cell_weight = grown(cell_weight, off + n_new ** 3)
+            if b < 0:
+                cell_mean[off:off + n_new ** 3] = node_mean[n]
+                cell_weight[off:off + n_new ** 3] = node_weight[n]
+                b = counts[1]
+                block_offset = grown(block_offset, b + 1)
+                block_scale = grown(block_scale, b + 1)
+                node_child[n] = b
+                counts[1] = b + 1
+            else:
+                old_s = block_scale[b]
+                n_old = 8 >> old_s
+                shift = old_s - si
+                src = block_offset[b]
+                i = off
+                for kk in range(n_new):
+                    for jj in range(n_new):
+                        for ii in range(n_new):
+                            o = src + (ii >> shift) + n_old * ((jj >> shift) + n_old * (kk >> shift))
+                            cell_mean[i] = cell_mean[o]
+                            cell_weight[i] = cell_weight[o]
+                            i += 1
+                counts[5] += n_old ** 3
+            block_offset[b] = off
+            block_scale[b] = si
+            counts[2] = off + n_new ** 3
+        jobs = grown(jobs, n_jobs + 1)
+        job_node = grown(job_node, n_jobs + 1)
+        if job_corner.shape[0] < jobs.shape[0]:
+            bigger = np.empty((jobs.shape[0], 3), np.int64)
+            bigger[:n_jobs] = job_corner[:n_jobs]
+            job_corner = bigger
+        jobs[n_jobs] = b
+        job_node[n_jobs] = n
+        job_corner[n_jobs, 0] = x0
+        job_corner[n_jobs, 1] = y0
+        job_corner[n_jobs, 2] = z0
+        n_jobs += 1
+    return (node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
+            jobs[:n_jobs], job_node[:n_jobs], job_corner[:n_jobs])
+
+
+@njit(cache=True, nogil=True)
+def update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean, cell_weight,
+                  kind, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap):
+    """Phase 2: the inverse sensor model at the centre of every cell of blocks jobs[lo:hi]."""
+    # Each call below inlines the loop with a constant sensor kind, so the per-cell projection
+    # carries no branch on it (about 25% faster).
+    if kind == SPHERICAL:
+        _update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean, cell_weight,
+                       SPHERICAL, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap)
+    else:
+        _update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean, cell_weight,
+                       PINHOLE, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap)
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean, cell_weight,
+                   kind, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap):
+    R = T_sw[:3, :3]
+    t = T_sw[:3, 3]
+    for j in range(lo, hi):
+        b = jobs[j]
+        s = block_scale[b]
+        n = 8 >> s
+        step = (1 << s) * resolution
+        wx = (job_corner[j, 0] + 0.5 * (1 << s)) * resolution
+        wy = (job_corner[j, 1] + 0.5 * (1 << s)) * resolution
+        wz = (job_corner[j, 2] + 0.5 * (1 << s)) * resolution
+        px = R[0, 0] * wx + R[0, 1] * wy + R[0, 2] * wz + t[0]
+        py = R[1, 0] * wx + R[1, 1] * wy + R[1, 2] * wz + t[1]
+        pz = R[2, 0] * wx + R[2, 1] * wy + R[2, 2] * wz + t[2]
+        i = block_offset[b]
+        for kk in range(n):
+            for jj in range(n):
+                for ii in range(n):
+                    x = px + step * (R[0, 0] * ii + R[0, 1] * jj + R[0, 2] * kk)
+                    y = py + step * (R[1, 0] * ii + R[1, 1] * jj + R[1, 2] * kk)
+                    z = pz + step * (R[2, 0] * ii + R[2, 1] * jj + R[2, 2] * kk)
+                    pix, m = _project(kind, sp, sin_edges, x, y, z)
+                    if pix >= 0:
+                        delta = m - meas[pix]
+                        thickness = tau[pix]
+                        if delta < thickness:  # False for NaN: that pixel casts no ray
+                            _fuse(cell_mean, cell_weight, i, inverse_sensor_model(delta, sigma[pix], thickness, l_min),
+                                  cap)
+                    i += 1
+
+
+@njit(cache=True, nogil=True)
+def release_uniform_blocks(jobs, job_node, node_child, node_mean, node_weight, block_offset, block_scale, cell_mean,
+                           cell_weight, counts, first_block, first_cell):
+    """Phase 3: turn this frame's blocks whose cells all hold one value back into leaves (lossless).
+
+    The conservative node test lists some blocks in which no cell centre sees a ray in front of
+    its surface; they are still all unknown, or all the value of the leaf they were split from.
+    Blocks and cells allocated in this frame (ids >= first_block, offsets >= first_cell, in job
+    order) are packed down over the gaps, so they leave no garbage.
+    """
+    write_block = first_block
+    write_cell = first_cell
+    for j in range(jobs.shape[0]):
+        b = jobs[j]
+        n = job_node[j]
+        off = block_offset[b]
+        ncell = (8 >> block_scale[b]) ** 3
+        uniform = True
+        for i in range(off + 1, off + ncell):
+            if cell_weight[i] != cell_weight[off] or cell_mean[i] != cell_mean[off]:
+                uniform = False
+                break
+        if uniform:
+            node_child[n] = -1
+            node_mean[n] = cell_mean[off]
+            node_weight[n] = cell_weight[off]
+            if b < first_block:
+                counts[4] += 1
+            if off < first_cell:
+                counts[5] += ncell
+            continue
+        if off >= first_cell:
+            cell_mean[write_cell:write_cell + ncell] = cell_mean[off:off + ncell]
+            cell_weight[write_cell:write_cell + ncell] = cell_weight[off:off + ncell]
+            block_offset[b] = write_cell
+            write_cell += ncell
+        if b >= first_block:
+            block_offset[write_block] = block_offset[b]
+            block_scale[write_block] = block_scale[b]
+            node_child[n] = write_block
+            write_block += 1
+    counts[1] = write_block
+    counts[2] = write_cell
+
+
+@njit(cache=True, nogil=True)
+def lookup(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight, point_root, vox):
+    """Mean and weight of the leaf or cell holding each voxel (point_root -1: outside every root)."""
+    n_points = vox.shape[0]
+    mean = np.zeros(n_points, np.float32)
+    weight = np.zeros(n_points, np.uint8)
+    for p in range(n_points):
+        n = point_root[p]
+        if n < 0:
+            continue
+        vx, vy, vz = vox[p, 0], vox[p, 1], vox[p, 2]
+        s = ROOT_SCALE
+        while s > BLOCK_SCALE and node_child[n] >= 0:
+            s -= 1
+            n = node_child[n] + ((vx >> s) & 1) + (((vy >> s) & 1) << 1) + (((vz >> s) & 1) << 2)
+        b = node_child[n]
+        if b >= 0:
+            bs = block_scale[b]
+            nb = 8 >> bs
+            i = block_offset[b] + ((vx & 7) >> bs) + nb * (((vy & 7) >> bs) + nb * ((vz & 7) >> bs))
+            mean[p] = cell_mean[i]
+            weight[p] = cell_weight[i]
+        else:
+            mean[p] = node_mean[n]
+            weight[p] = node_weight[n]
+    return mean, weight
+
+
+@njit(cache=True, nogil=True)
+def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
+                roots, root_corners, resolution, centres, sizes, values):
+    """Visit every observed leaf and cell; returns (count, free volume, occupied volume).
+
+    When `centres` (N x 3), `sizes` and `values` (log-odds) are large enough they are filled too,
+    so callers count first and then fill arrays of the exact size.
+    """
+    fill = centres.shape[0] > 0
+    count = 0
+    free = 0.0
+    occupied = 0.0
+    st_node = np.empty(8 * (ROOT_SCALE - BLOCK_SCALE + 1) + 1, np.int64)
+    st_scale = np.empty_like(st_node)
+    st_corner = np.empty((st_node.shape[0], 3), np.int64)
+    for k in range(roots.shape[0]):
+        st_node[0] = roots[k]
+        st_scale[0] = ROOT_SCALE
+        st_corner[0] = root_corners[k]
+        top = 1
+        while top > 0:
+            top -= 1
+            n = st_node[top]
+            s = st_scale[top]
+            x0, y0, z0 = st_corner[top, 0], st_corner[top, 1], st_corner[top, 2]
+            c = node_child[n]
+            if c >= 0 and s > BLOCK_SCALE:
+                half = 1 << (s - 1)
+                for o in range(8):
+                    st_node[top] = c + o
+                    st_scale[top] = s - 1
+                    st_corner[top, 0] = x0 + (o & 1) * half
+                    st_corner[top, 1] = y0 + ((o >> 1) & 1) * half
+                    st_corner[top, 2] = z0 + ((o >> 2) & 1) * half
+                    top += 1
+                continue
+            if c < 0:
+                nb, cs, src_mean, src_weight, i = 1, s, node_mean, node_weight, n
+            else:
+                nb, cs, src_mean, src_weight, i = 8 >> block_scale[c], np.int64(block_scale[c]), cell_mean, \
+                    cell_weight, block_offset[c]
+            size = (1 << cs) * resolution
+            for kk in range(nb):
+                for jj in range(nb):
+                    for ii in range(nb):
+                        if src_weight[i] > 0:
+                            value = src_mean[i] * src_weight[i]
+                            if value < 0.0:
+                                free += size ** 3
+                            elif value > 0.0:
+                                occupied += size ** 3
+                            if fill:
+                                centres[count, 0] = (x0 + (ii << cs)) * resolution + 0.5 * size
+                                centres[count, 1] = (y0 + (jj << cs)) * resolution + 0.5 * size
+                                centres[count, 2] = (z0 + (kk << cs)) * resolution + 0.5 * size
+                                sizes[count] = size
+                                values[count] = value
+                            count += 1
+                        i += 1
+    return count, free, occupied
+
+
+@njit(cache=True, nogil=True)
+def compact(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight, counts, roots):
+    """Copy the live tree into fresh, exactly sized arrays (roots first, in the given order).
+
+    Returns the new arrays; counts is rewritten in place (no garbage left).
+    """
+    nc = np.empty(max(counts[0], 1), np.int32)
+    nm = np.empty(max(counts[0], 1), np.float32)
+    nw = np.empty(max(counts[0], 1), np.uint8)
+    bo = np.empty(max(counts[1], 1), np.int64)
+    bs = np.empty(max(counts[1], 1), np.int8)
+    cm = np.empty(max(counts[2], 1), np.float32)
+    cw = np.empty(max(counts[2], 1), np.uint8)
+    q_old = np.empty(max(counts[0], 1), np.int64)
+    q_new = np.empty_like(q_old)
+    q_scale = np.empty_like(q_old)
+    n_roots = roots.shape[0]
+    for k in range(n_roots):
+        nm[k] = node_mean[roots[k]]
+        nw[k] = node_weight[roots[k]]
+        q_old[k] = roots[k]
+        q_new[k] = k
+        q_scale[k] = ROOT_SCALE
+    head = 0
+    tail = n_roots
+    next_node = n_roots
+    next_block = 0
+    next_cell = 0
+    while head < tail:
+        old, new, s = q_old[head], q_new[head], q_scale[head]
+        head += 1
+        c = node_child[old]
+        if c < 0:
+            nc[new] = -1
+        elif s == BLOCK_SCALE:
+            ncell = (8 >> block_scale[c]) ** 3
+            src = block_offset[c]
+            cm[next_cell:next_cell + ncell] = cell_mean[src:src + ncell]
+            cw[next_cell:next_cell + ncell] = cell_weight[src:src + ncell]
+            bo[next_block] = next_cell
+            bs[next_block] = block_scale[c]
+            nc[new] = next_block
+            next_block += 1
+            next_cell += ncell
+        else:
+            nc[new] = next_node
+            for o in range(8):
+                nm[next_node + o] = node_mean[c + o]
+                nw[next_node + o] = node_weight[c + o]
+                q_old[tail] = c + o
+                q_new[tail] = next_node + o
+                q_scale[tail] = s - 1
+                tail += 1
+            next_node += 8
+    counts[0], counts[1], counts[2] = next_node, next_block, next_cell
+    counts[3], counts[4], counts[5] = 0, 0, 0
+    return nc[:next_node].copy(), nm[:next_node].copy(), nw[:next_node].copy(), bo[:next_block].copy(), \
+        bs[:next_block].copy(), cm[:next_cell].copy(), cw[:next_cell].copy()
+
+
+STRUCTURE_PROBLEMS = {
+    1: "a child group lies outside the node table",
+    2: "a node or cell is reached twice",
+    3: "a block index lies outside the block table",
+    4: "a block scale is not 0, 1, 2 or 3",
+    5: "a block's cells lie outside the cell table",
+    6: "a weight exceeds the weight cap",
+    7: "a mean is not finite",
+    8: "nodes, blocks or cells that no root reaches",
+    9: "fewer nodes than roots",
+    10: "a child index below -1",
+}
+
+
+@njit(cache=True, nogil=True)
+def check_structure(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
+                    n_roots, cap):
+    """0 if the arrays form a compact tree under roots 0..n_roots-1, else a STRUCTURE_PROBLEMS key."""
+    n_nodes = node_child.shape[0]
+    n_blocks = block_offset.shape[0]
+    n_cells = cell_mean.shape[0]
+    if n_roots > n_nodes:
+        return 9
+    for a in (node_weight, cell_weight):
+        for i in range(a.shape[0]):
+            if a[i] > cap:
+                return 6
+    for a in (node_mean, cell_mean):
+        for i in range(a.shape[0]):
+            if not math.isfinite(a[i]):
+                return 7
+    seen_node = np.zeros(n_nodes, np.bool_)
+    seen_block = np.zeros(n_blocks, np.bool_)
+    seen_cell = np.zeros(n_cells, np.bool_)
+    q_node = np.empty(n_nodes, np.int64)
+    q_scale = np.empty(n_nodes, np.int64)
+    for k in range(n_roots):
+        seen_node[k] = True
+        q_node[k] = k
+        q_scale[k] = ROOT_SCALE
+    head, tail, blocks, cells = 0, n_roots, 0, 0
+    while head < tail:
+        n, s = q_node[head], q_scale[head]
+        head += 1
+        c = node_child[n]
+        if c < -1:
+            return 10
+        if c == -1:
+            continue
+        if s == BLOCK_SCALE:
+            if c >= n_blocks:
+                return 3
+            if seen_block[c]:
+                return 2
+            seen_block[c] = True
+            blocks += 1
+            if block_scale[c] < 0 or block_scale[c] > BLOCK_SCALE:
+                return 4
+            ncell = (8 >> block_scale[c]) ** 3
+            if block_offset[c] < 0 or block_offset[c] + ncell > n_cells:
+                return 5
+            for i in range(block_offset[c], block_offset[c] + ncell):
+                if seen_cell[i]:
+                    return 2
+                seen_cell[i] = True
+            cells += ncell
+            continue
+        if c + 8 > n_nodes:
+            return 1
+        for o in range(8):
+            if seen_node[c + o]:
+                return 2
+            seen_node[c + o] = True
+            q_node[tail] = c + o
+            q_scale[tail] = s - 1
+            tail += 1
+    if tail != n_nodes or blocks != n_blocks or cells != n_cells:
+        return 8
+    return 0

@@ -1,0 +1,299 @@
+"""OccupancyMap: a multi-resolution probabilistic occupancy octree (supereight2 MultiresOFusion).
+
+Tao et al. (IROS 2022) feed it raw lidar with the linear sigma model and completed depth with the
+network's per-pixel sigma, rejecting pixels whose sigma is implausibly large. The world is tiled
+by root cubes of 2^ROOT_SCALE voxels allocated on demand, so the map grows without bounds.
+"""
+
+from __future__ import annotations
+
+import json
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from ..sensors.camera import PinholeCamera
+from ..sensors.lidar import SphericalLidar, range_image_from_organised, range_image_from_points
+from ..sensors.se3 import check_rigid, invert
+from . import io, kernels, mesh
+from .config import MapConfig
+from .sensor_model import PixelModel, pixel_model
+
+_ARRAYS = ("node_child", "node_mean", "node_weight", "block_offset", "block_scale", "cell_mean", "cell_weight")
+_DTYPES = (np.int32, np.float32, np.uint8, np.int64, np.int8, np.float32, np.uint8)
+_ROOT_VOXELS = 1 << kernels.ROOT_SCALE
+_KEY_OFFSET = 1 << 20  # root coordinates within +-2^20 roots (about 70,000 km) fit 21 bits each
+
+
+def _encode_roots(keys: np.ndarray) -> np.ndarray:
+    k = keys.astype(np.int64) + _KEY_OFFSET
+    return (k[:, 0] << 42) | (k[:, 1] << 21) | k[:, 2]
+
+
+def _decode_roots(codes: np.ndarray) -> np.ndarray:
+    mask = (1 << 21) - 1
+    return np.stack([(codes >> 42) & mask, (codes >> 21) & mask, codes & mask], axis=1) - _KEY_OFFSET
+
+
+def _points(points: np.ndarray) -> np.ndarray:
+    pts = np.asarray(points, dtype=np.float64)
+    if pts.ndim != 2 or pts.shape[1] != 3:
+        raise ValueError(f"points must be N x 3, got shape {pts.shape}")
+    if not np.all(np.isfinite(pts)):
+        raise ValueError("points contain NaN or inf")
+    return pts
+
+
+class OccupancyMap:
+    """Multi-resolution log-odds occupancy octree: 8^3 voxel blocks under coarse free-space nodes.
+
+    `OccupancyMap(resolution=0.065, max_range=50.0)` or `OccupancyMap(MapConfig(...))`. Frames are
+    integrated one at a time (not thread-safe: serialise calls); queries are vectorised.
+    """
+
+    def __init__(self, config: MapConfig | None = None, **overrides):
+        config = MapConfig() if config is None else config
+        self.config = replace(config, **overrides) if overrides else config
+        self._executor = None
+        self.reset()
+
+    # ----------------------------------------------------------------- state
+    def reset(self):
+        """Forget everything: the whole world is unknown again."""
+        self._arrays = [np.empty(0, dtype) for dtype in _DTYPES]
+        self._counts = np.zeros(6, np.int64)
+        self._root_codes = np.empty(0, np.int64)
+        self._root_nodes = np.empty(0, np.int64)
+
+    def memory_bytes(self) -> int:
+        """Bytes the live map occupies (nodes, blocks, cells and the root table)."""
+        live = self._counts[:3] - self._counts[3:]
+        per_item = [sum(a.itemsize for a in self._arrays[0:3]), sum(a.itemsize for a in self._arrays[3:5]),
+                    sum(a.itemsize for a in self._arrays[5:7])]
+        return int(np.dot(live, per_item) + 16 * len(self._root_codes))
+
+    @property
+    def num_blocks(self) -> int:
+        return int(self._counts[1] - self._counts[4])
+
+    # ------------------------------------------------------------ integration
+    def integrate_depth(self, depth: np.ndarray, sigma: np.ndarray | None, camera: PinholeCamera,
+                        T_world_cam: np.ndarray):
+        """Fuse one dense depth image (z-depth, metres) from a rectified pinhole camera.
+
+        `sigma=None` means raw depth with the linear sigma model; otherwise `sigma` is the
+        completed depth's predicted per-pixel sigma (same shape) and implausible pixels are
+        rejected. Non-finite, non-positive and out-of-range depths cast no ray.
+        """
+        T = check_rigid(T_world_cam, "T_world_cam")
+        depth = np.asarray(depth)
+        if depth.shape != camera.shape:
+            raise ValueError(f"depth has shape {depth.shape}, camera expects {camera.shape}")
+        if sigma is not None and np.shape(sigma) != depth.shape:
+            raise ValueError(f"sigma has shape {np.shape(sigma)}, depth has {depth.shape}")
+        if camera.is_distorted:
+            raise ValueError("camera has distortion; integrate depth in the rectified image (D = 0)")
+        pm = pixel_model(depth, sigma, self.config, 0.0, self.config.max_range)
+        fx, fy, cx, cy = camera.P[0, 0], camera.P[1, 1], camera.P[0, 2], camera.P[1, 2]
+        sp = np.array([camera.width, camera.height, 1.0 / min(fx, fy), fx, fy, cx, cy])
+        corner_x = (max(cx, camera.width - 1 - cx) + 0.5) / fx
+        corner_y = (max(cy, camera.height - 1 - cy) + 0.5) / fy
+        ray_factor = np.sqrt(1.0 + corner_x ** 2 + corner_y ** 2)
+        self._integrate(kernels.PINHOLE, sp, np.zeros(1), pm, camera.height, camera.width, T, ray_factor)
+
+    def integrate_scan(self, scan: np.ndarray, lidar: SphericalLidar, T_world_lidar: np.ndarray,
+                       sigma: np.ndarray | None = None):
+        """Fuse one lidar scan: a range image (rings x columns, metres, 0 = no return), an
+        organised cloud (rings x columns x 3) or an N x 3 cloud, all in the lidar frame.
+
+        Each beam covers its true angular cell (vertical_resolution x horizontal_resolution), so
+        a scan with dropped rings (zeros) leaves the space between its beams unknown. `sigma`
+        (range images only) works as in integrate_depth; None means the linear model.
+        """
+        T = check_rigid(T_world_lidar, "T_world_lidar")
+        scan = np.asarray(scan)
+        shape = (lidar.rings, lidar.columns)
+        if scan.shape == shape:
+            ranges = scan
+        elif scan.shape == shape + (3,):
+            ranges = range_image_from_organised(scan)
+        elif scan.ndim == 2 and scan.shape[1] == 3:
+            ranges = range_image_from_points(scan, lidar)
+        else:
+            raise ValueError(f"scan must be a {shape} range image, a {shape + (3,)} organised cloud or N x 3 "
+                             f"points, got shape {scan.shape}")
+        if sigma is not None and (ranges is not scan or np.shape(sigma) != shape):
+            raise ValueError(f"sigma must accompany a {shape} range image with the same shape, got {np.shape(sigma)}")
+        elevations = lidar.elevations
+        if np.any(np.diff(elevations) >= 0):
+            raise ValueError(f"lidar {lidar.name!r} rings must be ordered from the top beam down")
+        half = 0.5 * lidar.vertical_resolution
+        edges = np.concatenate([[elevations[0] + half[0]], 0.5 * (elevations[:-1] + elevations[1:]),
+                                [elevations[-1] - half[-1]]])
+        pixel_angle = max(float(lidar.vertical_resolution.max()), lidar.horizontal_resolution)
+        sp = np.array([lidar.columns, lidar.rings, pixel_angle, edges[0], edges[-1]])
+        pm = pixel_model(ranges, sigma, self.config, lidar.min_range, min(self.config.max_range, lidar.max_range))
+        self._integrate(kernels.SPHERICAL, sp, np.sin(edges), pm, lidar.rings, lidar.columns, T, 1.0)
+
+    def _integrate(self, kind: int, sp: np.ndarray, sin_edges: np.ndarray, pm: PixelModel, height: int,
+                   width: int, T_world_sensor: np.ndarray, ray_factor: float):
+        valid = np.isfinite(pm.measurement)
+        if not valid.any():
+            return
+        reach = float(np.max(pm.measurement[valid] + pm.tau[valid])) * ray_factor
+        fp, bp, offsets = kernels.build_pyramid(pm.front, pm.back, height, width)
+        roots, corners = self._roots_around(T_world_sensor[:3, 3], reach)
+        T_sw = invert(T_world_sensor)
+        res, l_min, cap = self.config.resolution, self.config.l_min, self.config.weight_cap
+        sensor = (kind, sp, sin_edges, T_sw, res, pm.measurement, pm.sigma, pm.tau)
+        first_block, first_cell = int(self._counts[1]), int(self._counts[2])
+        *arrays, jobs, job_node, job_corner = kernels.carve(*self._arrays, self._counts, roots, corners, *sensor,
+                                                            fp, bp, offsets, l_min, cap)
+        self._arrays = arrays
+        self._update_blocks(jobs, job_corner, sensor + (l_min, cap))
+        kernels.release_uniform_blocks(jobs, job_node, *self._arrays, self._counts, first_block, first_cell)
+        self._compact_if_wasteful()
+
+    def _update_blocks(self, jobs: np.ndarray, job_corner: np.ndarray, args: tuple):
+        block_offset, block_scale, cell_mean, cell_weight = self._arrays[3:7]
+        threads = min(self.config.threads, max(1, len(jobs) // 256))
+        if threads == 1:
+            kernels.update_blocks(jobs, job_corner, 0, len(jobs), block_offset, block_scale, cell_mean,
+                                  cell_weight, *args)
+            return
+        # Split the jobs into runs of equal work (cells per block vary 512:1 with scale).
+        cost = np.cumsum((8 >> block_scale[jobs].astype(np.int64)) ** 3)
+        bounds = np.searchsorted(cost, np.linspace(0, cost[-1], threads + 1)[1:-1])
+        bounds = np.concatenate([[0], bounds, [len(jobs)]])
+        if self._executor is None:
+            self._executor = ThreadPoolExecutor(max_workers=self.config.threads, thread_name_prefix="occupancy")
+        futures = [self._executor.submit(kernels.update_blocks, jobs, job_corner, int(lo), int(hi), block_offset,
+                                         block_scale, cell_mean, cell_weight, *args)
+                   for lo, hi in zip(bounds[:-1], bounds[1:])]
+        for f in futures:
+            f.result()
+
+    def _roots_around(self, origin: np.ndarray, reach: float) -> tuple[np.ndarray, np.ndarray]:
+        """Root nodes (allocated if new) and their min-corner voxels for the cube origin +- reach."""
+        root_size = _ROOT_VOXELS * self.config.resolution
+        lo = np.floor((origin - reach) / root_size).astype(np.int64)
+        hi = np.floor((origin + reach) / root_size).astype(np.int64)
+        axes = [np.arange(a, b + 1) for a, b in zip(lo, hi)]
+        keys = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+        codes = _encode_roots(keys)
+        new = codes[~np.isin(codes, self._root_codes)]
+        if len(new):
+            first = int(self._counts[0])
+            for i in range(3):
+                self._arrays[i] = kernels.grown(self._arrays[i], first + len(new))
+            self._arrays[0][first:first + len(new)] = -1
+            self._arrays[1][first:first + len(new)] = 0.0
+            self._arrays[2][first:first + len(new)] = 0
+            self._counts[0] += len(new)
+            all_codes = np.concatenate([self._root_codes, new])
+            all_nodes = np.concatenate([self._root_nodes, np.arange(first, first + len(new))])
+            order = np.argsort(all_codes)
+            self._root_codes, self._root_nodes = all_codes[order], all_nodes[order]
+        nodes = self._root_nodes[np.searchsorted(self._root_codes, codes)]
+        return nodes, keys * _ROOT_VOXELS
+
+    def _compact_if_wasteful(self):
+        garbage, used = self._counts[3:], self._counts[:3]
+        if np.any((garbage > 4096) & (garbage > used // 4)):
+            self._compact()
+
+    def _compact(self):
+        self._arrays = list(kernels.compact(*self._arrays, self._counts, self._root_nodes))
+        self._root_nodes = np.arange(len(self._root_codes), dtype=np.int64)
+
+    # ---------------------------------------------------------------- queries
+    def log_odds(self, points: np.ndarray) -> np.ndarray:
+        """Fused log-odds (float32) at N x 3 world points; NaN where never observed."""
+        pts = _points(points)
+        vox = np.floor(pts / self.config.resolution).astype(np.int64)
+        codes = _encode_roots(vox >> kernels.ROOT_SCALE)
+        idx = np.minimum(np.searchsorted(self._root_codes, codes), max(len(self._root_codes) - 1, 0))
+        found = (self._root_codes[idx] == codes) if len(self._root_codes) else np.zeros(len(codes), bool)
+        point_root = np.where(found, self._root_nodes[idx] if len(self._root_nodes) else -1, -1)
+        mean, weight = kernels.lookup(*self._arrays, point_root, vox)
+        value = (mean * weight).astype(np.float32)
+        value[weight == 0] = np.nan
+        return value
+
+    def classify(self, points: np.ndarray) -> np.ndarray:
+        """int8 state of N x 3 world points: free -1, unknown 0, occupied 1."""
+        return np.nan_to_num(np.sign(self.log_odds(points)), nan=0.0).astype(np.int8)
+
+    def _walk_leaves(self, fill: bool):
+        corners = _decode_roots(self._root_codes) * _ROOT_VOXELS
+        args = (*self._arrays, self._root_nodes, corners, self.config.resolution)
+        count, free, occupied = kernels.walk_leaves(*args, np.empty((0, 3)), np.empty(0), np.empty(0, np.float32))
+        if not fill:
+            return free, occupied
+        out = np.empty((count, 3)), np.empty(count), np.empty(count, np.float32)
+        kernels.walk_leaves(*args, *out)
+        return out
+
+    def leaves(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Every observed leaf: centres (N x 3), edge lengths (N) in metres and log-odds (N, float32)."""
+        return self._walk_leaves(fill=True)
+
+    def occupied_voxels(self) -> np.ndarray:
+        """Centres (M x 3) of the finest-resolution voxels inside occupied leaves."""
+        centres, sizes, value = self.leaves()
+        occupied = value > 0
+        centres, sizes = centres[occupied], sizes[occupied]
+        res = self.config.resolution
+        out = [np.empty((0, 3))]
+        for size in np.unique(sizes):
+            n = int(round(size / res))
+            offsets = (np.stack(np.meshgrid(*[np.arange(n)] * 3, indexing="ij"), -1).reshape(-1, 3) + 0.5) * res
+            pick = centres[sizes == size] - 0.5 * size
+            out.append((pick[:, None, :] + offsets[None]).reshape(-1, 3))
+        return np.concatenate(out)
+
+    def free_volume(self) -> float:
+        """Cubic metres known to be free, each leaf counted at its own size."""
+        return self._walk_leaves(fill=False)[0]
+
+    def occupied_volume(self) -> float:
+        """Cubic metres known to be occupied, each leaf counted at its own size."""
+        return self._walk_leaves(fill=False)[1]
+
+    # -------------------------------------------------------------------- files
+    def write_mesh(self, path: str | Path):
+        """Write the occupancy iso-surface (marching cubes, see mesh.py) as a PLY file; returns the trimesh."""
+        path = Path(path)
+        if path.suffix.lower() != ".ply":
+            raise ValueError(f"mesh path must end in .ply, got {path.name}")
+        surface = mesh.occupancy_mesh(self)
+        surface.export(path)
+        return surface
+
+    def save(self, path: str | Path):
+        """Write the map to an .npz file (versioned; atomic: a temp file replaced into place)."""
+        self._compact()
+        arrays = {name: a[:n] for name, a, n in zip(_ARRAYS, self._arrays, np.repeat(self._counts[:3], [3, 2, 2]))}
+        io.write_map_file(path, json.dumps(self.config.to_dict()), self._root_codes, arrays)
+
+    @classmethod
+    def load(cls, path: str | Path) -> "OccupancyMap":
+        """Read a map written by save(); raises ValueError naming what is wrong with a bad file."""
+        config_json, root_codes, arrays = io.read_map_file(path, dict(zip(_ARRAYS, _DTYPES)))
+        try:
+            config = MapConfig.from_dict(json.loads(config_json))
+        except (TypeError, ValueError) as exc:
+            raise ValueError(f"{path}: bad map config: {exc}") from exc
+        if np.any(np.diff(root_codes) <= 0):
+            raise ValueError(f"{path}: root codes must be strictly increasing")
+        occ_map = cls(config)
+        occ_map._arrays = [arrays[name] for name in _ARRAYS]
+        occ_map._root_codes = root_codes
+        occ_map._root_nodes = np.arange(len(root_codes), dtype=np.int64)
+        occ_map._counts[:3] = [len(arrays["node_child"]), len(arrays["block_offset"]), len(arrays["cell_mean"])]
+        problem = kernels.check_structure(*occ_map._arrays, len(root_codes), config.weight_cap)
+        if problem:
+            raise ValueError(f"{path}: corrupt octree ({kernels.STRUCTURE_PROBLEMS[problem]})")
+        return occ_map

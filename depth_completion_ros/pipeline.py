@@ -1,0 +1,78 @@
+"""The reconstruction pipeline of Tao et al. (IROS 2022), one frame at a time:
+
+1. every lidar scan is masked to the sparse beams and fused raw with the linear sigma model;
+2. for every camera, the sparse beams are projected into the image, the network completes them into
+   dense depth and sigma, and the map fuses the completion, rejecting pixels whose sigma is more than
+   rho times the sensor model's.
+
+Arrays in, arrays out, no ROS: `dcr map` drives it from a bag, the mapper node from topics.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .mapping import OccupancyMap
+from .sensors.camera import PinholeCamera
+from .sensors.lidar import SphericalLidar, beam_mask, range_image_from_points
+from .sensors.projection import project_to_depth
+from .sensors.se3 import check_rigid, invert
+
+INPUTS = ("raw16", "raw64", "completed")
+
+
+@dataclass(frozen=True)
+class PipelineConfig:
+    input: str = "completed"  # raw16 | raw64 | completed (16 beams + completed camera depth)
+    keep_every_nth_ring: int = 4  # 64 -> 16 beams
+
+    def __post_init__(self):
+        if self.input not in INPUTS:
+            raise ValueError(f"input must be one of {INPUTS}, got {self.input!r}")
+        if self.keep_every_nth_ring < 1:
+            raise ValueError(f"keep_every_nth_ring must be >= 1, got {self.keep_every_nth_ring}")
+
+
+class ReconstructionPipeline:
+    def __init__(self, occupancy: OccupancyMap, lidar: SphericalLidar, config: PipelineConfig = PipelineConfig(),
+                 completer=None):
+        if config.input == "completed" and completer is None:
+            raise ValueError("input 'completed' needs a depth completer (a network or a baseline)")
+        self.map = occupancy
+        self.lidar = lidar
+        self.config = config
+        self.completer = completer
+
+    @property
+    def uses_cameras(self) -> bool:
+        return self.config.input == "completed"
+
+    def sparse_points(self, xyz: np.ndarray, rings: np.ndarray) -> np.ndarray:
+        """Returns of the beams this pipeline keeps (all 64 for raw64), N x 3 in the lidar frame."""
+        xyz = np.asarray(xyz, dtype=np.float32).reshape(-1, 3)
+        rings = np.asarray(rings).reshape(-1)
+        valid = np.all(np.isfinite(xyz), axis=1) & (np.einsum("ij,ij->i", xyz, xyz) > 0)
+        if self.config.input != "raw64":
+            valid &= beam_mask(rings, self.config.keep_every_nth_ring)
+        return xyz[valid], rings[valid]
+
+    def integrate_scan(self, xyz: np.ndarray, rings: np.ndarray, T_world_lidar: np.ndarray) -> int:
+        """Fuse one scan (organised or not) of the kept beams; returns the number of returns used."""
+        points, kept_rings = self.sparse_points(xyz, rings)
+        if np.any(kept_rings >= self.lidar.rings) or np.any(kept_rings < 0):
+            raise ValueError(f"ring indices must lie in [0, {self.lidar.rings}) for lidar {self.lidar.name!r}")
+        ranges = range_image_from_points(points, self.lidar, kept_rings)
+        self.map.integrate_scan(ranges, self.lidar, T_world_lidar)
+        return len(points)
+
+    def integrate_camera(self, image: np.ndarray, camera: PinholeCamera, T_world_cam: np.ndarray,
+                         xyz: np.ndarray, rings: np.ndarray, T_world_lidar: np.ndarray):
+        """Complete the sparse projection of a scan in one camera and fuse it. Returns (sparse, depth, sigma)."""
+        T_cam_lidar = invert(check_rigid(T_world_cam, "T_world_cam")) @ check_rigid(T_world_lidar, "T_world_lidar")
+        points, _ = self.sparse_points(xyz, rings)
+        sparse = project_to_depth(points, T_cam_lidar, camera, max_range=self.map.config.max_range)
+        depth, sigma = self.completer.complete(image, sparse)
+        self.map.integrate_depth(depth, sigma, camera, T_world_cam)
+        return sparse, depth, sigma

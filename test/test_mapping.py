@@ -1,0 +1,421 @@
+"""Occupancy octree against hand-computed sensor-model values and a brute-force dense voxel grid.
+
+Scenes are closed-form: a box-shaped room with a box inside, ray cast analytically, so depth and
+range images are exact and the reference needs no renderer.
+"""
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from depth_completion_ros.mapping import MapConfig, OccupancyMap, inverse_sensor_model
+from depth_completion_ros.sensors import OS1_64, PinholeCamera, beam_mask, invert, make_pose, transform_points
+
+RES = 0.065
+L_MIN = -5.015
+ROOM = (np.array([-4.0, -5.0, 0.0]), np.array([8.0, 5.0, 3.0]))
+OBSTACLE = (np.array([3.0, -1.0, 0.0]), np.array([4.0, 0.5, 1.2]))
+CAMERA = PinholeCamera.from_intrinsics(160, 120, 100.0, 100.0, 79.5, 59.5)
+# Optical frame (z forward, x right, y down) looking along world +x.
+R_WORLD_OPTICAL = np.array([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
+
+
+def box_hits(origin, dirs, lo, hi, inside):
+    """Ray parameter of the first hit with an axis-aligned box (leaving it if `inside`), inf on a miss."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t1 = (lo - origin) / dirs
+        t2 = (hi - origin) / dirs
+    near = np.nanmax(np.minimum(t1, t2), axis=1)
+    far = np.nanmin(np.maximum(t1, t2), axis=1)
+    if inside:
+        return far
+    return np.where((far >= near) & (near > 0), near, np.inf)
+
+
+def scene_hits(origin, dirs):
+    return np.minimum(box_hits(origin, dirs, *ROOM, inside=True), box_hits(origin, dirs, *OBSTACLE, inside=False))
+
+
+def render_depth(T_world_cam):
+    """Exact z-depth: pixel rays have z = 1, so the ray parameter is the depth."""
+    rays = CAMERA.pixel_rays().reshape(-1, 3) @ T_world_cam[:3, :3].T
+    return scene_hits(T_world_cam[:3, 3], rays).reshape(CAMERA.shape).astype(np.float32)
+
+
+def render_ranges(T_world_lidar, lidar=OS1_64, hits=scene_hits):
+    dirs = lidar.ray_directions().reshape(-1, 3) @ T_world_lidar[:3, :3].T
+    return hits(T_world_lidar[:3, 3], dirs).reshape(lidar.rings, lidar.columns).astype(np.float32)
+
+
+def camera_pose(yaw_deg, position):
+    return make_pose(Rotation.from_euler("z", yaw_deg, degrees=True).as_matrix() @ R_WORLD_OPTICAL, position)
+
+
+CAMERA_POSES = [camera_pose(0, [-1.0, 0.3, 1.4]), camera_pose(25, [-2.0, -2.0, 1.0]), camera_pose(-40, [0.5, 2.5, 2.0])]
+LIDAR_POSES = [make_pose(Rotation.from_euler("xyz", [3, -2, 30], degrees=True), [0.2, 0.1, 1.5]),
+               make_pose(np.eye(3), [-2.5, 3.0, 1.0])]
+
+
+# ------------------------------------------------------------------------ brute-force reference
+def model(delta, sigma, tau):
+    """The inverse sensor model written out again with numpy (NaN: no update)."""
+    ramp = L_MIN - L_MIN / (3 * sigma) * (delta + 3 * sigma)
+    return np.select([delta < -3 * sigma, delta < tau / 2, delta < tau], [L_MIN, ramp, -L_MIN * tau / (6 * sigma)],
+                     np.nan)
+
+
+def sigma_tau(d, cfg):
+    return np.clip(cfg.k_sigma * d, cfg.sigma_min, cfg.sigma_max), np.clip(cfg.k_tau * d, cfg.tau_min, cfg.tau_max)
+
+
+class DenseGrid:
+    """Every voxel of a box, fused exactly as the paper says, one voxel centre at a time."""
+
+    def __init__(self, lo, hi, cfg):
+        self.lo = np.floor(lo / RES).astype(int)
+        shape = np.floor(hi / RES).astype(int) - self.lo
+        idx = np.stack(np.meshgrid(*[np.arange(n) for n in shape], indexing="ij"), -1).reshape(-1, 3)
+        self.centres = (idx + self.lo + 0.5) * RES
+        self.mean = np.zeros(len(idx))
+        self.weight = np.zeros(len(idx))
+        self.cfg = cfg
+
+    def fuse(self, measured, measurement, ok):
+        sigma, tau = sigma_tau(measured, self.cfg)
+        value = model(measurement - measured, sigma, tau)
+        upd = ok & np.isfinite(value)
+        w = self.weight[upd]
+        self.mean[upd] = (self.mean[upd] * w + value[upd]) / (w + 1)
+        self.weight[upd] = np.minimum(w + 1, self.cfg.weight_cap)
+
+    def add_depth(self, depth, T_world_cam):
+        p = transform_points(invert(T_world_cam), self.centres)
+        z = p[:, 2]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u = np.floor(CAMERA.K[0, 0] * p[:, 0] / z + CAMERA.K[0, 2] + 0.5)
+            v = np.floor(CAMERA.K[1, 1] * p[:, 1] / z + CAMERA.K[1, 2] + 0.5)
+        ok = (z > 0) & (u >= 0) & (u < CAMERA.width) & (v >= 0) & (v < CAMERA.height)
+        measured = np.where(ok, depth[np.where(ok, v, 0).astype(int), np.where(ok, u, 0).astype(int)], np.nan)
+        self.fuse(measured, z, ok & (measured <= self.cfg.max_range))
+
+    def add_scan(self, ranges, T_world_lidar, lidar=OS1_64):
+        p = transform_points(invert(T_world_lidar), self.centres)
+        rng = np.linalg.norm(p, axis=1)
+        el = np.arcsin(p[:, 2] / rng)
+        e = lidar.elevations
+        h = lidar.vertical_resolution / 2
+        edges = np.concatenate([[e[0] + h[0]], (e[:-1] + e[1:]) / 2, [e[-1] - h[-1]]])
+        ring = np.searchsorted(-edges, -el) - 1  # edges descend; ring i spans edges[i+1] .. edges[i]
+        col = np.floor((np.pi - np.arctan2(p[:, 1], p[:, 0])) / (2 * np.pi) * lidar.columns).astype(int) % lidar.columns
+        ok = (ring >= 0) & (ring < lidar.rings)
+        measured = np.where(ok, ranges[np.clip(ring, 0, lidar.rings - 1), col], np.nan)
+        self.fuse(measured, rng, ok & (measured >= lidar.min_range) & (measured <= self.cfg.max_range))
+
+    @property
+    def state(self):
+        return np.where(self.weight > 0, np.sign(self.mean), 0).astype(np.int8)
+
+
+# ---------------------------------------------------------------------------------------- tests
+def test_sensor_model_breakpoints():
+    sigma, tau = 0.2, 0.39
+    peak = -L_MIN * tau / (6 * sigma)
+    assert inverse_sensor_model(-0.61, sigma, tau, L_MIN) == pytest.approx(L_MIN)
+    assert inverse_sensor_model(-0.6, sigma, tau, L_MIN) == pytest.approx(L_MIN)
+    assert inverse_sensor_model(-0.3, sigma, tau, L_MIN) == pytest.approx(L_MIN / 2)
+    assert inverse_sensor_model(0.0, sigma, tau, L_MIN) == pytest.approx(0.0, abs=1e-12)
+    assert inverse_sensor_model(tau / 2 - 1e-9, sigma, tau, L_MIN) == pytest.approx(peak, rel=1e-6)
+    assert inverse_sensor_model(tau / 2, sigma, tau, L_MIN) == pytest.approx(peak)
+    assert inverse_sensor_model(tau - 1e-9, sigma, tau, L_MIN) == pytest.approx(peak)
+    assert np.isnan(inverse_sensor_model(tau, sigma, tau, L_MIN))
+
+
+def test_one_ray_free_then_occupied_band_then_unknown():
+    ring, col, measured = 31, 512, 10.0
+    direction = OS1_64.ray_directions()[ring, col]
+    R = Rotation.align_vectors([[1.0, 0.0, 0.0]], [direction])[0]  # the beam points along world +x
+    origin = np.array([10.0, 20.0, 1.0]) * RES + RES / 2  # a voxel centre: voxel centres lie on the ray
+    ranges = np.zeros((OS1_64.rings, OS1_64.columns), np.float32)
+    ranges[ring, col] = measured
+    occ_map = OccupancyMap()
+    occ_map.integrate_scan(ranges, OS1_64, make_pose(R, origin))
+
+    t = np.arange(1, 200) * RES
+    got = occ_map.log_odds(origin + t[:, None] * [1.0, 0.0, 0.0])
+    cfg = occ_map.config
+    sigma, tau = sigma_tau(measured, cfg)
+    expected = model(t - measured, sigma, tau)
+    np.testing.assert_allclose(got, expected, rtol=1e-5, atol=1e-6)  # NaN (unknown) in the same places
+    assert np.all(got[t < measured - 3 * sigma] == np.float32(L_MIN))
+    band = (t >= measured) & (t < measured + tau)
+    assert band.sum() >= 5 and np.all(got[band] > 0)
+    assert np.all(np.isnan(got[t >= measured + tau]))
+    beside = origin + np.array([[5.0, 1.0, 0.0], [5.0, 0.0, -1.0], [-5.0, 0.0, 0.0]])
+    assert np.all(occ_map.classify(beside) == 0)
+
+
+@pytest.fixture(scope="module")
+def room_maps():
+    cfg = MapConfig()
+    grid = DenseGrid(ROOM[0] - 0.6, ROOM[1] + 0.6, cfg)
+    occ_map = OccupancyMap(cfg)
+    for T in CAMERA_POSES:
+        depth = render_depth(T)
+        occ_map.integrate_depth(depth, None, CAMERA, T)
+        grid.add_depth(depth, T)
+    for T in LIDAR_POSES:
+        ranges = render_ranges(T)
+        occ_map.integrate_scan(ranges, OS1_64, T)
+        grid.add_scan(ranges, T)
+    return occ_map, grid
+
+
+def test_octree_matches_dense_reference(room_maps):
+    occ_map, grid = room_maps
+    observed = grid.weight > 0
+    assert observed.mean() > 0.5
+    state = occ_map.classify(grid.centres)
+    observed |= state != 0
+    agree = np.mean(state[observed] == grid.state[observed])
+    assert agree >= 0.99, agree
+    assert np.sum(grid.state == 1) > 10_000  # walls, floor, ceiling and the box are there
+    value = occ_map.log_odds(grid.centres)
+    both = (grid.weight > 0) & np.isfinite(value)
+    np.testing.assert_allclose(np.median(np.abs(value[both] - grid.mean[both] * grid.weight[both])), 0, atol=1e-4)
+
+    free_ref = np.sum(grid.state == -1) * RES ** 3
+    assert occ_map.free_volume() == pytest.approx(free_ref, rel=0.02)
+    assert occ_map.occupied_volume() == pytest.approx(np.sum(grid.state == 1) * RES ** 3, rel=0.05)
+
+
+def test_rejected_pixels_change_nothing_accepted_ones_update():
+    T = CAMERA_POSES[0]
+    depth = render_depth(T)
+    cfg = MapConfig()
+    sigma_d = np.clip(cfg.k_sigma * depth, cfg.sigma_min, cfg.sigma_max)
+    rejected = OccupancyMap(cfg)
+    rejected.integrate_depth(depth, 3 * sigma_d, CAMERA, T)
+    assert rejected.memory_bytes() == 0 and len(rejected.leaves()[0]) == 0
+    accepted = OccupancyMap(cfg)
+    accepted.integrate_depth(depth, sigma_d, CAMERA, T)
+    raw = OccupancyMap(cfg)
+    raw.integrate_depth(depth, None, CAMERA, T)
+    assert len(accepted.leaves()[0]) > 1000
+    for a, b in zip(accepted.leaves(), raw.leaves()):
+        np.testing.assert_array_equal(a, b)
+    # Half the image rejected: its rays leave the space they cross unknown.
+    half = sigma_d.copy()
+    half[:, : CAMERA.width // 2] *= 3
+    mixed = OccupancyMap(cfg)
+    mixed.integrate_depth(depth, half, CAMERA, T)
+    ahead = transform_points(T, np.array([[-0.5, 0.0, 2.0], [0.5, 0.0, 2.0]]))  # left and right of the axis
+    np.testing.assert_array_equal(mixed.classify(ahead), [0, -1])
+
+
+def _open_field(origin, dirs):
+    """Flat ground at z = 0 and walls 30 m out."""
+    return np.minimum(box_hits(origin, dirs, np.array([-30.0, -30.0, 0.0]), np.array([30.0, 30.0, 40.0]), True), np.inf)
+
+
+def test_sixteen_beams_leave_the_gaps_between_beams_unknown():
+    T = make_pose(Rotation.from_euler("z", 17, degrees=True), [0.3, -0.2, 1.6])
+    ranges = render_ranges(T, hits=_open_field)
+    rings = np.arange(OS1_64.rings)
+    sparse = np.where(beam_mask(rings, 4)[:, None], ranges, 0.0)
+    dense_map, sparse_map = OccupancyMap(), OccupancyMap()
+    dense_map.integrate_scan(ranges, OS1_64, T)
+    sparse_map.integrate_scan(sparse, OS1_64, T)
+
+    dirs = OS1_64.ray_directions()
+    t = np.linspace(6.0, 14.0, 9)
+    upper = rings[(rings < 30)]  # above the horizon: these rays reach the walls, 30 m away
+    kept = upper[upper % 4 == 0]
+    between = upper[upper % 4 == 2]
+    cols = np.arange(0, OS1_64.columns, 37)
+
+    def points(ring_ids):
+        d = dirs[ring_ids][:, cols].reshape(-1, 3) @ T[:3, :3].T
+        return (T[:3, 3] + d[:, None, :] * t[None, :, None]).reshape(-1, 3)
+
+    # Cells are updated by the beam through their centre; at 6-14 m a beam is thinner than a voxel,
+    # so only part of the voxels it grazes are freed, and none between the beams.
+    assert np.mean(sparse_map.classify(points(kept)) == -1) > 0.5
+    assert np.all(sparse_map.classify(points(kept)) <= 0)
+    assert np.all(sparse_map.classify(points(between)) == 0)
+    assert np.all(dense_map.classify(points(between)) == -1)
+    assert sparse_map.free_volume() < 0.6 * dense_map.free_volume()
+    _, sizes, value = dense_map.leaves()
+    coarse = sizes > 8 * RES
+    assert np.all(value[coarse] < 0) and np.sum(sizes[coarse] ** 3) > 0.3 * dense_map.free_volume()
+
+
+def test_unobserved_pixels_and_bad_depth_are_ignored():
+    T = CAMERA_POSES[1]
+    depth = render_depth(T)
+    bad = depth.copy()
+    bad[10:20, 30:60] = np.nan
+    bad[40, :] = np.inf
+    bad[50:55, 100:120] = -3.0
+    bad[60, 60] = 80.0  # beyond max range
+    clean = bad.copy()
+    clean[~np.isfinite(clean) | (clean < 0) | (clean > 50)] = 0.0
+    a, b = OccupancyMap(), OccupancyMap()
+    a.integrate_depth(bad, None, CAMERA, T)
+    b.integrate_depth(clean, None, CAMERA, T)
+    for x, y in zip(a.leaves(), b.leaves()):
+        np.testing.assert_array_equal(x, y)
+
+
+def _snapshot(occ_map):
+    return occ_map.memory_bytes(), [x.copy() for x in occ_map.leaves()]
+
+
+def _assert_same(before, after):
+    assert before[0] == after[0]
+    for x, y in zip(before[1], after[1]):
+        np.testing.assert_array_equal(x, y)
+
+
+def test_bad_input_is_refused_and_leaves_the_map_unchanged():
+    T = CAMERA_POSES[0]
+    depth = render_depth(T)
+    occ_map = OccupancyMap()
+    occ_map.integrate_depth(depth, None, CAMERA, T)
+    before = _snapshot(occ_map)
+    sheared = T.copy()
+    sheared[:3, :3] = sheared[:3, :3] @ np.array([[1.0, 0.1, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+    with pytest.raises(ValueError, match="sigma has shape"):
+        occ_map.integrate_depth(depth, np.ones((10, 10)), CAMERA, T)
+    with pytest.raises(ValueError, match="orthonormal"):
+        occ_map.integrate_depth(depth, None, CAMERA, sheared)
+    with pytest.raises(ValueError, match="depth has shape"):
+        occ_map.integrate_depth(depth[:, :-1], None, CAMERA, T)
+    with pytest.raises(ValueError, match="T_world_lidar"):
+        occ_map.integrate_scan(np.ones((64, 1024)), OS1_64, np.eye(3))
+    with pytest.raises(ValueError, match="range image"):
+        occ_map.integrate_scan(np.ones((16, 1024)), OS1_64, np.eye(4))
+    with pytest.raises(ValueError, match="N x 3"):
+        occ_map.classify(np.ones((4, 2)))
+    _assert_same(before, _snapshot(occ_map))
+
+
+def test_save_load_round_trip_is_exact(tmp_path, room_maps):
+    occ_map = OccupancyMap(resolution=0.1, max_range=30.0)
+    far = make_pose(np.eye(3), [-700.0, 1300.0, -40.0])  # roots far from the origin, negative coordinates
+    ranges = render_ranges(make_pose(np.eye(3), [0.2, 0.1, 1.5]))
+    occ_map.integrate_scan(ranges, OS1_64, far)
+    occ_map.integrate_scan(ranges, OS1_64, far @ make_pose(Rotation.from_euler("z", 40, degrees=True), [1, 0, 0]))
+    for m in (occ_map, room_maps[0]):
+        path = tmp_path / "map.npz"
+        m.save(path)
+        loaded = OccupancyMap.load(path)
+        assert loaded.config == m.config
+        _assert_same(_snapshot(m), _snapshot(loaded))
+        centres = m.leaves()[0]
+        probe = np.concatenate([centres[::97], centres[::89] + 0.3 * m.config.resolution])
+        np.testing.assert_array_equal(loaded.log_odds(probe), m.log_odds(probe))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["map.npz"]  # no temporary left behind
+
+
+def test_load_refuses_bad_files(tmp_path):
+    with pytest.raises(FileNotFoundError):
+        OccupancyMap.load(tmp_path / "missing.npz")
+    (tmp_path / "junk.npz").write_bytes(b"not a zip")
+    with pytest.raises(ValueError, match="not a readable"):
+        OccupancyMap.load(tmp_path / "junk.npz")
+    occ_map = OccupancyMap()
+    occ_map.integrate_depth(render_depth(CAMERA_POSES[0]), None, CAMERA, CAMERA_POSES[0])
+    occ_map.save(tmp_path / "good.npz")
+    data = dict(np.load(tmp_path / "good.npz"))
+    np.savez(tmp_path / "v2.npz", **{**data, "format_version": np.array(2)})
+    with pytest.raises(ValueError, match="version 2"):
+        OccupancyMap.load(tmp_path / "v2.npz")
+    child = data["node_child"].copy()
+    child[np.argmax(child > 0)] = len(child) + 5
+    np.savez(tmp_path / "corrupt.npz", **{**data, "node_child": child})
+    with pytest.raises(ValueError, match="corrupt octree"):
+        OccupancyMap.load(tmp_path / "corrupt.npz")
+    np.savez(tmp_path / "dtype.npz", **{**data, "cell_mean": data["cell_mean"].astype(np.float64)})
+    with pytest.raises(ValueError, match="cell_mean"):
+        OccupancyMap.load(tmp_path / "dtype.npz")
+
+
+def test_free_updates_clear_a_removed_obstacle_and_prune_its_blocks():
+    T = LIDAR_POSES[1]
+    occ_map = OccupancyMap()
+    occ_map.integrate_scan(render_ranges(T), OS1_64, T)
+    box_centre = (OBSTACLE[0] + OBSTACLE[1]) / 2
+    assert occ_map.classify(box_centre[None] - [0.5 - RES, 0, 0])[0] == 1  # the box's near face
+
+    def fine_leaves_in_box():
+        centres, sizes, _ = occ_map.leaves()
+        inside = np.all((centres > OBSTACLE[0] + [0, 0, 0.6]) & (centres < OBSTACLE[1]), axis=1)
+        return np.sum(inside & (sizes < 8 * RES))
+
+    before = fine_leaves_in_box()
+    assert before > 1000
+    empty_room = render_ranges(T, hits=lambda o, d: box_hits(o, d, *ROOM, inside=True))
+    for _ in range(6):
+        occ_map.integrate_scan(empty_room, OS1_64, T)
+    assert occ_map.classify(box_centre[None] - [0.5 - RES, 0, 0])[0] == -1
+    assert fine_leaves_in_box() < 0.2 * before  # most of its blocks were freed whole and pruned
+
+
+def test_weight_cap_bounds_confidence():
+    T = CAMERA_POSES[0]
+    depth = render_depth(T)
+    occ_map = OccupancyMap(weight_cap=20)
+    for _ in range(25):
+        occ_map.integrate_depth(depth, None, CAMERA, T)
+    _, _, value = occ_map.leaves()
+    assert value.min() == pytest.approx(20 * L_MIN, rel=1e-5)
+
+
+def test_mesh_wraps_occupied_space_and_round_trips_as_ply(tmp_path, room_maps):
+    import trimesh
+    from scipy.spatial import cKDTree
+
+    occ_map = room_maps[0]
+    mesh = occ_map.write_mesh(tmp_path / "room.ply")
+    assert len(mesh.faces) > 10_000
+    occupied = occ_map.occupied_voxels()
+    distance, _ = cKDTree(occupied).query(mesh.vertices)
+    assert distance.max() <= RES + 1e-6  # every vertex sits on an edge from an occupied voxel centre
+    on_far_wall = np.abs(mesh.vertices[:, 0] - ROOM[1][0]) < RES
+    assert on_far_wall.sum() > 1000
+    back = trimesh.load(tmp_path / "room.ply")
+    assert back.vertices.shape == mesh.vertices.shape and back.faces.shape == mesh.faces.shape
+    with pytest.raises(ValueError, match=".ply"):
+        occ_map.write_mesh(tmp_path / "room.obj")
+
+
+class _RoomRaycaster:
+    def distances(self, origins, directions):
+        return scene_hits(np.asarray(origins, float), np.asarray(directions, float)).astype(np.float32)
+
+
+def test_ground_truth_from_dense_360_scans():
+    from depth_completion_ros.mapping.ground_truth import ground_truth_map
+
+    gt = ground_truth_map(_RoomRaycaster(), [[0.2, 0.1, 1.5], [-2.5, 3.0, 1.0], [6.0, -3.0, 2.0]], rings=180,
+                          columns=360)
+    probes = np.array([[0.0, 0.0, 1.0], [5.0, 3.0, 2.5],  # inside the room
+                       [8.1, 0.0, 1.0], [1.0, 5.1, 2.0], [2.0, 0.0, -0.1], [3.1, 0.0, 0.5],  # just behind surfaces
+                       [9.0, 0.0, 1.0], [3.5, -0.25, 0.6], [0.0, 0.0, 30.0]])  # deep behind, inside the box, far away
+    np.testing.assert_array_equal(gt.classify(probes), [-1, -1, 1, 1, 1, 1, 0, 0, 0])
+    room = np.prod(ROOM[1] - ROOM[0]) - np.prod(OBSTACLE[1] - OBSTACLE[0])
+    assert 0.95 * room < gt.free_volume() < room
+
+
+def test_bench_map_command_writes_the_comparison(tmp_path):
+    import json
+
+    from depth_completion_ros.cli import main
+
+    out = tmp_path / "bench.json"
+    assert main(["bench-map", "--scans", "1", "--json", str(out)]) == 0
+    result = json.loads(out.read_text())
+    for key in ("scan64_s", "scan64_octomap_s", "scan64_speedup", "scan16_s", "scan16_octomap_s", "scan16_speedup",
+                "depth_image_s", "memory_mb", "octomap_memory_mb", "free_volume_ratio"):
+        assert np.isfinite(result[key]) and result[key] > 0, key
+    assert result["scan64_speedup"] > 1 and result["memory_mb"] < result["octomap_memory_mb"]
