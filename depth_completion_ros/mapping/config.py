@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, fields
 
+from ..completion.sigma import K_SIGMA, SIGMA_MAX, SIGMA_MIN
+
 
 @dataclass(frozen=True)
 class MapConfig:
@@ -16,9 +18,9 @@ class MapConfig:
 
     resolution: float = 0.065
     max_range: float = 50.0
-    k_sigma: float = 0.052
-    sigma_min: float = 0.06
-    sigma_max: float = 0.20
+    k_sigma: float = K_SIGMA
+    sigma_min: float = SIGMA_MIN
+    sigma_max: float = SIGMA_MAX
     k_tau: float = 0.026
     tau_min_factor: float = 6.0
     tau_max_factor: float = 16.0

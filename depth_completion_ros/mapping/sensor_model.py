@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from ..completion import sigma as sigma_model
 from .config import MapConfig
 
 
@@ -33,9 +34,8 @@ def inverse_sensor_model(delta: float, sigma: float, tau: float, l_min: float) -
 
 
 def linear_sigma(d: np.ndarray, config: MapConfig) -> np.ndarray:
-    """The paper's raw-depth noise model sigma(d) = clamp(k_sigma * d, sigma_min, sigma_max)."""
-    d = np.asarray(d, dtype=np.float32)
-    return np.clip(config.k_sigma * d, config.sigma_min, config.sigma_max).astype(np.float32)
+    """The paper's raw-depth noise model with this map's parameters."""
+    return sigma_model.linear_sigma(d, config.k_sigma, config.sigma_min, config.sigma_max)
 
 
 def surface_thickness(d: np.ndarray, config: MapConfig) -> np.ndarray:

@@ -1,0 +1,76 @@
+"""The offline experiments end to end on short simulated bags: dcr map (raw and completed) and
+dcr eval-map against the simulator's ground truth."""
+
+import json
+
+import numpy as np
+import pytest
+
+from depth_completion_ros.cli import main
+from depth_completion_ros.evaluation.map_metrics import evaluate_map, finest_voxels
+from depth_completion_ros.evaluation.mapping_run import build_map
+from depth_completion_ros.mapping import OccupancyMap
+
+
+def test_finest_voxels_tile_leaves_exactly():
+    centres = np.array([[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]])
+    sizes = np.array([0.4, 0.1])
+    voxels = np.concatenate(list(finest_voxels(centres, sizes, 0.1)))
+    assert len(voxels) == 4**3 + 1
+    big = voxels[np.linalg.norm(voxels - centres[0], axis=1) < 1]
+    assert np.allclose(big.min(axis=0), -0.15) and np.allclose(big.max(axis=0), 0.15)
+
+
+@pytest.fixture(scope="module")
+def raw_maps(simulated_bags, tmp_path_factory):
+    bag = simulated_bags["mcap"]
+    out = tmp_path_factory.mktemp("maps")
+    return bag, {kind: (out / kind, build_map(bag.root, out / kind, kind)) for kind in ("raw16", "raw64")}
+
+
+def test_map_writes_a_loadable_map_mesh_and_summary(raw_maps):
+    _, maps = raw_maps
+    for kind, (out, summary) in maps.items():
+        occ = OccupancyMap.load(out / "map.npz")
+        assert (out / "mesh.ply").stat().st_size > 0
+        assert json.loads((out / "summary.json").read_text())["input"] == kind
+        assert summary["scans"] == 3  # 0.5 s of 10 Hz lidar integrated at 5 Hz
+        assert occ.free_volume() == pytest.approx(summary["free_volume_m3"])
+
+
+def test_sixty_four_beams_see_more_free_space_than_sixteen(raw_maps):
+    _, maps = raw_maps
+    assert maps["raw64"][1]["free_volume_m3"] > 1.2 * maps["raw16"][1]["free_volume_m3"]
+
+
+def test_eval_map_scores_free_space_against_ground_truth(raw_maps, tmp_path):
+    bag, maps = raw_maps
+    out = tmp_path / "eval.json"
+    assert main(["eval-map", "--map", str(maps["raw64"][0]), "--gt", str(bag.ground_truth), "--json", str(out)]) == 0
+    metrics = json.loads(out.read_text())
+    # Lidar free space is nearly all confirmed by the dense ground truth; completeness is bounded by it.
+    assert metrics["incorrect_free_pct"] < 5.0
+    assert 0 < metrics["correct_free_m3"] <= metrics["gt_free_m3"] * 1.02
+    assert 0 < metrics["completeness_m3"] <= metrics["gt_occupied_m3"]
+    assert metrics["map_memory_mb"] > 0
+    # The survey covers only 4 m around the path in tests, so accuracy is checked near the sensor.
+    assert np.isfinite(metrics["accuracy_m"])
+
+
+def test_completed_input_adds_camera_depth(simulated_bags, raw_maps, tmp_path):
+    bag, maps = raw_maps
+    summary = build_map(bag.root, tmp_path / "linear", "completed", cameras="all", model="linear")
+    assert summary["camera_frames"] == 3 * summary["scans"]
+    assert summary["free_volume_m3"] > maps["raw16"][1]["free_volume_m3"]
+
+
+def test_map_refuses_an_unknown_camera(simulated_bags, tmp_path):
+    with pytest.raises(ValueError, match="no camera 'rear'"):
+        build_map(simulated_bags["mcap"].root, tmp_path / "m", "completed", cameras="rear", model="linear")
+
+
+def test_an_empty_map_scores_no_free_space_and_no_completeness(raw_maps):
+    bag, maps = raw_maps
+    empty = OccupancyMap(OccupancyMap.load(maps["raw16"][0] / "map.npz").config)
+    metrics = evaluate_map(empty, bag.ground_truth, progress=False)
+    assert metrics["correct_free_m3"] == 0 and metrics["completeness_m3"] == 0
