@@ -12,7 +12,7 @@ def register(sub: argparse._SubParsersAction):
     p.add_argument("--bag", type=Path, required=True, help="bag directory (with ground_truth/ beside the bag files)")
     p.add_argument("--input", choices=("raw16", "raw64", "completed"), default="completed")
     p.add_argument("--cameras", default="front", help="front | left | right | all")
-    p.add_argument("--model", default="default", help="checkpoint, default, kitti, linear or ipbasic")
+    p.add_argument("--model", default="default", help="checkpoint, default, kitti, or a baseline: linear, ipbasic, prior")
     p.add_argument("--rho", type=float, default=2.0, help="reject completed pixels with sigma > rho * sigma(d)")
     p.add_argument("--calibration", type=Path, help="calibration.yaml (default BAG/ground_truth)")
     p.add_argument("--out", type=Path, required=True)

@@ -38,6 +38,12 @@ def register(sub: argparse._SubParsersAction):
     p.add_argument("--style", choices=sorted(WORLD_STYLES), help="world style (default: the rig's)")
     p.set_defaults(func=_dataset)
 
+    p = sub.add_parser("bench-sim", help="time one simulated frame: a lidar scan plus every camera's image and dense depth")
+    p.add_argument("--rig", choices=sorted(RIGS), default="maths3cam")
+    p.add_argument("--frames", type=int, default=5)
+    p.add_argument("--seed", type=int, default=0)
+    p.set_defaults(func=_bench_sim)
+
 
 def _simulate(args) -> int:
     from ..evaluation.contact_sheet import write_contact_sheet
@@ -61,4 +67,33 @@ def _dataset(args) -> int:
 
     out = export_dataset(args.out, get_rig(args.rig), args.seeds, args.samples, args.style)
     print(f"wrote {out / 'manifest.json'}")
+    return 0
+
+
+FRAME_TARGET_S = 1.5  # issue target on 2 cores: lidar scan + three camera images with dense depth
+
+
+def _bench_sim(args) -> int:
+    import time
+
+    import numpy as np
+
+    from .rigs import get_rig
+    from .sequence import LIDAR_HZ, Sequence
+
+    rig = get_rig(args.rig)
+    seq = Sequence(rig, args.seed, args.frames / LIDAR_HZ + 1.0)
+    times = {"lidar": [], "cameras": []}
+    for stamp in seq.stamps(LIDAR_HZ)[: args.frames]:
+        t0 = time.perf_counter()
+        seq.lidar_scan(stamp)
+        t1 = time.perf_counter()
+        for mount in rig.cameras:
+            seq.camera_frame(mount, stamp)
+        times["lidar"].append(t1 - t0)
+        times["cameras"].append(time.perf_counter() - t1)
+    frame = np.median(np.add(times["lidar"], times["cameras"]))
+    print(f"{rig.name}: lidar {np.median(times['lidar']):.3f} s + {len(rig.cameras)} cameras "
+          f"{np.median(times['cameras']):.3f} s = {frame:.3f} s per frame (median of {args.frames}); "
+          f"target {FRAME_TARGET_S} s: {FRAME_TARGET_S / frame:.2f}x faster than needed")
     return 0

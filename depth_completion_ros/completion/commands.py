@@ -1,0 +1,154 @@
+"""`dcr train`, `dcr eval-depth` and `dcr bench-net`. Heavy imports stay inside the handlers."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+
+def _pair(text: str, order: str) -> tuple[int, int]:
+    try:
+        a, b = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected {order} like 240x320, got {text!r}") from None
+    if a < 1 or b < 1:
+        raise argparse.ArgumentTypeError(f"{order} must be positive, got {text!r}")
+    return a, b
+
+
+def _crop(text: str) -> tuple[int, int]:
+    return _pair(text, "HxW")
+
+
+def _size(text: str) -> tuple[int, int]:
+    return _pair(text, "WxH")
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser(
+        "train", help="train a depth-completion network (one stage)",
+        description="Train one stage: depth (encoder + depth decoder, depth loss), unc (uncertainty decoder "
+        "only, L_unc, the rest frozen) or joint (everything, L_unc). Keeps the best epoch on --val in OUT and "
+        "the resumable state in OUT.last. Runs under torchrun with DistributedDataParallel when WORLD_SIZE > 1.",
+    )
+    p.add_argument("--arch", required=True, choices=("fastdepth", "s2d", "us2d"))
+    p.add_argument("--stage", required=True, choices=("depth", "unc", "joint"))
+    p.add_argument("--data", required=True, help="training dataset directories, comma-separated")
+    p.add_argument("--val", required=True, help="validation dataset directory")
+    p.add_argument("--gt", default="dense", choices=("dense", "accumulated", "depth64"), help="ground truth (default dense)")
+    p.add_argument("--loss", default="rel", choices=("rel", "l1", "l2"), help="depth-stage loss (default rel)")
+    p.add_argument("--epochs", type=int, default=30)
+    p.add_argument("--out", required=True, help="checkpoint to write (best on validation)")
+    p.add_argument("--init", help="start from this checkpoint's weights (e.g. the depth stage for stage unc)")
+    p.add_argument("--resume", action="store_true", help="continue from OUT.last")
+    p.add_argument("--batch-size", type=int, default=4)
+    p.add_argument("--crop", type=_crop, help="random training crop HxW (default: full frames)")
+    p.add_argument("--max-steps-per-epoch", type=int)
+    p.add_argument("--lr", type=float, default=1e-4,
+                   help="Adam learning rate (paper: 1e-4); short CPU runs learn faster with ~1e-3")
+    p.add_argument("--lr-step", type=int, default=5, help="epochs between x0.1 learning-rate steps (default 5)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--num-workers", type=int, default=0, help="data-loader worker processes (default 0)")
+    p.set_defaults(func=run_train)
+
+    p = subparsers.add_parser(
+        "eval-depth", help="score a completion model or baseline",
+        description="Score depth and uncertainty against ground truth within 80 m (sky scored apart) and "
+        "write the metrics as JSON: rmse, mae (m), rel (%%), imae (1/km), delta_1_05/1_10/1_25 (%%), l_unc, ause.",
+    )
+    p.add_argument("--model", required=True, help="checkpoint path, default, kitti, or a baseline: linear, ipbasic, prior")
+    source = p.add_mutually_exclusive_group(required=True)
+    source.add_argument("--data", help="dataset directory written by `dcr dataset`")
+    source.add_argument("--kitti", help="KITTI raw sample directory: 16 rings in, the other 48 scored")
+    p.add_argument("--gt", default="dense", choices=("dense", "accumulated", "depth64"), help="ground truth for --data")
+    p.add_argument("--json", required=True, help="metrics output file")
+    p.add_argument("--save-predictions", help="directory for per-frame npz (depth, sigma, gt, sparse)")
+    p.add_argument("--max-frames", type=int, help="score only the first N frames")
+    p.add_argument("--device", default="auto", help="auto, cpu or cuda[:N] (networks only)")
+    p.set_defaults(func=run_eval_depth)
+
+    p = subparsers.add_parser(
+        "bench-net", help="inference rate and peak memory of the networks",
+        description="Time DepthCompleter.complete for each network with its uncertainty decoder on CPU "
+        "(all torch threads) and on CUDA when present; each network runs in a fresh process.",
+    )
+    p.add_argument("--arch", default="all", choices=("all", "fastdepth", "s2d", "us2d"))
+    p.add_argument("--size", type=_size, default=(848, 480), help="image WxH (default 848x480)")
+    p.add_argument("--repeats", type=int, default=5, help="timed frames per network and device")
+    p.add_argument("--json", help="write {arch: {cpu_hz, cuda_hz, peak_memory_mb, ...}}")
+    p.set_defaults(func=run_bench_net)
+
+
+def run_train(args) -> int:
+    from .training import TrainConfig, train
+
+    cfg = TrainConfig(
+        arch=args.arch, stage=args.stage, data=[d for d in args.data.split(",") if d], val=args.val, out=args.out,
+        gt=args.gt, loss=args.loss, epochs=args.epochs, init=args.init, resume=args.resume,
+        batch_size=args.batch_size, crop=args.crop, max_steps_per_epoch=args.max_steps_per_epoch,
+        lr=args.lr, lr_step=args.lr_step, seed=args.seed, num_workers=args.num_workers,
+    )
+    result = train(cfg)
+    print(f"best validation loss {result['best_val']:.4f} -> {result['out']}")
+    return 0
+
+
+METRIC_COLUMNS = (
+    ("rmse", "RMSE m", "{:.3f}"), ("mae", "MAE m", "{:.3f}"), ("rel", "REL %", "{:.2f}"),
+    ("imae", "iMAE 1/km", "{:.2f}"), ("delta_1_05", "d<1.05", "{:.1f}"), ("delta_1_10", "d<1.10", "{:.1f}"),
+    ("delta_1_25", "d<1.25", "{:.1f}"), ("l_unc", "L_unc", "{:.3f}"), ("ause", "AUSE", "{:.3f}"),
+)
+
+
+def run_eval_depth(args) -> int:
+    import numpy as np
+    from tqdm import tqdm
+
+    from .dataset import CompletionDataset
+    from .inference import make_completer
+    from .kitti_sample import KittiSample
+    from .metrics import DepthMetrics
+
+    frames = KittiSample(args.kitti) if args.kitti else CompletionDataset(args.data, gt=args.gt)
+    completer = make_completer(args.model, args.device)
+    n = len(frames) if args.max_frames is None else min(len(frames), args.max_frames)
+    save_dir = Path(args.save_predictions) if args.save_predictions else None
+    if save_dir:
+        save_dir.mkdir(parents=True, exist_ok=True)
+    metrics = DepthMetrics()
+    for i in tqdm(range(n), desc=f"eval {args.model}", leave=False):
+        image, sparse, gt = frames.frame(i)
+        depth, sigma = completer.complete(image, sparse)
+        metrics.add(depth, sigma, gt)
+        if save_dir:
+            np.savez_compressed(save_dir / f"{i:06d}.npz", depth=depth, sigma=sigma, gt=gt, sparse=sparse)
+    result = {"model": args.model, "data": args.kitti or args.data, "gt": "kitti_48_rings" if args.kitti else args.gt,
+              **metrics.result()}
+    widths = [max(len(title), 7) for _, title, _ in METRIC_COLUMNS]
+    titles = " ".join(f"{title:>{w}}" for (_, title, _), w in zip(METRIC_COLUMNS, widths))
+    print(f"{'model':<16} {'frames':>6} {titles}  sky>50m")
+    sky = result["sky_far_fraction"]
+    print(f"{Path(args.model).stem:<16} {result['n_frames']:>6} "
+          + " ".join(f"{'-' if result[k] is None else fmt.format(result[k]):>{w}}" for (k, _, fmt), w in zip(METRIC_COLUMNS, widths))
+          + ("       -" if sky is None else f"  {100 * sky:6.1f}%"))
+    Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.json).write_text(json.dumps(result, indent=2) + "\n")
+    return 0
+
+
+def run_bench_net(args) -> int:
+    from .benchmark import benchmark_networks
+    from .networks import ARCHS
+
+    archs = ARCHS if args.arch == "all" else (args.arch,)
+    width, height = args.size
+    results = benchmark_networks(archs, width, height, repeats=args.repeats)
+    print(f"{'network':<10} {'CPU Hz':>8} {'CUDA Hz':>8} {'peak MB':>8}  ({width}x{height}, with uncertainty decoder)")
+    for arch, r in results.items():
+        cuda = "-" if r["cuda_hz"] is None else f"{r['cuda_hz']:.1f}"
+        print(f"{arch:<10} {r['cpu_hz']:>8.2f} {cuda:>8} {r['peak_memory_mb']:>8.0f}")
+    if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(json.dumps(results, indent=2) + "\n")
+    return 0

@@ -1,0 +1,89 @@
+"""Frame-by-frame inference for nodes and evaluation: arrays in, (depth, sigma) arrays out."""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import nn
+from torch.nn.utils.fusion import fuse_conv_bn_eval
+
+from .baselines import IPBasic, LinearInterpolation
+from .checkpoint import load_network
+from .inputs import check_frame
+from .networks import CompletionNet
+from .prefill import RingPrior
+
+MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
+BUNDLED_MODELS = {"default": "fastdepth_unc.pt", "kitti": "fastdepth_kitti.pt"}
+
+
+def resolve_checkpoint(name_or_path) -> Path:
+    """A bundled model name ("default", "kitti") or a path to a checkpoint file."""
+    if str(name_or_path) in BUNDLED_MODELS:
+        path = MODELS_DIR / BUNDLED_MODELS[str(name_or_path)]
+        if not path.is_file():
+            raise FileNotFoundError(f"bundled model {name_or_path!r} ({path}) is missing: train it with `dcr train`")
+        return path
+    return Path(name_or_path)
+
+
+def select_device(device: str = "auto") -> torch.device:
+    if device == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    return torch.device(device)
+
+
+def fold_batchnorm(model: nn.Module) -> nn.Module:
+    """Copy of an eval-mode model with every Conv -> BatchNorm pair folded into one convolution."""
+    model = copy.deepcopy(model).eval()
+    for seq in model.modules():
+        if not isinstance(seq, nn.Sequential):
+            continue
+        for i in range(len(seq) - 1):
+            conv, bn = seq[i], seq[i + 1]
+            if isinstance(conv, (nn.Conv2d, nn.ConvTranspose2d)) and isinstance(bn, nn.BatchNorm2d):
+                seq[i] = fuse_conv_bn_eval(conv, bn, transpose=isinstance(conv, nn.ConvTranspose2d))
+                seq[i + 1] = nn.Identity()
+    return model
+
+
+class DepthCompleter:
+    """A network ready for inference: BatchNorm folded, channels-last, inference mode.
+
+    `model` is a bundled name, a checkpoint path or a CompletionNet instance (e.g. for benchmarks).
+    """
+
+    def __init__(self, model: str | Path | CompletionNet = "default", device: str = "auto"):
+        if isinstance(model, CompletionNet):
+            net, self.name = model, model.arch
+        else:
+            path = resolve_checkpoint(model)
+            net, _ = load_network(path)
+            self.name = str(model)
+        self.arch = net.arch
+        self.device = select_device(device)
+        self.net = fold_batchnorm(net).to(self.device, memory_format=torch.channels_last)
+
+    def complete(self, image: np.ndarray, sparse: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Dense depth and sigma (float32 H x W, metres) from a grey uint8 image and sparse depth."""
+        image, sparse = check_frame(image, sparse)
+        with torch.inference_mode():
+            # Copies, so read-only (e.g. from ROS message buffers) or flipped arrays are fine.
+            x = torch.tensor(np.ascontiguousarray(image), device=self.device)[None, None].float()
+            d = torch.tensor(np.ascontiguousarray(sparse), device=self.device)[None, None]
+            depth, log_var = self.net(
+                x.contiguous(memory_format=torch.channels_last), d.contiguous(memory_format=torch.channels_last)
+            )
+            sigma = torch.exp(0.5 * log_var)
+        return depth[0, 0].cpu().numpy(), sigma[0, 0].cpu().numpy()
+
+
+def make_completer(name: str, device: str = "auto"):
+    """Anything with `.complete(image, sparse) -> (depth, sigma)` by name: "linear", "ipbasic",
+    "prior" (the lidar ring prior the networks refine), a bundled network ("default", "kitti") or a
+    checkpoint path."""
+    baselines = {cls.name: cls for cls in (LinearInterpolation, IPBasic, RingPrior)}
+    return baselines[name]() if name in baselines else DepthCompleter(name, device)
