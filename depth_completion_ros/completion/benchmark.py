@@ -1,0 +1,70 @@
+"""Inference rate and peak memory of each network (with its uncertainty decoder), as a node runs it.
+
+Each network is measured in a fresh process, so its peak resident memory is its own and not
+what an earlier network left in the allocator. Timing covers the whole `DepthCompleter.complete`
+call (array conversion, transfers, network) on random weights, which run as fast as trained ones.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import time
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+
+
+def _status_kb(field: str) -> int:
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith(field + ":"):
+                return int(line.split()[1])
+    raise ValueError(f"/proc/self/status has no {field}")
+
+
+def _time_frames(completer, image, sparse, warmup: int, repeats: int) -> float:
+    for _ in range(warmup):
+        completer.complete(image, sparse)
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        completer.complete(image, sparse)
+        times.append(time.perf_counter() - start)
+    return 1.0 / float(np.median(times))
+
+
+def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats: int = 5) -> dict:
+    """{cpu_hz, cuda_hz, peak_memory_mb (CPU resident), cuda_peak_memory_mb} for one network."""
+    import torch
+
+    from .inference import DepthCompleter
+    from .networks import build_network
+
+    rng = np.random.default_rng(0)
+    image = rng.integers(0, 256, (height, width), dtype=np.uint8)
+    sparse = np.where(rng.random((height, width)) < 0.02, rng.uniform(1, 60, (height, width)), 0).astype(np.float32)
+    torch.manual_seed(0)
+    rss_before = _status_kb("VmRSS")
+    with open("/proc/self/clear_refs", "w") as f:
+        f.write("5")  # resets the peak resident size (VmHWM) to the current one
+    cpu = DepthCompleter(build_network(arch), device="cpu")
+    result = {"size": f"{width}x{height}", "cpu_hz": _time_frames(cpu, image, sparse, warmup, repeats)}
+    result["peak_memory_mb"] = (_status_kb("VmHWM") - rss_before) / 1024.0
+    result["cuda_hz"] = result["cuda_peak_memory_mb"] = None
+    if torch.cuda.is_available():
+        torch.cuda.reset_peak_memory_stats()
+        gpu = DepthCompleter(build_network(arch), device="cuda")
+        # More warm-up (cuDNN chooses its algorithms on the first calls) and frames: they are cheap.
+        result["cuda_hz"] = _time_frames(gpu, image, sparse, warmup + 3, repeats * 4)
+        result["cuda_peak_memory_mb"] = torch.cuda.max_memory_allocated() / 2**20
+    return result
+
+
+def benchmark_networks(archs, width: int, height: int, repeats: int = 5) -> dict[str, dict]:
+    """measure_network for each architecture, each in its own spawned process."""
+    results = {}
+    context = multiprocessing.get_context("spawn")
+    for arch in archs:
+        with ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
+            results[arch] = pool.submit(measure_network, arch, width, height, repeats=repeats).result()
+    return results

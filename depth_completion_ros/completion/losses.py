@@ -1,0 +1,42 @@
+"""Training losses, each averaged over the pixels with valid ground truth (finite and > 0)."""
+
+from __future__ import annotations
+
+import torch
+
+
+def valid_mask(target: torch.Tensor) -> torch.Tensor:
+    return torch.isfinite(target) & (target > 0)
+
+
+def _masked_mean(values: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    # With no valid pixel the loss is 0 but still connected to the graph, so backward() works.
+    return values[mask].sum() / mask.sum().clamp(min=1)
+
+
+def rel_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """REL = mean(|y - f| / y): scale-free, so near and far pixels weigh alike."""
+    mask = valid_mask(target)
+    y = torch.where(mask, target, torch.ones_like(target))
+    return _masked_mean((y - pred).abs() / y, mask)
+
+
+def l1_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """mean |y - f| in metres."""
+    mask = valid_mask(target)
+    return _masked_mean((torch.nan_to_num(target) - pred).abs(), mask)
+
+
+def l2_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """mean (y - f)^2 in square metres (the MSE, not its root)."""
+    mask = valid_mask(target)
+    return _masked_mean((torch.nan_to_num(target) - pred) ** 2, mask)
+
+
+def uncertainty_loss(pred: torch.Tensor, log_var: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """L_unc = mean(|y - f|^2 / sigma^2 + log sigma^2), written in log sigma^2 for stability."""
+    mask = valid_mask(target)
+    return _masked_mean((torch.nan_to_num(target) - pred) ** 2 * torch.exp(-log_var) + log_var, mask)
+
+
+DEPTH_LOSSES = {"rel": rel_loss, "l1": l1_loss, "l2": l2_loss}

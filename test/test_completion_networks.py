@@ -1,0 +1,175 @@
+"""Networks, inference wrapper and checkpoints of depth_completion_ros.completion."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from depth_completion_ros.completion.checkpoint import load_network, read_checkpoint, save_checkpoint
+from depth_completion_ros.completion.inference import (
+    MODELS_DIR, DepthCompleter, fold_batchnorm, make_completer, resolve_checkpoint,
+)
+from depth_completion_ros.completion.networks import ARCHS, UNCERTAINTY_MODULE, build_network
+
+
+@pytest.fixture(autouse=True, scope="module")
+def one_thread():
+    # The CPUs are shared: one thread per test process avoids OpenMP spin-wait stalls.
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(threads)
+
+
+def random_frame(h, w, seed=0):
+    rng = np.random.default_rng(seed)
+    image = rng.integers(0, 256, (h, w), dtype=np.uint8)
+    sparse = np.where(rng.random((h, w)) < 0.1, rng.uniform(1, 50, (h, w)), 0).astype(np.float32)
+    return image, sparse
+
+
+@pytest.mark.parametrize("arch", ARCHS)
+@pytest.mark.parametrize("size", [(37, 53), (75, 248), (1, 1)])
+def test_any_size_gives_full_size_depth_and_positive_sigma(arch, size):
+    torch.manual_seed(0)
+    net = build_network(arch).eval()
+    image, sparse = random_frame(*size)
+    with torch.no_grad():
+        depth, log_var = net(torch.from_numpy(image)[None, None].float(), torch.from_numpy(sparse)[None, None])
+    assert depth.shape == log_var.shape == (1, 1, *size)
+    sigma = torch.exp(0.5 * log_var)
+    assert torch.all(depth > 0) and torch.all(torch.isfinite(depth))
+    assert torch.all(sigma > 0) and torch.all(torch.isfinite(sigma))
+
+
+def test_depth_output_can_reach_sky():
+    # Without lidar returns there is no prior: depth = depth_scale * exp(logit), so a head bias of
+    # log(25.6) puts every pixel at 256 m (sky).
+    net = build_network("fastdepth", depth_scale=10.0).eval()
+    with torch.no_grad():
+        net.depth_decoder.head.weight.zero_()
+        net.depth_decoder.head.bias.fill_(float(np.log(25.6)))
+        depth, _ = net(torch.zeros(1, 1, 32, 32), torch.zeros(1, 1, 32, 32))
+    np.testing.assert_allclose(depth.numpy(), 256.0, rtol=1e-5)
+
+
+def test_uncertainty_parameters_live_under_one_module():
+    for arch in ARCHS:
+        net = build_network(arch)
+        names = [n for n, _ in net.named_parameters() if n.startswith(UNCERTAINTY_MODULE + ".")]
+        assert names, arch
+        # Changing the uncertainty decoder must not change the depth output.
+        image, sparse = random_frame(40, 60)
+        x, d = torch.from_numpy(image)[None, None].float(), torch.from_numpy(sparse)[None, None]
+        net.eval()
+        with torch.no_grad():
+            depth_a, var_a = net(x, d)
+            for p in getattr(net, UNCERTAINTY_MODULE).parameters():
+                p.add_(0.1)
+            depth_b, var_b = net(x, d)
+        assert torch.equal(depth_a, depth_b), arch
+        assert not torch.equal(var_a, var_b), arch
+
+
+@pytest.mark.parametrize("arch", ARCHS)
+def test_folded_batchnorm_matches_eval_network(arch):
+    torch.manual_seed(1)
+    net = build_network(arch)
+    # Non-trivial BatchNorm statistics, as after training.
+    for m in net.modules():
+        if isinstance(m, torch.nn.BatchNorm2d):
+            m.running_mean.uniform_(-0.2, 0.2)
+            m.running_var.uniform_(0.5, 2.0)
+            m.weight.data.uniform_(0.5, 1.5)
+            m.bias.data.uniform_(-0.1, 0.1)
+    net.eval()
+    folded = fold_batchnorm(net)
+    assert not any(isinstance(m, torch.nn.BatchNorm2d) for m in folded.modules())
+    assert any(isinstance(m, torch.nn.BatchNorm2d) for m in net.modules()), "the original must be untouched"
+    image, sparse = random_frame(45, 70, seed=2)
+    x, d = torch.from_numpy(image)[None, None].float(), torch.from_numpy(sparse)[None, None]
+    with torch.no_grad():
+        ref, folded_out = net(x, d), folded(x, d)
+    torch.testing.assert_close(folded_out[0], ref[0], rtol=1e-3, atol=1e-3)
+    torch.testing.assert_close(folded_out[1], ref[1], rtol=1e-3, atol=1e-3)
+
+
+def test_depth_completer_matches_network_and_checks_input(tmp_path):
+    torch.manual_seed(0)
+    net = build_network("s2d").eval()
+    path = tmp_path / "s2d.pt"
+    save_checkpoint(path, net, {"note": "test"})
+    completer = DepthCompleter(path, device="cpu")
+    image, sparse = random_frame(37, 53)
+    depth, sigma = completer.complete(image, sparse)
+    assert depth.dtype == sigma.dtype == np.float32 and depth.shape == sigma.shape == (37, 53)
+    with torch.no_grad():
+        ref_depth, ref_var = net(torch.from_numpy(image)[None, None].float(), torch.from_numpy(sparse)[None, None])
+    np.testing.assert_allclose(depth, ref_depth[0, 0].numpy(), rtol=1e-3)
+    np.testing.assert_allclose(sigma, np.exp(0.5 * ref_var[0, 0].numpy()), rtol=1e-3)
+    frozen = np.frombuffer(image.tobytes(), np.uint8).reshape(image.shape)  # read-only, like a ROS buffer
+    np.testing.assert_array_equal(completer.complete(frozen, sparse)[0], depth)
+    assert completer.complete(image[:, ::-1], sparse[:, ::-1])[0].shape == (37, 53)
+    with pytest.raises(ValueError, match="grey uint8"):
+        completer.complete(image.astype(np.float32), sparse)
+    with pytest.raises(ValueError, match="differs"):
+        completer.complete(image, sparse[:-1])
+    with pytest.raises(ValueError, match="finite and >= 0"):
+        completer.complete(image, np.where(sparse > 0, np.nan, 0).astype(np.float32))
+
+
+def test_checkpoint_round_trip_and_refusals(tmp_path):
+    torch.manual_seed(0)
+    net = build_network("fastdepth")
+    path = tmp_path / "fd.pt"
+    save_checkpoint(path, net, {"stage": "depth"})
+    loaded, ckpt = load_network(path, arch="fastdepth")
+    assert ckpt["meta"] == {"stage": "depth"} and loaded.config == net.config
+    for key, value in net.state_dict().items():
+        assert torch.equal(loaded.state_dict()[key], value), key
+
+    with pytest.raises(ValueError, match=r"fd\.pt.*architecture 'fastdepth', not 's2d'"):
+        load_network(path, arch="s2d")
+
+    corrupt = tmp_path / "corrupt.pt"
+    corrupt.write_bytes(path.read_bytes()[:1000])
+    with pytest.raises(ValueError, match=r"corrupt\.pt.*corrupt"):
+        read_checkpoint(corrupt)
+
+    no_keys = tmp_path / "nokeys.pt"
+    torch.save({"arch": "fastdepth", "state_dict": {}}, no_keys)
+    with pytest.raises(ValueError, match=r"nokeys\.pt lacks keys \['config', 'meta'\]"):
+        read_checkpoint(no_keys)
+
+    ckpt["state_dict"].pop("depth_decoder.head.bias")
+    missing = tmp_path / "missing.pt"
+    torch.save(ckpt, missing)
+    with pytest.raises(ValueError, match=r"missing\.pt does not match a fastdepth network.*depth_decoder\.head\.bias"):
+        load_network(missing)
+
+    ckpt["arch"] = "s2d"  # fastdepth weights labelled as another architecture
+    relabelled = tmp_path / "relabelled.pt"
+    torch.save(ckpt, relabelled)
+    with pytest.raises(ValueError, match=r"relabelled\.pt does not match a s2d network"):
+        load_network(relabelled)
+
+    with pytest.raises(FileNotFoundError):
+        read_checkpoint(tmp_path / "absent.pt")
+
+
+def test_bundled_names_resolve_to_package_models():
+    for name, file in (("default", "fastdepth_unc.pt"), ("kitti", "fastdepth_kitti.pt")):
+        if (MODELS_DIR / file).is_file():
+            assert resolve_checkpoint(name) == MODELS_DIR / file
+        else:
+            with pytest.raises(FileNotFoundError, match=file):
+                resolve_checkpoint(name)
+    assert resolve_checkpoint("runs/model.pt") == Path("runs/model.pt")
+
+
+def test_make_completer_knows_baselines():
+    assert make_completer("linear").name == "linear"
+    assert make_completer("ipbasic").name == "ipbasic"
+    with pytest.raises(ValueError, match="unknown architecture"):
+        build_network("resnet")
