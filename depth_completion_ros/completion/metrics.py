@@ -95,16 +95,19 @@ class DepthMetrics:
         out = {"n_frames": self.n_frames, "n_pixels": n, "n_sky_pixels": self.n_sky,
                "sky_far_fraction": self.n_sky_far / self.n_sky if self.n_sky else None}
         if n == 0:  # None rather than NaN keeps the JSON valid
-            out.update(dict.fromkeys(("rmse", "mae", "rel", "imae", "l_unc", "ause", *DELTAS), None))
+            out.update(dict.fromkeys(("rmse", "mae", "rel", "imae", "l_unc", "ause", "ause_random", *DELTAS), None))
             return out
         sums = self._sums
+        errors, sigmas = np.concatenate(self._errors), np.concatenate(self._sigmas)
         out.update(
             rmse=float(np.sqrt(sums["sq"] / n)),
             mae=float(sums["abs"] / n),
             rel=float(100.0 * sums["rel"] / n),
             imae=float(1000.0 * sums["inv"] / n),
             l_unc=float(sums["unc"] / n),
-            ause=ause(np.concatenate(self._errors), np.concatenate(self._sigmas)),
+            ause=ause(errors, sigmas),
+            # The same sigmas shuffled over the pixels: what an uninformative sigma scores.
+            ause_random=ause(errors, self._rng.permutation(sigmas)),
         )
         out.update({key: float(100.0 * sums[key] / n) for key in DELTAS})
         return out

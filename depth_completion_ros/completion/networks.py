@@ -28,20 +28,23 @@ LOG_DEPTH_RANGE = (-8.0, 6.0)
 LOG_VAR_RANGE = (-14.0, 12.0)
 
 
-def conv_bn(cin, cout, kernel, stride=1, groups=1, relu=True, transpose=False) -> nn.Sequential:
+def conv_bn(cin, cout, kernel, stride=1, groups=1, relu=True, upsample=False) -> nn.Sequential:
     """Convolution + BatchNorm (+ ReLU) as one Sequential, so inference can fold the BN away.
 
-    A transposed convolution doubles the size exactly (output_padding 1); for an odd kernel that is
-    the same as zero-unpooling followed by a k x k convolution, at a quarter of the cost.
+    With `upsample`, the layer doubles the size the fast way Laina et al. describe: zero-unpooling
+    followed by a k x k convolution (k = 3 or 5) equals a 3 x 3 convolution at the low resolution
+    with four outputs per channel, interleaved by a pixel shuffle. On CPU this is several times faster
+    than the transposed convolution it replaces.
     """
     pad = kernel // 2
-    if transpose:
-        conv = nn.ConvTranspose2d(cin, cout, kernel, 2, pad, output_padding=1, bias=False)
+    if upsample:
+        layers = [nn.Conv2d(cin, 4 * cout, 3, 1, 1, bias=False), nn.BatchNorm2d(4 * cout)]
     else:
-        conv = nn.Conv2d(cin, cout, kernel, stride, pad, groups=groups, bias=False)
-    layers = [conv, nn.BatchNorm2d(cout)]
+        layers = [nn.Conv2d(cin, cout, kernel, stride, pad, groups=groups, bias=False), nn.BatchNorm2d(cout)]
     if relu:
         layers.append(nn.ReLU(inplace=True))
+    if upsample:
+        layers.append(nn.PixelShuffle(2))
     return nn.Sequential(*layers)
 
 
@@ -129,8 +132,8 @@ class UpProjection(nn.Module):
 
     def __init__(self, cin, cout):
         super().__init__()
-        self.upper = nn.Sequential(conv_bn(cin, cout, 5, transpose=True), conv_bn(cout, cout, 3, relu=False))
-        self.lower = conv_bn(cin, cout, 5, transpose=True, relu=False)
+        self.upper = nn.Sequential(conv_bn(cin, cout, 5, upsample=True), conv_bn(cout, cout, 3, relu=False))
+        self.lower = conv_bn(cin, cout, 5, upsample=True, relu=False)
 
     def forward(self, x):
         return F.relu(self.upper(x) + self.lower(x), inplace=True)
@@ -165,7 +168,7 @@ class S2D(CompletionNet):
 
 
 class SkipDecoder(nn.Module):
-    """U-S2D decoder: transposed convolutions, each output concatenated with the encoder feature
+    """U-S2D decoder: 2x up-convolutions, each output concatenated with the encoder feature
     of the same resolution (long skips), up to full resolution and a 1x1 head."""
 
     def __init__(self, encoder_widths=ResNetEncoder.widths, widths=(256, 128, 64, 64, 32)):
@@ -173,7 +176,7 @@ class SkipDecoder(nn.Module):
         skips = encoder_widths[-2::-1] + (0,)
         ups, cin = [], encoder_widths[-1]
         for cout, skip in zip(widths, skips):
-            ups.append(conv_bn(cin, cout, 3, transpose=True))
+            ups.append(conv_bn(cin, cout, 3, upsample=True))
             cin = cout + skip
         self.ups = nn.ModuleList(ups)
         self.head = nn.Conv2d(cin, 1, 1)
