@@ -281,7 +281,7 @@ def make_street(seed: int) -> World:
             b.tree(xc, y) if rng.random() < 0.6 else b.pole(xc, y, height=rng.uniform(5, 8), radius=0.1)
         for xc in np.arange(rng.uniform(0, 10), length, rng.uniform(6, 12)):
             if rng.random() < 0.55:
-                yc = side * (road_half - 1.1)
+                yc = side * (road_half - 0.95)  # parked at the kerb, clear of the driving lane
                 car = b.material("car", rng.uniform(0.1, 0.8))
                 b.box(xc, xc + 4.3, yc - 0.9, yc + 0.9, rng.uniform(1.0, 1.2), car)
                 z0 = b.base_z(xc, xc + 4.3, yc - 0.9, yc + 0.9) + 1.2
@@ -292,7 +292,7 @@ def make_street(seed: int) -> World:
         return np.where(y < road_half, asphalt, np.where(y < road_half + walk, sidewalk, grass))
 
     b.ground(-20, length + 20, -40, 40, ground_kind, cell=1.0)
-    lane = -road_half / 2
+    lane = -0.25 * road_half  # >= 0.7 m from the parked cars' flank
     route = [(2.0, lane), (length - 10, lane)]
     return b.build("street", seed, route)
 
