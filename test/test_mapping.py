@@ -9,6 +9,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from depth_completion_ros.mapping import MapConfig, OccupancyMap, inverse_sensor_model
+from depth_completion_ros.mapping.kernels import CELL_STEPS, decode_mean, encode_mean
 from depth_completion_ros.sensors import OS1_64, PinholeCamera, beam_mask, invert, make_pose, transform_points
 
 RES = 0.065
@@ -130,6 +131,19 @@ def test_sensor_model_breakpoints():
     assert np.isnan(inverse_sensor_model(tau, sigma, tau, L_MIN))
 
 
+def test_cell_fixed_point_is_exact_at_l_min_keeps_signs_and_saturates():
+    step = -L_MIN / CELL_STEPS
+    assert decode_mean(encode_mean(L_MIN, L_MIN), L_MIN) == np.float32(L_MIN)  # every free sample
+    values = np.array([-3.3, -1e-9, 1e-9, 0.6 * step, 2.2, 7.9])
+    decoded = np.array([decode_mean(encode_mean(v, L_MIN), L_MIN) for v in values])
+    assert np.all(np.sign(decoded) == np.sign(values))
+    big = values[np.abs(values) > step]
+    assert np.all(np.abs(decoded[np.abs(values) > step] - big) <= step / 2 + 1e-6)
+    assert encode_mean(0.0, L_MIN) == 0
+    assert decode_mean(encode_mean(1e6, L_MIN), L_MIN) == pytest.approx(32767 * step)
+    assert decode_mean(encode_mean(-1e6, L_MIN), L_MIN) == pytest.approx(-32767 * step)
+
+
 def test_one_ray_free_then_occupied_band_then_unknown():
     ring, col, measured = 31, 512, 10.0
     direction = OS1_64.ray_directions()[ring, col]
@@ -145,7 +159,9 @@ def test_one_ray_free_then_occupied_band_then_unknown():
     cfg = occ_map.config
     sigma, tau = sigma_tau(measured, cfg)
     expected = model(t - measured, sigma, tau)
-    np.testing.assert_allclose(got, expected, rtol=1e-5, atol=1e-6)  # NaN (unknown) in the same places
+    half_step = -L_MIN / (2 * CELL_STEPS)  # cells store the mean in fixed point
+    np.testing.assert_allclose(got, expected, rtol=1e-6, atol=half_step + 1e-6)  # NaN (unknown) in the same places
+    assert np.all(np.sign(got[np.isfinite(got)]) == np.sign(expected[np.isfinite(got)]))
     assert np.all(got[t < measured - 3 * sigma] == np.float32(L_MIN))
     band = (t >= measured) & (t < measured + tau)
     assert band.sum() >= 5 and np.all(got[band] > 0)
@@ -327,9 +343,9 @@ def test_load_refuses_bad_files(tmp_path):
     occ_map.integrate_depth(render_depth(CAMERA_POSES[0]), None, CAMERA, CAMERA_POSES[0])
     occ_map.save(tmp_path / "good.npz")
     data = dict(np.load(tmp_path / "good.npz"))
-    np.savez(tmp_path / "v2.npz", **{**data, "format_version": np.array(2)})
-    with pytest.raises(ValueError, match="version 2"):
-        OccupancyMap.load(tmp_path / "v2.npz")
+    np.savez(tmp_path / "v1.npz", **{**data, "format_version": np.array(1)})  # float32 cells, before fixed point
+    with pytest.raises(ValueError, match="version 1"):
+        OccupancyMap.load(tmp_path / "v1.npz")
     child = data["node_child"].copy()
     child[np.argmax(child > 0)] = len(child) + 5
     np.savez(tmp_path / "corrupt.npz", **{**data, "node_child": child})

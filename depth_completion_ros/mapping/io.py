@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 FORMAT = "depth_completion_ros.occupancy_map"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2  # 2: cell means are int16 fixed point (kernels.CELL_STEPS)
 
 
 def write_map_file(path: str | Path, config_json: str, root_codes: np.ndarray, arrays: dict[str, np.ndarray]):

@@ -8,7 +8,12 @@ Storage is a set of flat arrays that the kernels grow by doubling and hand back:
   is a leaf or owns block `child`.
 - blocks: offset (int64) into the cell arrays and scale (int8) s in 0..3: the block's 8^3 voxels
   stored as (8 >> s)^3 cells of 2^s voxels, the coarsest the sensor resolves there.
-- cells: mean (float32) and weight (uint8), cell (i, j, k) at offset + i + n * (j + n * k).
+- cells: mean (int16, in steps of |l_min| / CELL_STEPS) and weight (uint8), cell (i, j, k) at
+  offset + i + n * (j + n * k). Cells are most of the map, so their mean is fixed point: 3 bytes
+  a cell instead of 5. l_min (every free sample) is exact and every fused mean keeps its sign;
+  rounding (at most half a step, 6e-4 at the default l_min) leaves under 1e-5 of cells with the
+  opposite sign after several scans.
+  Means saturate at +-(2^15 - 1) steps, 8 |l_min|: only a predicted sigma below tau / 48 gets there.
 
 The fused value is supereight's weighted mean with a weight cap; weight 0 means never observed
 and the log-odds is mean * weight. counts = [nodes, blocks, cells] used followed by the same
@@ -33,6 +38,7 @@ from .sensor_model import inverse_sensor_model
 
 ROOT_SCALE = 10  # a root cube is 2^10 voxels a side (66.6 m at 0.065 m); roots tile the world
 BLOCK_SCALE = 3  # 8^3 voxel blocks
+CELL_STEPS = 1 << 12  # fixed-point steps of a cell mean per |l_min|
 PINHOLE = 0
 SPHERICAL = 1
 _HALF_DIAGONAL = math.sqrt(3.0) / 2.0
@@ -55,6 +61,29 @@ def _fuse(mean, weight, i, value, cap):
     mean[i] = (mean[i] * w + value) / (w + np.float32(1.0))
     if weight[i] < cap:
         weight[i] += 1
+
+
+@njit(cache=True, nogil=True, inline="always")
+def encode_mean(value, l_min):
+    """A log-odds mean as int16 steps, rounded away from zero so its sign survives, saturating."""
+    q = value * (CELL_STEPS / -l_min)
+    q = max(math.floor(abs(q) + 0.5), 1.0) if q != 0.0 else 0.0
+    return np.int16(math.copysign(min(q, 32767.0), value))
+
+
+@njit(cache=True, nogil=True, inline="always")
+def decode_mean(step, l_min):
+    """The float32 mean that a cell's int16 steps stand for."""
+    return np.float32(step * (-l_min / CELL_STEPS))
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _fuse_cell(mean, weight, i, value, cap, l_min):
+    """_fuse for a fixed-point cell."""
+    w = weight[i]
+    mean[i] = encode_mean((decode_mean(mean[i], l_min) * np.float64(w) + value) / (w + 1.0), l_min)
+    if w < cap:
+        weight[i] = w + 1
 
 
 @njit(cache=True, nogil=True, inline="always")
@@ -339,12 +368,13 @@ def _free_subtree(node_child, node_mean, node_weight, block_offset, block_scale,
             off = block_offset[c]
             ncell = (8 >> block_scale[c]) ** 3
             for i in range(off, off + ncell):
-                _fuse(cell_mean, cell_weight, i, l_min, cap)
-                value = cell_mean[i] * cell_weight[i]
+                _fuse_cell(cell_mean, cell_weight, i, l_min, cap, l_min)
+                mean = decode_mean(cell_mean[i], l_min)
+                value = mean * cell_weight[i]
                 if value >= 0.0:
                     all_free = False
                 if value > best:
-                    best, best_mean, best_weight = value, cell_mean[i], cell_weight[i]
+                    best, best_mean, best_weight = value, mean, cell_weight[i]
             n_blocks += 1
             n_cells += ncell
         else:
@@ -438,7 +468,7 @@ def carve(node_child, node_mean, node_weight, block_offset, block_scale, cell_me
             cell_mean = grown(cell_mean, off + n_new ** 3)
             cell_weight = grown(cell_weight, off + n_new ** 3)
             if b < 0:
-                cell_mean[off:off + n_new ** 3] = node_mean[n]
+                cell_mean[off:off + n_new ** 3] = encode_mean(node_mean[n], l_min)
                 cell_weight[off:off + n_new ** 3] = node_weight[n]
                 b = counts[1]
                 block_offset = grown(block_offset, b + 1)
@@ -520,14 +550,14 @@ def _update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mea
                         delta = m - meas[pix]
                         thickness = tau[pix]
                         if delta < thickness:  # False for NaN: that pixel casts no ray
-                            _fuse(cell_mean, cell_weight, i, inverse_sensor_model(delta, sigma[pix], thickness, l_min),
-                                  cap)
+                            _fuse_cell(cell_mean, cell_weight, i,
+                                       inverse_sensor_model(delta, sigma[pix], thickness, l_min), cap, l_min)
                     i += 1
 
 
 @njit(cache=True, nogil=True)
 def release_uniform_blocks(jobs, job_node, node_child, node_mean, node_weight, block_offset, block_scale, cell_mean,
-                           cell_weight, counts, first_block, first_cell):
+                           cell_weight, counts, first_block, first_cell, l_min):
     """Phase 3: turn this frame's blocks whose cells all hold one value back into leaves (lossless).
 
     The conservative node test lists some blocks in which no cell centre sees a ray in front of
@@ -549,7 +579,7 @@ def release_uniform_blocks(jobs, job_node, node_child, node_mean, node_weight, b
                 break
         if uniform:
             node_child[n] = -1
-            node_mean[n] = cell_mean[off]
+            node_mean[n] = decode_mean(cell_mean[off], l_min)
             node_weight[n] = cell_weight[off]
             if b < first_block:
                 counts[4] += 1
@@ -571,7 +601,8 @@ def release_uniform_blocks(jobs, job_node, node_child, node_mean, node_weight, b
 
 
 @njit(cache=True, nogil=True)
-def lookup(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight, point_root, vox):
+def lookup(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight, point_root, vox,
+           l_min):
     """Mean and weight of the leaf or cell holding each voxel (point_root -1: outside every root)."""
     n_points = vox.shape[0]
     mean = np.zeros(n_points, np.float32)
@@ -590,7 +621,7 @@ def lookup(node_child, node_mean, node_weight, block_offset, block_scale, cell_m
             bs = block_scale[b]
             nb = 8 >> bs
             i = block_offset[b] + ((vx & 7) >> bs) + nb * (((vy & 7) >> bs) + nb * ((vz & 7) >> bs))
-            mean[p] = cell_mean[i]
+            mean[p] = decode_mean(cell_mean[i], l_min)
             weight[p] = cell_weight[i]
         else:
             mean[p] = node_mean[n]
@@ -600,7 +631,7 @@ def lookup(node_child, node_mean, node_weight, block_offset, block_scale, cell_m
 
 @njit(cache=True, nogil=True)
 def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
-                roots, root_corners, resolution, centres, sizes, values):
+                roots, root_corners, resolution, l_min, centres, sizes, values):
     """Visit every observed leaf and cell; returns (count, free volume, occupied volume).
 
     When `centres` (N x 3), `sizes` and `values` (log-odds) are large enough they are filled too,
@@ -634,17 +665,18 @@ def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, c
                     st_corner[top, 2] = z0 + ((o >> 2) & 1) * half
                     top += 1
                 continue
-            if c < 0:
-                nb, cs, src_mean, src_weight, i = 1, s, node_mean, node_weight, n
+            leaf = c < 0
+            if leaf:
+                nb, cs, i = 1, s, n
             else:
-                nb, cs, src_mean, src_weight, i = 8 >> block_scale[c], np.int64(block_scale[c]), cell_mean, \
-                    cell_weight, block_offset[c]
+                nb, cs, i = 8 >> block_scale[c], np.int64(block_scale[c]), block_offset[c]
             size = (1 << cs) * resolution
             for kk in range(nb):
                 for jj in range(nb):
                     for ii in range(nb):
-                        if src_weight[i] > 0:
-                            value = src_mean[i] * src_weight[i]
+                        weight = node_weight[i] if leaf else cell_weight[i]
+                        if weight > 0:
+                            value = (node_mean[i] if leaf else decode_mean(cell_mean[i], l_min)) * weight
                             if value < 0.0:
                                 free += size ** 3
                             elif value > 0.0:
@@ -671,7 +703,7 @@ def compact(node_child, node_mean, node_weight, block_offset, block_scale, cell_
     nw = np.empty(max(counts[0], 1), np.uint8)
     bo = np.empty(max(counts[1], 1), np.int64)
     bs = np.empty(max(counts[1], 1), np.int8)
-    cm = np.empty(max(counts[2], 1), np.float32)
+    cm = np.empty(max(counts[2], 1), np.int16)
     cw = np.empty(max(counts[2], 1), np.uint8)
     q_old = np.empty(max(counts[0], 1), np.int64)
     q_new = np.empty_like(q_old)
@@ -747,10 +779,9 @@ def check_structure(node_child, node_mean, node_weight, block_offset, block_scal
         for i in range(a.shape[0]):
             if a[i] > cap:
                 return 6
-    for a in (node_mean, cell_mean):
-        for i in range(a.shape[0]):
-            if not math.isfinite(a[i]):
-                return 7
+    for i in range(node_mean.shape[0]):
+        if not math.isfinite(node_mean[i]):
+            return 7
     seen_node = np.zeros(n_nodes, np.bool_)
     seen_block = np.zeros(n_blocks, np.bool_)
     seen_cell = np.zeros(n_cells, np.bool_)

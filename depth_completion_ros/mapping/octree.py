@@ -22,7 +22,7 @@ from .config import MapConfig
 from .sensor_model import PixelModel, pixel_model
 
 _ARRAYS = ("node_child", "node_mean", "node_weight", "block_offset", "block_scale", "cell_mean", "cell_weight")
-_DTYPES = (np.int32, np.float32, np.uint8, np.int64, np.int8, np.float32, np.uint8)
+_DTYPES = (np.int32, np.float32, np.uint8, np.int64, np.int8, np.int16, np.uint8)
 _ROOT_VOXELS = 1 << kernels.ROOT_SCALE
 _KEY_OFFSET = 1 << 20  # root coordinates within +-2^20 roots (about 70,000 km) fit 21 bits each
 
@@ -153,7 +153,7 @@ class OccupancyMap:
                                                             fp, bp, offsets, l_min, cap)
         self._arrays = arrays
         self._update_blocks(jobs, job_corner, sensor + (l_min, cap))
-        kernels.release_uniform_blocks(jobs, job_node, *self._arrays, self._counts, first_block, first_cell)
+        kernels.release_uniform_blocks(jobs, job_node, *self._arrays, self._counts, first_block, first_cell, l_min)
         self._compact_if_wasteful()
 
     def _update_blocks(self, jobs: np.ndarray, job_corner: np.ndarray, args: tuple):
@@ -217,7 +217,7 @@ class OccupancyMap:
         idx = np.minimum(np.searchsorted(self._root_codes, codes), max(len(self._root_codes) - 1, 0))
         found = (self._root_codes[idx] == codes) if len(self._root_codes) else np.zeros(len(codes), bool)
         point_root = np.where(found, self._root_nodes[idx] if len(self._root_nodes) else -1, -1)
-        mean, weight = kernels.lookup(*self._arrays, point_root, vox)
+        mean, weight = kernels.lookup(*self._arrays, point_root, vox, self.config.l_min)
         value = (mean * weight).astype(np.float32)
         value[weight == 0] = np.nan
         return value
@@ -228,7 +228,7 @@ class OccupancyMap:
 
     def _walk_leaves(self, fill: bool):
         corners = _decode_roots(self._root_codes) * _ROOT_VOXELS
-        args = (*self._arrays, self._root_nodes, corners, self.config.resolution)
+        args = (*self._arrays, self._root_nodes, corners, self.config.resolution, self.config.l_min)
         count, free, occupied = kernels.walk_leaves(*args, np.empty((0, 3)), np.empty(0), np.empty(0, np.float32))
         if not fill:
             return free, occupied
