@@ -32,6 +32,17 @@ class SimulatedBag:
         return self.root / "ground_truth"
 
 
+@pytest.fixture(scope="module")
+def torch_one_thread():
+    """One torch thread per test process: the CPUs are shared, and OpenMP spin-waits stall otherwise."""
+    import torch
+
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(threads)
+
+
 @pytest.fixture(scope="session")
 def kitti_sample_dir() -> Path:
     if not (KITTI_SAMPLE / "calib.yaml").is_file():

@@ -13,13 +13,7 @@ from depth_completion_ros.completion.inference import (
 from depth_completion_ros.completion.networks import ARCHS, UNCERTAINTY_MODULE, build_network
 
 
-@pytest.fixture(autouse=True, scope="module")
-def one_thread():
-    # The CPUs are shared: one thread per test process avoids OpenMP spin-wait stalls.
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(threads)
+pytestmark = pytest.mark.usefixtures("torch_one_thread")
 
 
 def random_frame(h, w, seed=0):

@@ -19,13 +19,7 @@ from depth_completion_ros.completion.training import TrainConfig, train
 REPO = Path(__file__).resolve().parents[1]
 
 
-@pytest.fixture(autouse=True, scope="module")
-def one_thread():
-    # The CPUs are shared: one thread per test process avoids OpenMP spin-wait stalls.
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(threads)
+pytestmark = pytest.mark.usefixtures("torch_one_thread")
 
 
 def synthetic_frames(n, h, w, seed):

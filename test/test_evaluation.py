@@ -7,9 +7,10 @@ import numpy as np
 import pytest
 
 from depth_completion_ros.cli import main
-from depth_completion_ros.evaluation.map_metrics import evaluate_map, finest_voxels
+from depth_completion_ros.evaluation.map_metrics import evaluate_map
 from depth_completion_ros.evaluation.mapping_run import build_map
 from depth_completion_ros.mapping import OccupancyMap
+from depth_completion_ros.mapping.octree import finest_voxels
 
 
 def test_finest_voxels_tile_leaves_exactly():

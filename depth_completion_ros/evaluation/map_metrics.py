@@ -17,21 +17,10 @@ from ..bagio.poses import read_poses_csv
 from ..mapping import OccupancyMap
 from ..mapping.ground_truth import ground_truth_map
 from ..mapping.mesh import occupancy_mesh
+from ..mapping.octree import finest_voxels
 from ..sim.render import Raycaster
 
 MESH_SAMPLES = 200_000
-CHUNK_VOXELS = 4_000_000
-
-
-def finest_voxels(centres: np.ndarray, sizes: np.ndarray, resolution: float):
-    """Yield chunks of the finest-voxel centres that tile the given leaves."""
-    for size in np.unique(sizes):
-        n = int(round(size / resolution))
-        offsets = (np.stack(np.meshgrid(*[np.arange(n)] * 3, indexing="ij"), -1).reshape(-1, 3) + 0.5) * resolution
-        corners = centres[sizes == size] - 0.5 * size
-        per_chunk = max(1, CHUNK_VOXELS // len(offsets))
-        for start in range(0, len(corners), per_chunk):
-            yield (corners[start:start + per_chunk, None, :] + offsets[None]).reshape(-1, 3)
 
 
 def ground_truth_positions(gt_dir: Path, rate_hz: float = 5.0) -> np.ndarray:

@@ -21,6 +21,9 @@ def write_map_file(path: str | Path, config_json: str, root_codes: np.ndarray, a
         with os.fdopen(fd, "wb") as f:
             np.savez_compressed(f, format=np.array(FORMAT), format_version=np.array(FORMAT_VERSION),
                                 config=np.array(config_json), root_codes=root_codes, **arrays)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; a saved map is shared like any other file
         os.replace(tmp, path)
     except BaseException:
         os.unlink(tmp)

@@ -46,6 +46,18 @@ def _points(points: np.ndarray) -> np.ndarray:
     return pts
 
 
+def finest_voxels(centres: np.ndarray, sizes: np.ndarray, resolution: float, chunk: int = 4_000_000):
+    """Yield chunks (about `chunk` rows) of the finest-voxel centres that tile the given leaves, so
+    multi-resolution leaves can be compared voxel by voxel with exact volumes."""
+    for size in np.unique(sizes):
+        n = int(round(size / resolution))
+        offsets = (np.stack(np.meshgrid(*[np.arange(n)] * 3, indexing="ij"), -1).reshape(-1, 3) + 0.5) * resolution
+        corners = centres[sizes == size] - 0.5 * size
+        per_chunk = max(1, chunk // len(offsets))
+        for start in range(0, len(corners), per_chunk):
+            yield (corners[start:start + per_chunk, None, :] + offsets[None]).reshape(-1, 3)
+
+
 class OccupancyMap:
     """Multi-resolution log-odds occupancy octree: 8^3 voxel blocks under coarse free-space nodes.
 
@@ -244,15 +256,8 @@ class OccupancyMap:
         """Centres (M x 3) of the finest-resolution voxels inside occupied leaves."""
         centres, sizes, value = self.leaves()
         occupied = value > 0
-        centres, sizes = centres[occupied], sizes[occupied]
-        res = self.config.resolution
-        out = [np.empty((0, 3))]
-        for size in np.unique(sizes):
-            n = int(round(size / res))
-            offsets = (np.stack(np.meshgrid(*[np.arange(n)] * 3, indexing="ij"), -1).reshape(-1, 3) + 0.5) * res
-            pick = centres[sizes == size] - 0.5 * size
-            out.append((pick[:, None, :] + offsets[None]).reshape(-1, 3))
-        return np.concatenate(out)
+        chunks = finest_voxels(centres[occupied], sizes[occupied], self.config.resolution)
+        return np.concatenate([np.empty((0, 3)), *chunks])
 
     def free_volume(self) -> float:
         """Cubic metres known to be free, each leaf counted at its own size."""
