@@ -1,5 +1,6 @@
 """A contact sheet of what a bag's sensors saw: camera images with the 64- and 16-beam lidar
-projected over them, the lidar range image, and the trajectory seen from above."""
+projected over them, the lidar range image, and a top view of the scans placed by the odometry
+along the trajectory."""
 
 from __future__ import annotations
 
@@ -29,7 +30,7 @@ def _overlay(ax, image, depth, title):
 def write_contact_sheet(bag: Path, calibration: Calibration, out_png: Path, frames: int = 3) -> Path:
     """Read the bag back (as any user would) and draw `frames` moments spread over its length."""
     cam = calibration.cameras[0]
-    images, scans, poses = {}, {}, []
+    images, scans, poses = {}, {}, {}
     with open_bag(bag) as reader:
         topics = [cam.image_topic, calibration.lidar_topic, calibration.odometry_topic]
         for topic, _, _, msg in read_messages(reader, topics):
@@ -39,7 +40,7 @@ def write_contact_sheet(bag: Path, calibration: Calibration, out_png: Path, fram
             elif topic == calibration.lidar_topic:
                 scans[stamp] = msg
             else:
-                poses.append(pose_msg_to_matrix(msg)[:3, 3])
+                poses[stamp] = pose_msg_to_matrix(msg)
     if not images or not scans:
         raise ValueError(f"{bag} has no messages on {cam.image_topic} or {calibration.lidar_topic}")
     image_stamps = np.array(sorted(images))
@@ -67,12 +68,19 @@ def write_contact_sheet(bag: Path, calibration: Calibration, out_png: Path, fram
         ax.remove()
     top = fig.add_subplot(gs[frames, :])
     if poses:
-        p = np.array(poses)
-        top.plot(p[:, 0], p[:, 1], "-", lw=1)
-        top.plot(p[0, 0], p[0, 1], "go", label="start")
+        pose_stamps = np.array(sorted(poses))
+        for stamp in scan_stamps[:: max(1, len(scan_stamps) // 20)]:
+            T = poses[pose_stamps[np.argmin(np.abs(pose_stamps - stamp))]]
+            cloud = cloud_to_array(scans[stamp])
+            xyz = np.stack([cloud["x"], cloud["y"], cloud["z"]], axis=-1).reshape(-1, 3)[::7]
+            xyz = xyz[np.linalg.norm(xyz, axis=1) > 0] @ T[:3, :3].T + T[:3, 3]
+            top.scatter(xyz[:, 0], xyz[:, 1], s=0.1, c="0.4", linewidths=0)
+        path = np.array([poses[s][:3, 3] for s in pose_stamps])
+        top.plot(path[:, 0], path[:, 1], "r-", lw=1.5, label="trajectory")
+        top.plot(path[0, 0], path[0, 1], "go", label="start")
         top.set_aspect("equal")
-        top.legend(fontsize=8)
-    top.set_title("ground-truth trajectory (map frame, m)", fontsize=8)
+        top.legend(fontsize=8, loc="upper right")
+    top.set_title("scans placed by the ground-truth odometry, seen from above (map frame, m)", fontsize=8)
     fig.suptitle(f"{Path(bag).name}: {calibration.rig} rig, {len(images)} images, {len(scans)} scans", fontsize=10)
     fig.tight_layout()
     out_png = Path(out_png)
