@@ -4,7 +4,12 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
+
+# torch's OpenMP threads spin-wait by default; on a shared 2-core machine (or beside a ROS node's
+# other threads) that stalls every forward pass. Must be set before torch is imported.
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 # Modules that define `register(subparsers)`; heavy imports (torch, numba) stay inside handlers.
 COMMAND_MODULES = (

@@ -4,10 +4,13 @@ Simulated bags are session-scoped: rendering costs seconds, so every test module
 bag reuses the same ones instead of rendering its own.
 """
 
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
+
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")  # before torch is imported: see depth_completion_ros/cli.py
 
 KITTI_SAMPLE = Path(__file__).resolve().parents[2] / "shared" / "kitti_raw_sample"
 
