@@ -30,7 +30,7 @@ clean-demo:
 
 # ---------------------------------------------------------------------------------------------
 # Retrain the bundled models from scratch (about an hour on 2 CPU cores) and score them.
-# Seeds: train 11-18 (campus) / 21-26 (kitti rig), validation 50 / 60, held-out test 100.
+# Seeds: train 11-18 (campus) and 1-8 (street) / 21-26 (kitti rig), validation 50 / 60, held-out test 100.
 DCR := $(VENV)/bin/dcr
 TRAIN := $(DCR) train --arch fastdepth --batch-size 8 --seed 0
 
@@ -38,6 +38,7 @@ TRAIN := $(DCR) train --arch fastdepth --batch-size 8 --seed 0
 
 datasets: $(STAMP)
 	test -f data/campus_train/manifest.json || $(DCR) dataset --out data/campus_train --rig ncd --seeds 11-18 --samples 240
+	test -f data/street_train/manifest.json || $(DCR) dataset --out data/street_train --rig ncd --style street --seeds 1-8 --samples 240
 	test -f data/campus_val/manifest.json || $(DCR) dataset --out data/campus_val --rig ncd --seeds 50 --samples 32
 	test -f data/campus_test/manifest.json || $(DCR) dataset --out data/campus_test --rig ncd --seeds 100 --samples 48
 	test -f data/kitti_train/manifest.json || $(DCR) dataset --out data/kitti_train --rig kitti --seeds 21-26 --samples 120
@@ -48,9 +49,11 @@ models: datasets
 	$(TRAIN) --stage depth --data data/campus_train --val data/campus_val --gt dense --loss rel --epochs 3 --lr-step 4 --lr 5e-4 --crop 240x320 --out runs/fastdepth_depth.pt
 	$(TRAIN) --stage unc --init runs/fastdepth_depth.pt --data data/campus_train --val data/campus_val --gt accumulated --epochs 3 --lr-step 2 --lr 1e-3 --crop 240x320 --out runs/fastdepth_unc.pt
 	$(TRAIN) --stage joint --init runs/fastdepth_unc.pt --data data/campus_train --val data/campus_val --gt dense --epochs 6 --lr-step 4 --lr 3e-4 --crop 240x320 --out runs/fastdepth_joint.pt
+	$(TRAIN) --stage depth --init runs/fastdepth_joint.pt --data data/campus_train,data/street_train --val data/campus_val --gt dense --loss l1 --epochs 3 --lr-step 4 --lr 3e-4 --crop 240x320 --max-steps-per-epoch 40 --out runs/sky_depth.pt
+	$(TRAIN) --stage joint --init runs/sky_depth.pt --data data/campus_train --val data/campus_val --gt dense --epochs 3 --lr-step 4 --lr 3e-4 --crop 240x320 --out runs/sky_joint.pt
 	$(TRAIN) --stage depth --data data/kitti_train --val data/kitti_val --gt dense --loss rel --epochs 3 --lr-step 2 --lr 5e-4 --crop 192x320 --out runs/kitti_depth.pt
 	$(TRAIN) --stage unc --init runs/kitti_depth.pt --data data/kitti_train --val data/kitti_val --gt dense --epochs 4 --lr-step 3 --lr 1e-3 --crop 192x320 --out runs/kitti_unc.pt
-	cp runs/fastdepth_joint.pt depth_completion_ros/models/fastdepth_unc.pt
+	cp runs/sky_joint.pt depth_completion_ros/models/fastdepth_unc.pt
 	cp runs/kitti_unc.pt depth_completion_ros/models/fastdepth_kitti.pt
 
 evaluate-models: $(STAMP)
