@@ -56,6 +56,19 @@ def grown(arr, needed):
 
 
 @njit(cache=True, nogil=True, inline="always")
+def _push_children(st_node, st_scale, st_corner, top, first_child, scale, x0, y0, z0, half):
+    """Push the 8 children of a node (children first_child.., one scale finer) on a traversal stack."""
+    for o in range(8):
+        st_node[top] = first_child + o
+        st_scale[top] = scale - 1
+        st_corner[top, 0] = x0 + (o & 1) * half
+        st_corner[top, 1] = y0 + ((o >> 1) & 1) * half
+        st_corner[top, 2] = z0 + ((o >> 2) & 1) * half
+        top += 1
+    return top
+
+
+@njit(cache=True, nogil=True, inline="always")
 def _fuse(mean, weight, i, value, cap):
     w = np.float32(weight[i])
     mean[i] = (mean[i] * w + value) / (w + np.float32(1.0))
@@ -451,14 +464,7 @@ def carve(node_child, node_mean, node_weight, block_offset, block_scale, cell_me
                     node_weight[c + o] = node_weight[n]
                 node_child[n] = c
                 counts[0] = c + 8
-            half = size >> 1
-            for o in range(8):
-                st_node[top] = c + o
-                st_scale[top] = s - 1
-                st_corner[top, 0] = x0 + (o & 1) * half
-                st_corner[top, 1] = y0 + ((o >> 1) & 1) * half
-                st_corner[top, 2] = z0 + ((o >> 2) & 1) * half
-                top += 1
+            top = _push_children(st_node, st_scale, st_corner, top, c, s, x0, y0, z0, size >> 1)
             continue
         si = _integration_scale(math.sqrt(px * px + py * py + pz * pz), sp[2], resolution)
         b = node_child[n]
@@ -656,14 +662,7 @@ def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, c
             x0, y0, z0 = st_corner[top, 0], st_corner[top, 1], st_corner[top, 2]
             c = node_child[n]
             if c >= 0 and s > BLOCK_SCALE:
-                half = 1 << (s - 1)
-                for o in range(8):
-                    st_node[top] = c + o
-                    st_scale[top] = s - 1
-                    st_corner[top, 0] = x0 + (o & 1) * half
-                    st_corner[top, 1] = y0 + ((o >> 1) & 1) * half
-                    st_corner[top, 2] = z0 + ((o >> 2) & 1) * half
-                    top += 1
+                top = _push_children(st_node, st_scale, st_corner, top, c, s, x0, y0, z0, 1 << (s - 1))
                 continue
             leaf = c < 0
             if leaf:
