@@ -153,18 +153,26 @@ class UpProjectionDecoder(nn.Module):
         return self.head(self.ups(self.reduce(features[-1])))
 
 
-class S2D(CompletionNet):
-    arch = "s2d"
+class ResNetCompletionNet(CompletionNet):
+    """ResNet encoder on image + sparse depth, with the uncertainty decoder an identical copy of the
+    depth decoder (S2D and U-S2D differ only in `decoder`)."""
+
+    decoder: type
 
     def __init__(self, depth_scale: float = 10.0):
         super().__init__(depth_scale)
         self.encoder = ResNetEncoder()
-        self.depth_decoder = UpProjectionDecoder()
-        self.unc_decoder = UpProjectionDecoder()
+        self.depth_decoder = self.decoder()
+        self.unc_decoder = self.decoder()
 
     def logits(self, image, depth):
         features = self.encoder(torch.cat([image, depth], dim=1))
         return self.depth_decoder(features), self.unc_decoder(features)
+
+
+class S2D(ResNetCompletionNet):
+    arch = "s2d"
+    decoder = UpProjectionDecoder
 
 
 class SkipDecoder(nn.Module):
@@ -191,18 +199,9 @@ class SkipDecoder(nn.Module):
         return self.head(x)
 
 
-class US2D(CompletionNet):
+class US2D(ResNetCompletionNet):
     arch = "us2d"
-
-    def __init__(self, depth_scale: float = 10.0):
-        super().__init__(depth_scale)
-        self.encoder = ResNetEncoder()
-        self.depth_decoder = SkipDecoder()
-        self.unc_decoder = SkipDecoder()
-
-    def logits(self, image, depth):
-        features = self.encoder(torch.cat([image, depth], dim=1))
-        return self.depth_decoder(features), self.unc_decoder(features)
+    decoder = SkipDecoder
 
 
 # ---------------------------------------------------------------- FastDepth*

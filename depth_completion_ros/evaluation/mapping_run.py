@@ -15,6 +15,7 @@ from ..pipeline import PipelineConfig, ReconstructionPipeline
 from ..sim.calibration import load_calibration
 
 LIDAR_RATE_HZ = 5.0  # the paper integrates lidar at 5 Hz
+SCAN_RATE_HZ = 10.0  # the Ouster and Velodyne spin rate of NCD, KITTI and the simulator
 
 
 def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", model: str = "default",
@@ -36,7 +37,7 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     trajectory = read_odometry(bag, calib.odometry_topic)
     camera_topics = {c.name: (c.image_topic, c.info_topic) for c in selected} if pipeline.uses_cameras else {}
     extrinsics = {c.name: c.T_lidar_cam for c in selected}
-    every = max(1, round(10.0 / LIDAR_RATE_HZ))
+    every = max(1, round(SCAN_RATE_HZ / LIDAR_RATE_HZ))
     timings = {"scan_s": [], "camera_s": []}
     frames = 0
     for frame in tqdm(scan_frames(bag, calib.lidar_topic, camera_topics, every), desc=f"map {input_kind}", unit="scan"):

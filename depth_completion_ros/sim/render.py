@@ -115,8 +115,7 @@ def render_lidar(world, raycaster, lidar: SphericalLidar, T_world_lidar: np.ndar
     xyz = (dirs_l * rng_m[:, None]).astype(np.float32)
     shape = (lidar.rings, lidar.columns)
     columns = np.tile(np.arange(lidar.columns), lidar.rings)
-    with np.errstate(divide="ignore"):
-        intensity = np.where(keep, alb * cos_inc * 4000.0 / np.maximum(rng_m, 1.0) ** 2 * 10, 0.0)
+    intensity = np.where(keep, alb * cos_inc * 40000.0 / np.maximum(rng_m, 1.0) ** 2, 0.0)
     return {
         "xyz": xyz.reshape(*shape, 3),
         "range": rng_m.reshape(shape),
