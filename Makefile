@@ -32,30 +32,55 @@ clean-demo:
 # Retrain the bundled models from scratch (about an hour on 2 CPU cores) and score them.
 # Seeds: train 11-18 (campus) and 1-8 (street) / 21-26 (kitti rig), validation 50 / 60, held-out test 100.
 DCR := $(VENV)/bin/dcr
-TRAIN := $(DCR) train --arch fastdepth --batch-size 8 --seed 0
+TRAIN := $(DCR) train --arch fastdepth --batch-size 8 --seed 0 --crop 240x320
+CAMPUS := --data data/campus_train --val data/campus_val
 
-.PHONY: datasets models evaluate-models
+.PHONY: datasets models paper-schemes evaluate-models
 
-datasets: $(STAMP)
-	test -f data/campus_train/manifest.json || $(DCR) dataset --out data/campus_train --rig ncd --seeds 11-18 --samples 240
-	test -f data/street_train/manifest.json || $(DCR) dataset --out data/street_train --rig ncd --style street --seeds 1-8 --samples 240
-	test -f data/campus_val/manifest.json || $(DCR) dataset --out data/campus_val --rig ncd --seeds 50 --samples 32
-	test -f data/campus_test/manifest.json || $(DCR) dataset --out data/campus_test --rig ncd --seeds 100 --samples 48
-	test -f data/kitti_train/manifest.json || $(DCR) dataset --out data/kitti_train --rig kitti --seeds 21-26 --samples 120
-	test -f data/kitti_val/manifest.json || $(DCR) dataset --out data/kitti_val --rig kitti --seeds 60 --samples 16
+data/%/manifest.json: | $(STAMP)
+	$(DCR) dataset --out data/$* $(DATASET_$*)
+DATASET_campus_train := --rig ncd --seeds 11-18 --samples 240
+DATASET_street_train := --rig ncd --style street --seeds 1-8 --samples 240
+DATASET_campus_val := --rig ncd --seeds 50 --samples 32
+DATASET_campus_test := --rig ncd --seeds 100 --samples 48
+DATASET_kitti_train := --rig kitti --seeds 21-26 --samples 120
+DATASET_kitti_val := --rig kitti --seeds 60 --samples 16
+DATASETS := $(foreach d,campus_train street_train campus_val campus_test kitti_train kitti_val,data/$(d)/manifest.json)
 
-models: datasets
-	mkdir -p runs
-	$(TRAIN) --stage depth --data data/campus_train --val data/campus_val --gt dense --loss rel --epochs 3 --lr-step 4 --lr 5e-4 --crop 240x320 --out runs/fastdepth_depth.pt
-	$(TRAIN) --stage unc --init runs/fastdepth_depth.pt --data data/campus_train --val data/campus_val --gt accumulated --epochs 3 --lr-step 2 --lr 1e-3 --crop 240x320 --out runs/fastdepth_unc.pt
-	$(TRAIN) --stage joint --init runs/fastdepth_unc.pt --data data/campus_train --val data/campus_val --gt dense --epochs 6 --lr-step 4 --lr 3e-4 --crop 240x320 --out runs/fastdepth_joint.pt
-	$(TRAIN) --stage depth --init runs/fastdepth_joint.pt --data data/campus_train,data/street_train --val data/campus_val --gt dense --loss l1 --epochs 3 --lr-step 4 --lr 3e-4 --crop 240x320 --max-steps-per-epoch 40 --out runs/sky_depth.pt
-	$(TRAIN) --stage joint --init runs/sky_depth.pt --data data/campus_train --val data/campus_val --gt dense --epochs 3 --lr-step 4 --lr 3e-4 --crop 240x320 --out runs/sky_joint.pt
-	$(TRAIN) --stage depth --data data/kitti_train --val data/kitti_val --gt dense --loss rel --epochs 3 --lr-step 2 --lr 5e-4 --crop 192x320 --out runs/kitti_depth.pt
-	$(TRAIN) --stage unc --init runs/kitti_depth.pt --data data/kitti_train --val data/kitti_val --gt dense --epochs 4 --lr-step 3 --lr 1e-3 --crop 192x320 --out runs/kitti_unc.pt
-	cp runs/sky_joint.pt depth_completion_ros/models/fastdepth_unc.pt
+datasets: $(DATASETS)
+
+# default: log-L1 depth on campus + street frames, then sigma (unc stage), then both (joint stage).
+runs/default_depth.pt: $(DATASETS)
+	$(TRAIN) --stage depth --data data/campus_train,data/street_train --val data/campus_val --gt dense --loss logl1 --epochs 10 --lr 5e-4 --lr-step 7 --out $@
+runs/default_unc.pt: runs/default_depth.pt
+	$(TRAIN) --stage unc --init $< $(CAMPUS) --gt dense --epochs 6 --lr 1e-3 --lr-step 4 --out $@
+runs/default_joint.pt: runs/default_unc.pt
+	$(TRAIN) --stage joint --init $< $(CAMPUS) --gt dense --epochs 10 --lr 1e-4 --lr-step 6 --out $@
+
+# The paper's schemes with its losses and the same number of depth steps (600): "vKITTI rel" depth on
+# the street domain then "NCD unc" on campus accumulated lidar, and the campus-only equivalent.
+runs/street_rel.pt: $(DATASETS)
+	$(TRAIN) --stage depth --data data/street_train --val data/campus_val --gt dense --loss rel --epochs 20 --lr 5e-4 --lr-step 14 --out $@
+runs/street_rel_campus_unc.pt: runs/street_rel.pt
+	$(TRAIN) --stage unc --init $< $(CAMPUS) --gt accumulated --epochs 6 --lr 1e-3 --lr-step 4 --out $@
+runs/campus_rel.pt: $(DATASETS)
+	$(TRAIN) --stage depth $(CAMPUS) --gt dense --loss rel --epochs 20 --lr 5e-4 --lr-step 14 --out $@
+runs/campus_rel_campus_unc.pt: runs/campus_rel.pt
+	$(TRAIN) --stage unc --init $< $(CAMPUS) --gt accumulated --epochs 6 --lr 1e-3 --lr-step 4 --out $@
+
+runs/kitti_depth.pt: $(DATASETS)
+	$(TRAIN) --stage depth --data data/kitti_train --val data/kitti_val --gt dense --loss logl1 --epochs 10 --lr 5e-4 --lr-step 7 --crop 192x320 --out $@
+runs/kitti_unc.pt: runs/kitti_depth.pt
+	$(TRAIN) --stage unc --init $< --data data/kitti_train --val data/kitti_val --gt dense --epochs 6 --lr 1e-3 --lr-step 4 --crop 192x320 --out $@
+
+models: runs/default_joint.pt runs/kitti_unc.pt
+	cp runs/default_joint.pt depth_completion_ros/models/fastdepth_unc.pt
 	cp runs/kitti_unc.pt depth_completion_ros/models/fastdepth_kitti.pt
 
-evaluate-models: $(STAMP)
-	for m in default linear ipbasic prior; do $(DCR) eval-depth --model $$m --data data/campus_test --json runs/test_$$m.json; done
+paper-schemes: runs/street_rel_campus_unc.pt runs/campus_rel_campus_unc.pt
+
+evaluate-models: $(DATASETS)
+	for m in default linear ipbasic prior runs/street_rel_campus_unc.pt runs/campus_rel_campus_unc.pt; do \
+	  test -e $$m || case $$m in runs/*) continue;; esac; \
+	  $(DCR) eval-depth --model $$m --data data/campus_test --json runs/test_$$(basename $$m .pt).json; done
 	for m in kitti linear ipbasic prior; do $(DCR) eval-depth --model $$m --kitti ../shared/kitti_raw_sample --json runs/kitti_real_$$m.json; done

@@ -7,10 +7,6 @@ import importlib
 import os
 import sys
 
-# torch's OpenMP threads spin-wait by default; on a shared 2-core machine (or beside a ROS node's
-# other threads) that stalls every forward pass. Must be set before torch is imported.
-os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
-
 # Modules that define `register(subparsers)`; heavy imports (torch, numba) stay inside handlers.
 COMMAND_MODULES = (
     "depth_completion_ros.sim.commands",
@@ -33,6 +29,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    # A command may ask for an OpenMP wait policy (torch is imported only inside handlers, so this
+    # comes first). Training sleeps its threads between kernels ("PASSIVE": 1.3 s instead of 1.6 s a
+    # step on 2 cores, where they would spin against the data loading); inference keeps OpenMP's
+    # default spinning, which FastDepth* needs for its many small kernels (127 ms instead of 190 ms).
+    if getattr(args, "omp_wait_policy", None):
+        os.environ.setdefault("OMP_WAIT_POLICY", args.omp_wait_policy)
     try:
         return int(args.func(args) or 0)
     except (ValueError, FileNotFoundError) as exc:

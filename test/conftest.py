@@ -10,7 +10,9 @@ from pathlib import Path
 
 import pytest
 
-os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")  # before torch is imported: see depth_completion_ros/cli.py
+# Before torch is imported: tests run processes side by side on few cores, where spinning OpenMP
+# threads would stall each other (see depth_completion_ros/cli.py for the commands' policies).
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 KITTI_SAMPLE = Path(__file__).resolve().parents[2] / "shared" / "kitti_raw_sample"
 

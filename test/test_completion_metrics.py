@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import torch
 
-from depth_completion_ros.completion.losses import l1_loss, l2_loss, rel_loss, uncertainty_loss
+from depth_completion_ros.completion.losses import l1_loss, l2_loss, log_l1_loss, rel_loss, uncertainty_loss
 from depth_completion_ros.completion.metrics import DepthMetrics, ause
 from depth_completion_ros.completion.sigma import linear_sigma
 
@@ -22,6 +22,7 @@ def test_losses_by_hand():
     # |y - f| = 1, 1, 0.8, 0
     assert rel_loss(f, y).item() == pytest.approx((1 / 1 + 1 / 5 + 0.8 / 10 + 0) / 4)
     assert l1_loss(f, y).item() == pytest.approx(2.8 / 4)
+    assert log_l1_loss(f, y).item() == pytest.approx((math.log(2) + math.log(5 / 4) + math.log(1.08) + 0) / 4, rel=1e-5)
     assert l2_loss(f, y).item() == pytest.approx((1 + 1 + 0.64) / 4)
     expected_unc = (1 / 1 + math.log(1)) + (1 / 4 + math.log(4)) + (0.64 / 0.25 + math.log(0.25)) + (0 + math.log(0.01))
     assert uncertainty_loss(f, log_var, y).item() == pytest.approx(expected_unc / 4, rel=1e-5)
@@ -31,11 +32,18 @@ def test_losses_have_finite_gradients_and_survive_no_valid_pixel():
     f = torch.tensor(PRED, requires_grad=True)
     log_var = torch.zeros(len(PRED), requires_grad=True)
     y = torch.tensor(GT)
-    (rel_loss(f, y) + l1_loss(f, y) + l2_loss(f, y) + uncertainty_loss(f, log_var, y)).backward()
+    (rel_loss(f, y) + log_l1_loss(f, y) + l1_loss(f, y) + l2_loss(f, y) + uncertainty_loss(f, log_var, y)).backward()
     assert torch.all(torch.isfinite(f.grad)) and torch.all(torch.isfinite(log_var.grad))
     assert f.grad[4] == 0 and f.grad[5] == 0, "pixels without ground truth must not pull"
     empty = rel_loss(f, torch.zeros(len(PRED)))
     assert empty.item() == 0.0 and empty.requires_grad
+
+
+def test_log_l1_keeps_pulling_a_sky_underestimate_where_rel_saturates():
+    sky = torch.tensor([256.0])
+    for loss, still_pulls in ((rel_loss, False), (log_l1_loss, True)):
+        near, nearer = (loss(torch.tensor([d]), sky).item() for d in (20.0, 10.0))
+        assert (nearer - near > 0.5) == still_pulls, loss.__name__
 
 
 def test_metrics_by_hand():

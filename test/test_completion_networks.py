@@ -8,7 +8,7 @@ import torch
 
 from depth_completion_ros.completion.checkpoint import load_network, read_checkpoint, save_checkpoint
 from depth_completion_ros.completion.inference import (
-    MODELS_DIR, DepthCompleter, fold_batchnorm, make_completer, resolve_checkpoint,
+    MODELS_DIR, DepthCompleter, fold_batchnorm, make_completer, resolve_checkpoint, resolve_precision,
 )
 from depth_completion_ros.completion.networks import ARCHS, UNCERTAINTY_MODULE, build_network
 
@@ -94,7 +94,7 @@ def test_depth_completer_matches_network_and_checks_input(tmp_path):
     net = build_network("s2d").eval()
     path = tmp_path / "s2d.pt"
     save_checkpoint(path, net, {"note": "test"})
-    completer = DepthCompleter(path, device="cpu")
+    completer = DepthCompleter(path, device="cpu", precision="float32")
     image, sparse = random_frame(37, 53)
     depth, sigma = completer.complete(image, sparse)
     assert depth.dtype == sigma.dtype == np.float32 and depth.shape == sigma.shape == (37, 53)
@@ -111,6 +111,36 @@ def test_depth_completer_matches_network_and_checks_input(tmp_path):
         completer.complete(image, sparse[:-1])
     with pytest.raises(ValueError, match="finite and >= 0"):
         completer.complete(image, np.where(sparse > 0, np.nan, 0).astype(np.float32))
+
+
+def ground_plane_frame(h=120, w=200, ring_gap=16):
+    """A textured image over a ground plane 1.5 m below a camera with f = 100 px, and lidar rings
+    every `ring_gap` rows on it: the sparse pattern the networks are trained on."""
+    rows = np.arange(h, dtype=np.float32)[:, None] - h / 2 + 0.5
+    ground = np.where(rows > 0, 100.0 * 1.5 / np.maximum(rows, 1e-3), 0.0) * np.ones((1, w), np.float32)
+    sparse = np.zeros((h, w), np.float32)
+    sparse[h // 2 + 4::ring_gap] = ground[h // 2 + 4::ring_gap]
+    rng = np.random.default_rng(0)
+    image = np.clip(90 + 60 * np.sin(np.arange(w) / 7.0)[None] + rng.normal(0, 15, (h, w)), 0, 255).astype(np.uint8)
+    return image, sparse
+
+
+def test_bfloat16_inference_agrees_with_float32():
+    image, sparse = ground_plane_frame()
+    depth32, sigma32 = DepthCompleter("default", device="cpu", precision="float32").complete(image, sparse)
+    depth16, sigma16 = DepthCompleter("default", device="cpu", precision="bfloat16").complete(image, sparse)
+    assert depth16.dtype == sigma16.dtype == np.float32
+    depth_change, sigma_change = np.abs(depth16 / depth32 - 1), np.abs(sigma16 / sigma32 - 1)
+    assert np.median(depth_change) < 0.005 and np.percentile(depth_change, 99) < 0.03
+    assert np.median(sigma_change) < 0.05
+    with pytest.raises(ValueError, match="unknown precision 'half'"):
+        DepthCompleter("default", device="cpu", precision="half")
+
+
+def test_auto_precision_is_float32_off_cpu():
+    assert resolve_precision("float32", torch.device("cpu")) == torch.float32
+    assert resolve_precision("auto", torch.device("cuda")) == torch.float32
+    assert resolve_precision("auto", torch.device("cpu")) in (torch.float32, torch.bfloat16)
 
 
 def test_checkpoint_round_trip_and_refusals(tmp_path):

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import torch
 
-from depth_completion_ros.cli import main as dcr
+from depth_completion_ros.cli import build_parser, main as dcr
 from depth_completion_ros.completion.checkpoint import load_network, read_checkpoint, save_checkpoint
 from depth_completion_ros.completion.dataset import CompletionDataset
 from depth_completion_ros.completion.networks import UNCERTAINTY_MODULE, build_network
@@ -187,9 +187,19 @@ def test_commands_train_eval_and_bench(tiny, tmp_path, capsys):
     numbers = json.loads(bench.read_text())
     assert set(numbers) == {"fastdepth"}
     assert numbers["fastdepth"]["cpu_hz"] > 0 and numbers["fastdepth"]["peak_memory_mb"] > 0
+    assert numbers["fastdepth"]["cpu_hz_float32"] > 0 and numbers["fastdepth"]["cpu_precision"] in ("float32", "bfloat16")
     assert "cuda_hz" in numbers["fastdepth"]
 
     assert dcr(["eval-depth", "--model", str(tmp_path / "absent.pt"), "--data", str(tiny), "--json", str(bench)]) == 2
+
+
+def test_only_training_asks_for_passive_openmp_waiting():
+    parser = build_parser()
+    train_args = parser.parse_args(["train", "--arch", "fastdepth", "--stage", "depth", "--data", "d", "--val", "v",
+                                    "--out", "o.pt"])
+    assert train_args.omp_wait_policy == "PASSIVE"
+    for command in (["eval-depth", "--model", "default", "--data", "d", "--json", "o.json"], ["bench-net"]):
+        assert getattr(parser.parse_args(command), "omp_wait_policy", None) is None, command[0]
 
 
 def test_train_under_torchrun_with_two_processes(tiny, tmp_path):

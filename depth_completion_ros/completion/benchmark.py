@@ -3,6 +3,8 @@
 Each network is measured in a fresh process, so its peak resident memory is its own and not
 what an earlier network left in the allocator. Timing covers the whole `DepthCompleter.complete`
 call (array conversion, transfers, network) on random weights, which run as fast as trained ones.
+The CPU rate is measured at the precision a node gets by default ("auto") and, as the peer in the
+same run, in float32.
 """
 
 from __future__ import annotations
@@ -34,10 +36,11 @@ def _time_frames(completer, image, sparse, warmup: int, repeats: int) -> float:
 
 
 def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats: int = 5) -> dict:
-    """{cpu_hz, cuda_hz, peak_memory_mb (CPU resident), cuda_peak_memory_mb} for one network."""
+    """{cpu_hz, cpu_precision, cpu_hz_float32, cuda_hz, peak_memory_mb (CPU resident),
+    cuda_peak_memory_mb} for one network."""
     import torch
 
-    from .inference import DepthCompleter
+    from .inference import DepthCompleter, resolve_precision
     from .networks import build_network
 
     rng = np.random.default_rng(0)
@@ -47,9 +50,13 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
     rss_before = _status_kb("VmRSS")
     with open("/proc/self/clear_refs", "w") as f:
         f.write("5")  # resets the peak resident size (VmHWM) to the current one
-    cpu = DepthCompleter(build_network(arch), device="cpu")
-    result = {"size": f"{width}x{height}", "cpu_hz": _time_frames(cpu, image, sparse, warmup, repeats)}
+    net = build_network(arch)
+    cpu = DepthCompleter(net, device="cpu")
+    result = {"size": f"{width}x{height}", "cpu_hz": _time_frames(cpu, image, sparse, warmup, repeats),
+              "cpu_precision": str(resolve_precision("auto", torch.device("cpu"))).removeprefix("torch.")}
     result["peak_memory_mb"] = (_status_kb("VmHWM") - rss_before) / 1024.0
+    float32 = DepthCompleter(net, device="cpu", precision="float32")
+    result["cpu_hz_float32"] = _time_frames(float32, image, sparse, warmup, repeats)
     result["cuda_hz"] = result["cuda_peak_memory_mb"] = None
     if torch.cuda.is_available():
         torch.cuda.reset_peak_memory_stats()

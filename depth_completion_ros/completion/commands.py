@@ -37,7 +37,8 @@ def register(subparsers) -> None:
     p.add_argument("--data", required=True, help="training dataset directories, comma-separated")
     p.add_argument("--val", required=True, help="validation dataset directory")
     p.add_argument("--gt", default="dense", choices=("dense", "accumulated", "depth64"), help="ground truth (default dense)")
-    p.add_argument("--loss", default="rel", choices=("rel", "l1", "l2"), help="depth-stage loss (default rel)")
+    p.add_argument("--loss", default="rel", choices=("rel", "logl1", "l1", "l2"),
+                   help="depth-stage loss (default rel); logl1 = mean |log y - log f| also learns the sky")
     p.add_argument("--epochs", type=int, default=30)
     p.add_argument("--out", required=True, help="checkpoint to write (best on validation)")
     p.add_argument("--init", help="start from this checkpoint's weights (e.g. the depth stage for stage unc)")
@@ -50,7 +51,7 @@ def register(subparsers) -> None:
     p.add_argument("--lr-step", type=int, default=5, help="epochs between x0.1 learning-rate steps (default 5)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--num-workers", type=int, default=0, help="data-loader worker processes (default 0)")
-    p.set_defaults(func=run_train)
+    p.set_defaults(func=run_train, omp_wait_policy="PASSIVE")
 
     p = subparsers.add_parser(
         "eval-depth", help="score a completion model or baseline",
@@ -66,12 +67,15 @@ def register(subparsers) -> None:
     p.add_argument("--save-predictions", help="directory for per-frame npz (depth, sigma, gt, sparse)")
     p.add_argument("--max-frames", type=int, help="score only the first N frames")
     p.add_argument("--device", default="auto", help="auto, cpu or cuda[:N] (networks only)")
+    p.add_argument("--precision", default="auto", choices=("auto", "float32", "bfloat16"),
+                   help="network compute precision (default auto: bfloat16 on CPUs with AMX/AVX512-BF16)")
     p.set_defaults(func=run_eval_depth)
 
     p = subparsers.add_parser(
         "bench-net", help="inference rate and peak memory of the networks",
         description="Time DepthCompleter.complete for each network with its uncertainty decoder on CPU "
-        "(all torch threads) and on CUDA when present; each network runs in a fresh process.",
+        "(all torch threads; at the default precision and in float32) and on CUDA when present; each network "
+        "runs in a fresh process.",
     )
     p.add_argument("--arch", default="all", choices=("all", "fastdepth", "s2d", "us2d"))
     p.add_argument("--size", type=_size, default=(848, 480), help="image WxH (default 848x480)")
@@ -111,7 +115,7 @@ def run_eval_depth(args) -> int:
     from .metrics import DepthMetrics
 
     frames = KittiSample(args.kitti) if args.kitti else CompletionDataset(args.data, gt=args.gt)
-    completer = make_completer(args.model, args.device)
+    completer = make_completer(args.model, args.device, args.precision)
     n = len(frames) if args.max_frames is None else min(len(frames), args.max_frames)
     save_dir = Path(args.save_predictions) if args.save_predictions else None
     if save_dir:
@@ -144,10 +148,12 @@ def run_bench_net(args) -> int:
     archs = ARCHS if args.arch == "all" else (args.arch,)
     width, height = args.size
     results = benchmark_networks(archs, width, height, repeats=args.repeats)
-    print(f"{'network':<10} {'CPU Hz':>8} {'CUDA Hz':>8} {'peak MB':>8}  ({width}x{height}, with uncertainty decoder)")
+    print(f"{'network':<10} {'CPU Hz':>8} {'precision':>9} {'float32':>8} {'ratio':>6} {'CUDA Hz':>8} {'peak MB':>8}"
+          f"  ({width}x{height}, with uncertainty decoder)")
     for arch, r in results.items():
         cuda = "-" if r["cuda_hz"] is None else f"{r['cuda_hz']:.1f}"
-        print(f"{arch:<10} {r['cpu_hz']:>8.2f} {cuda:>8} {r['peak_memory_mb']:>8.0f}")
+        print(f"{arch:<10} {r['cpu_hz']:>8.2f} {r['cpu_precision']:>9} {r['cpu_hz_float32']:>8.2f} "
+              f"{r['cpu_hz'] / r['cpu_hz_float32']:>5.2f}x {cuda:>8} {r['peak_memory_mb']:>8.0f}")
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(json.dumps(results, indent=2) + "\n")

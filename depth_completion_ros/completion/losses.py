@@ -33,10 +33,18 @@ def l2_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     return _masked_mean((torch.nan_to_num(target) - pred) ** 2, mask)
 
 
+def log_l1_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """mean |log y - log f|: REL to first order, but unbounded for underestimates (REL saturates at 1),
+    so a network that puts the sky (256 m) at the nearest wall's depth keeps being pulled outwards."""
+    mask = valid_mask(target)
+    y = torch.where(mask, target, torch.ones_like(target))
+    return _masked_mean((torch.log(y) - torch.log(pred.clamp(min=1e-6))).abs(), mask)
+
+
 def uncertainty_loss(pred: torch.Tensor, log_var: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     """L_unc = mean(|y - f|^2 / sigma^2 + log sigma^2), written in log sigma^2 for stability."""
     mask = valid_mask(target)
     return _masked_mean((torch.nan_to_num(target) - pred) ** 2 * torch.exp(-log_var) + log_var, mask)
 
 
-DEPTH_LOSSES = {"rel": rel_loss, "l1": l1_loss, "l2": l2_loss}
+DEPTH_LOSSES = {"rel": rel_loss, "logl1": log_l1_loss, "l1": l1_loss, "l2": l2_loss}

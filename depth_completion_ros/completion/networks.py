@@ -79,7 +79,8 @@ class CompletionNet(nn.Module):
         pad_h, pad_w = -h % self.stride, -w % self.stride
         image = F.pad(image.float() / 255.0, (0, pad_w, 0, pad_h), mode="replicate")
         depth = F.pad(sparse.float() / self.depth_scale, (0, pad_w, 0, pad_h))
-        depth_logit, log_var = self.logits(image, depth)
+        # float() undoes a lower-precision autocast: the prior, exp() and the outputs stay float32.
+        depth_logit, log_var = (logit.float() for logit in self.logits(image, depth))
         size = image.shape[-2:]
         if depth_logit.shape[-2:] != size:
             depth_logit = F.interpolate(depth_logit, size=size, mode="bilinear", align_corners=False)
