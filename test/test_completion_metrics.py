@@ -7,7 +7,7 @@ import pytest
 import torch
 
 from depth_completion_ros.completion.losses import l1_loss, l2_loss, log_l1_loss, rel_loss, uncertainty_loss
-from depth_completion_ros.completion.metrics import DepthMetrics, ause
+from depth_completion_ros.completion.metrics import DepthMetrics, ause, sparsification_curves
 from depth_completion_ros.completion.sigma import linear_sigma
 
 # Four scored pixels plus one without ground truth (0) and one NaN: only the first four count.
@@ -44,6 +44,15 @@ def test_log_l1_keeps_pulling_a_sky_underestimate_where_rel_saturates():
     for loss, still_pulls in ((rel_loss, False), (log_l1_loss, True)):
         near, nearer = (loss(torch.tensor([d]), sky).item() for d in (20.0, 10.0))
         assert (nearer - near > 0.5) == still_pulls, loss.__name__
+
+
+def test_sparsification_curves_by_hand():
+    error = np.array([3.0, 0.0, 4.0, 0.0])  # full RMSE 2.5
+    curves = sparsification_curves(error, sigma=np.array([0.1, 0.2, 0.3, 0.4]), n_fractions=4)
+    np.testing.assert_allclose(curves["fractions"], [0, 0.25, 0.5, 0.75])
+    # By sigma: drop error 0, then 4, then 0 -> RMSE of [3, 0, 4], [3, 0], [3].
+    np.testing.assert_allclose(curves["by_sigma"], np.sqrt([25 / 4, 25 / 3, 9 / 2, 9]) / 2.5)
+    np.testing.assert_allclose(curves["oracle"], np.sqrt([25 / 4, 9 / 3, 0, 0]) / 2.5)
 
 
 def test_metrics_by_hand():

@@ -169,8 +169,10 @@ def test_commands_train_eval_and_bench(tiny, tmp_path, capsys):
     for model in (str(out), "linear", "ipbasic"):
         metrics = tmp_path / f"{Path(model).stem}.json"
         preds = tmp_path / f"pred_{Path(model).stem}"
+        plot = tmp_path / f"{Path(model).stem}.png"
         assert dcr(["eval-depth", "--model", model, "--data", str(tiny), "--json", str(metrics),
-                    "--save-predictions", str(preds), "--device", "cpu"]) == 0
+                    "--save-predictions", str(preds), "--device", "cpu", "--plot", str(plot)]) == 0
+        assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         result = json.loads(metrics.read_text())
         for key in ("rmse", "mae", "rel", "imae", "delta_1_05", "delta_1_10", "delta_1_25", "l_unc", "ause",
                     "n_frames", "n_pixels", "sky_far_fraction"):

@@ -66,6 +66,7 @@ def register(subparsers) -> None:
     p.add_argument("--json", required=True, help="metrics output file")
     p.add_argument("--save-predictions", help="directory for per-frame npz (depth, sigma, gt, sparse)")
     p.add_argument("--max-frames", type=int, help="score only the first N frames")
+    p.add_argument("--plot", help="PNG: the middle frame (input, truth, depth, sigma, error) and the sparsification curves")
     p.add_argument("--device", default="auto", help="auto, cpu or cuda[:N] (networks only)")
     p.add_argument("--precision", default="auto", choices=("auto", "float32", "bfloat16"),
                    help="network compute precision (default auto: bfloat16 on CPUs with AMX/AVX512-BF16)")
@@ -121,10 +122,13 @@ def run_eval_depth(args) -> int:
     if save_dir:
         save_dir.mkdir(parents=True, exist_ok=True)
     metrics = DepthMetrics()
+    shown = None
     for i in tqdm(range(n), desc=f"eval {args.model}", leave=False):
         image, sparse, gt = frames.frame(i)
         depth, sigma = completer.complete(image, sparse)
         metrics.add(depth, sigma, gt)
+        if i == n // 2:
+            shown = (image, sparse, depth, sigma, gt)
         if save_dir:
             np.savez_compressed(save_dir / f"{i:06d}.npz", depth=depth, sigma=sigma, gt=gt, sparse=sparse)
     result = {"model": args.model, "data": args.kitti or args.data, "gt": "kitti_48_rings" if args.kitti else args.gt,
@@ -138,6 +142,12 @@ def run_eval_depth(args) -> int:
           + ("       -" if sky is None else f"  {100 * sky:6.1f}%"))
     Path(args.json).parent.mkdir(parents=True, exist_ok=True)
     Path(args.json).write_text(json.dumps(result, indent=2) + "\n")
+    if args.plot and shown is not None:
+        from .figure import write_evaluation_figure
+
+        title = (f"{args.model} on {args.kitti or args.data}: REL {result['rel']:.2f} %, "
+                 f"delta<1.05 {result['delta_1_05']:.1f} %, AUSE {result['ause']:.3f}")
+        print(f"figure: {write_evaluation_figure(Path(args.plot), title, *shown, metrics.curves())}")
     return 0
 
 

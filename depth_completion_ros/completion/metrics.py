@@ -24,22 +24,29 @@ def sparsification_curve(error: np.ndarray, order_key: np.ndarray, fractions: np
     return np.sqrt(csum[keep - 1] / keep)
 
 
-def ause(error: np.ndarray, sigma: np.ndarray, n_fractions: int = 100) -> float:
-    """Area between the sparsification curves (RMSE, normalised by the full RMSE) when removing
-    pixels by predicted sigma and by true error (the oracle); 0 for a perfect ranking."""
+def sparsification_curves(error: np.ndarray, sigma: np.ndarray, n_fractions: int = 100) -> dict[str, np.ndarray]:
+    """{fractions, by_sigma, oracle}: RMSE after removing each fraction of pixels by predicted sigma
+    and by true error, normalised by the full RMSE."""
     error = np.abs(np.asarray(error, dtype=np.float64).ravel())
     sigma = np.asarray(sigma, dtype=np.float64).ravel()
     if error.shape != sigma.shape:
         raise ValueError(f"error and sigma must have the same size, got {error.size} and {sigma.size}")
     if error.size == 0:
         raise ValueError("AUSE needs at least one pixel")
+    fractions = np.arange(n_fractions) / n_fractions
     full = np.sqrt(np.mean(error**2))
     if full == 0:
-        return 0.0
-    fractions = np.arange(n_fractions) / n_fractions
-    by_sigma = sparsification_curve(error, sigma, fractions) / full
-    oracle = sparsification_curve(error, error, fractions) / full
-    return float(np.trapezoid(by_sigma - oracle, fractions))
+        zeros = np.zeros_like(fractions)
+        return {"fractions": fractions, "by_sigma": zeros, "oracle": zeros}
+    return {"fractions": fractions, "by_sigma": sparsification_curve(error, sigma, fractions) / full,
+            "oracle": sparsification_curve(error, error, fractions) / full}
+
+
+def ause(error: np.ndarray, sigma: np.ndarray, n_fractions: int = 100) -> float:
+    """Area between the sparsification curves by predicted sigma and by true error (the oracle);
+    0 for a perfect ranking."""
+    curves = sparsification_curves(error, sigma, n_fractions)
+    return float(np.trapezoid(curves["by_sigma"] - curves["oracle"], curves["fractions"]))
 
 
 class DepthMetrics:
@@ -89,6 +96,12 @@ class DepthMetrics:
             pick = self._rng.choice(e.size, self.ause_pixels_per_frame, replace=False)
         self._errors.append(np.abs(e[pick]).astype(np.float32))
         self._sigmas.append(s[pick].astype(np.float32))
+
+    def curves(self) -> dict[str, np.ndarray]:
+        """Sparsification curves of the pooled pixels (see sparsification_curves)."""
+        if not self._errors:
+            raise ValueError("no frame added")
+        return sparsification_curves(np.concatenate(self._errors), np.concatenate(self._sigmas))
 
     def result(self) -> dict:
         n = self.n_pixels
