@@ -32,8 +32,11 @@ clean-demo:
 # Retrain the bundled models from scratch (about an hour on 2 CPU cores) and score them.
 # Seeds: train 11-18 (campus) and 1-8 (street) / 21-26 (kitti rig), validation 50 / 60, held-out test 100.
 DCR := $(VENV)/bin/dcr
-TRAIN := $(DCR) train --arch fastdepth --batch-size 8 --seed 0 --crop 240x320
-CAMPUS := --data data/campus_train --val data/campus_val
+TRAIN := $(DCR) train --arch fastdepth --seed 0
+# Crops keep the full image height: shorter crops teach FastDepth*'s image-wide receptive field to
+# lean on the crop's top and bottom borders, and on full frames it then does worse than its prior.
+CAMPUS_CROP := --batch-size 3 --crop 480x512
+CAMPUS := --data data/campus_train --val data/campus_val $(CAMPUS_CROP)
 
 .PHONY: datasets models paper-schemes evaluate-models
 
@@ -51,27 +54,28 @@ datasets: $(DATASETS)
 
 # default: log-L1 depth on campus + street frames, then sigma (unc stage), then both (joint stage).
 runs/default_depth.pt: $(DATASETS)
-	$(TRAIN) --stage depth --data data/campus_train,data/street_train --val data/campus_val --gt dense --loss logl1 --epochs 10 --lr 5e-4 --lr-step 7 --out $@
+	$(TRAIN) --stage depth --data data/campus_train,data/street_train --val data/campus_val $(CAMPUS_CROP) --gt dense --loss logl1 --epochs 8 --max-steps-per-epoch 100 --lr 5e-4 --lr-step 6 --out $@
 runs/default_unc.pt: runs/default_depth.pt
-	$(TRAIN) --stage unc --init $< $(CAMPUS) --gt dense --epochs 6 --lr 1e-3 --lr-step 4 --out $@
+	$(TRAIN) --stage unc --init $< $(CAMPUS) --gt dense --epochs 4 --lr 1e-3 --lr-step 3 --out $@
 runs/default_joint.pt: runs/default_unc.pt
-	$(TRAIN) --stage joint --init $< $(CAMPUS) --gt dense --epochs 10 --lr 1e-4 --lr-step 6 --out $@
+	$(TRAIN) --stage joint --init $< $(CAMPUS) --gt dense --epochs 4 --lr 1e-4 --lr-step 3 --out $@
 
-# The paper's schemes with its losses and the same number of depth steps (600): "vKITTI rel" depth on
+# The paper's schemes with its losses and the same number of depth steps (400): "vKITTI rel" depth on
 # the street domain then "NCD unc" on campus accumulated lidar, and the campus-only equivalent.
 runs/street_rel.pt: $(DATASETS)
-	$(TRAIN) --stage depth --data data/street_train --val data/campus_val --gt dense --loss rel --epochs 20 --lr 5e-4 --lr-step 14 --out $@
+	$(TRAIN) --stage depth --data data/street_train --val data/campus_val $(CAMPUS_CROP) --gt dense --loss rel --epochs 5 --lr 5e-4 --lr-step 4 --out $@
 runs/street_rel_campus_unc.pt: runs/street_rel.pt
-	$(TRAIN) --stage unc --init $< $(CAMPUS) --gt accumulated --epochs 6 --lr 1e-3 --lr-step 4 --out $@
+	$(TRAIN) --stage unc --init $< $(CAMPUS) --gt accumulated --epochs 4 --lr 1e-3 --lr-step 3 --out $@
 runs/campus_rel.pt: $(DATASETS)
-	$(TRAIN) --stage depth $(CAMPUS) --gt dense --loss rel --epochs 20 --lr 5e-4 --lr-step 14 --out $@
+	$(TRAIN) --stage depth $(CAMPUS) --gt dense --loss rel --epochs 5 --lr 5e-4 --lr-step 4 --out $@
 runs/campus_rel_campus_unc.pt: runs/campus_rel.pt
-	$(TRAIN) --stage unc --init $< $(CAMPUS) --gt accumulated --epochs 6 --lr 1e-3 --lr-step 4 --out $@
+	$(TRAIN) --stage unc --init $< $(CAMPUS) --gt accumulated --epochs 4 --lr 1e-3 --lr-step 3 --out $@
 
+KITTI := --data data/kitti_train --val data/kitti_val --batch-size 3 --crop 375x512
 runs/kitti_depth.pt: $(DATASETS)
-	$(TRAIN) --stage depth --data data/kitti_train --val data/kitti_val --gt dense --loss logl1 --epochs 10 --lr 5e-4 --lr-step 7 --crop 192x320 --out $@
+	$(TRAIN) --stage depth $(KITTI) --gt dense --loss logl1 --epochs 10 --lr 5e-4 --lr-step 7 --out $@
 runs/kitti_unc.pt: runs/kitti_depth.pt
-	$(TRAIN) --stage unc --init $< --data data/kitti_train --val data/kitti_val --gt dense --epochs 6 --lr 1e-3 --lr-step 4 --crop 192x320 --out $@
+	$(TRAIN) --stage unc --init $< $(KITTI) --gt dense --epochs 4 --lr 1e-3 --lr-step 3 --out $@
 
 models: runs/default_joint.pt runs/kitti_unc.pt
 	cp runs/default_joint.pt depth_completion_ros/models/fastdepth_unc.pt

@@ -44,7 +44,9 @@ def register(subparsers) -> None:
     p.add_argument("--init", help="start from this checkpoint's weights (e.g. the depth stage for stage unc)")
     p.add_argument("--resume", action="store_true", help="continue from OUT.last")
     p.add_argument("--batch-size", type=int, default=4)
-    p.add_argument("--crop", type=_crop, help="random training crop HxW (default: full frames)")
+    p.add_argument("--crop", type=_crop,
+                   help="random training crop HxW (default: full frames); keep the frames' full height, since the "
+                   "networks' receptive field spans the image and shorter crops teach them to rely on crop borders")
     p.add_argument("--max-steps-per-epoch", type=int)
     p.add_argument("--lr", type=float, default=1e-4,
                    help="Adam learning rate (paper: 1e-4); short CPU runs learn faster with ~1e-3")
