@@ -75,3 +75,16 @@ def test_an_empty_map_scores_no_free_space_and_no_completeness(raw_maps):
     empty = OccupancyMap(OccupancyMap.load(maps["raw16"][0] / "map.npz").config)
     metrics = evaluate_map(empty, bag.ground_truth, progress=False)
     assert metrics["correct_free_m3"] == 0 and metrics["completeness_m3"] == 0
+
+
+def test_contact_sheet_draws_the_bag_read_back(simulated_bags, tmp_path):
+    from matplotlib.image import imread
+
+    from depth_completion_ros.evaluation.contact_sheet import write_contact_sheet
+    from depth_completion_ros.sim.calibration import load_calibration
+
+    bag = simulated_bags["sqlite3"]
+    png = write_contact_sheet(bag.bag, load_calibration(bag.ground_truth), tmp_path / "sheet.png", frames=2)
+    pixels = imread(png)
+    assert pixels.shape[0] > 500 and pixels.shape[1] > 1000, "two frames' rows plus the top view"
+    assert pixels[..., :3].std() > 0.05, "the sheet shows images, not a blank canvas"

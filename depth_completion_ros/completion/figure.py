@@ -6,13 +6,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from .metrics import MAX_DEPTH  # noqa: E402
+from ..plotting import plt, save_figure
+from .metrics import MAX_DEPTH
 
 DEPTH_RANGE_M = (0.0, 40.0)  # colour scale of the depth panels; sky and beyond saturate
 
@@ -52,10 +49,4 @@ def write_evaluation_figure(path: Path, title: str, image, sparse, depth, sigma,
     ax.set_xlim(0, 1)
     ax.set_ylim(0, max(1.05, float(np.max(curves["by_sigma"])) * 1.05))
     ax.legend(fontsize=8)
-    fig.suptitle(title, fontsize=11)
-    fig.tight_layout()
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path, title, fontsize=11)

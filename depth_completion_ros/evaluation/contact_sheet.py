@@ -6,17 +6,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from ..bagio.reader import open_bag, read_messages  # noqa: E402
-from ..msgs import cloud_to_array, image_to_array, pose_msg_to_matrix, stamp_to_ns  # noqa: E402
-from ..sensors.lidar import beam_mask, range_image_from_organised  # noqa: E402
-from ..sensors.projection import project_to_depth  # noqa: E402
-from ..sim.calibration import Calibration  # noqa: E402
+from ..bagio.reader import open_bag, read_messages
+from ..msgs import cloud_to_array, image_to_array, pose_msg_to_matrix, stamp_to_ns
+from ..plotting import plt, save_figure
+from ..sensors.lidar import beam_mask, range_image_from_organised
+from ..sensors.projection import project_to_depth
+from ..sim.calibration import Calibration
 
 
 def _overlay(ax, image, depth, title):
@@ -81,10 +78,4 @@ def write_contact_sheet(bag: Path, calibration: Calibration, out_png: Path, fram
         top.set_aspect("equal")
         top.legend(fontsize=8, loc="upper right")
     top.set_title("scans placed by the ground-truth odometry, seen from above (map frame, m)", fontsize=8)
-    fig.suptitle(f"{Path(bag).name}: {calibration.rig} rig, {len(images)} images, {len(scans)} scans", fontsize=10)
-    fig.tight_layout()
-    out_png = Path(out_png)
-    out_png.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out_png, dpi=90)
-    plt.close(fig)
-    return out_png
+    return save_figure(fig, out_png, f"{Path(bag).name}: {calibration.rig} rig, {len(images)} images, {len(scans)} scans")
