@@ -153,19 +153,27 @@ def run_eval_depth(args) -> int:
     return 0
 
 
+# The CPU targets at 848x480 on 2 cores (the paper's mobile GPU: 9.7, 8.3 and 1.4 Hz).
+CPU_TARGET_HZ_848x480 = {"fastdepth": 5.0, "s2d": 1.5, "us2d": 1.0}
+
+
 def run_bench_net(args) -> int:
+    import torch
+
     from .benchmark import benchmark_networks
     from .networks import ARCHS
 
     archs = ARCHS if args.arch == "all" else (args.arch,)
     width, height = args.size
     results = benchmark_networks(archs, width, height, repeats=args.repeats)
-    print(f"{'network':<10} {'CPU Hz':>8} {'precision':>9} {'float32':>8} {'ratio':>6} {'CUDA Hz':>8} {'peak MB':>8}"
-          f"  ({width}x{height}, with uncertainty decoder)")
+    targets = CPU_TARGET_HZ_848x480 if (width, height) == (848, 480) else {}
+    print(f"{'network':<10} {'CPU Hz':>8} {'precision':>9} {'float32':>8} {'ratio':>6} {'target':>7} "
+          f"{'CUDA Hz':>8} {'peak MB':>8}  ({width}x{height}, with uncertainty decoder, {torch.get_num_threads()} threads)")
     for arch, r in results.items():
         cuda = "-" if r["cuda_hz"] is None else f"{r['cuda_hz']:.1f}"
+        target = f"{targets[arch]:.1f}" if arch in targets else "-"
         print(f"{arch:<10} {r['cpu_hz']:>8.2f} {r['cpu_precision']:>9} {r['cpu_hz_float32']:>8.2f} "
-              f"{r['cpu_hz'] / r['cpu_hz_float32']:>5.2f}x {cuda:>8} {r['peak_memory_mb']:>8.0f}")
+              f"{r['cpu_hz'] / r['cpu_hz_float32']:>5.2f}x {target:>7} {cuda:>8} {r['peak_memory_mb']:>8.0f}")
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(json.dumps(results, indent=2) + "\n")
