@@ -52,13 +52,12 @@ DATASETS := $(foreach d,campus_train street_train campus_val campus_test kitti_t
 
 datasets: $(DATASETS)
 
-# default: log-L1 depth on campus + street frames, then sigma (unc stage), then both (joint stage).
+# default: log-L1 depth on campus + street frames, then sigma on campus (the unc stage). A joint
+# stage after it is worse on validation (see the model card), so the bundle stops here.
 runs/default_depth.pt: $(DATASETS)
 	$(TRAIN) --stage depth --data data/campus_train,data/street_train --val data/campus_val $(CAMPUS_CROP) --gt dense --loss logl1 --epochs 8 --max-steps-per-epoch 100 --lr 5e-4 --lr-step 6 --out $@
 runs/default_unc.pt: runs/default_depth.pt
 	$(TRAIN) --stage unc --init $< $(CAMPUS) --gt dense --epochs 4 --lr 1e-3 --lr-step 3 --out $@
-runs/default_joint.pt: runs/default_unc.pt
-	$(TRAIN) --stage joint --init $< $(CAMPUS) --gt dense --epochs 4 --lr 1e-4 --lr-step 3 --out $@
 
 # The paper's schemes with its losses and the same number of depth steps (400): "vKITTI rel" depth on
 # the street domain then "NCD unc" on campus accumulated lidar, and the campus-only equivalent.
@@ -77,8 +76,8 @@ runs/kitti_depth.pt: $(DATASETS)
 runs/kitti_unc.pt: runs/kitti_depth.pt
 	$(TRAIN) --stage unc --init $< $(KITTI) --gt dense --epochs 4 --lr 1e-3 --lr-step 3 --out $@
 
-models: runs/default_joint.pt runs/kitti_unc.pt
-	cp runs/default_joint.pt depth_completion_ros/models/fastdepth_unc.pt
+models: runs/default_unc.pt runs/kitti_unc.pt
+	cp runs/default_unc.pt depth_completion_ros/models/fastdepth_unc.pt
 	cp runs/kitti_unc.pt depth_completion_ros/models/fastdepth_kitti.pt
 
 paper-schemes: runs/street_rel_campus_unc.pt runs/campus_rel_campus_unc.pt
@@ -86,5 +85,6 @@ paper-schemes: runs/street_rel_campus_unc.pt runs/campus_rel_campus_unc.pt
 evaluate-models: $(DATASETS)
 	for m in default linear ipbasic prior runs/street_rel_campus_unc.pt runs/campus_rel_campus_unc.pt; do \
 	  test -e $$m || case $$m in runs/*) continue;; esac; \
-	  $(DCR) eval-depth --model $$m --data data/campus_test --json runs/test_$$(basename $$m .pt).json; done
-	for m in kitti linear ipbasic prior; do $(DCR) eval-depth --model $$m --kitti ../shared/kitti_raw_sample --json runs/kitti_real_$$m.json; done
+	  $(DCR) eval-depth --model $$m --data data/campus_test --json runs/test_$$(basename $$m .pt).json --plot runs/test_$$(basename $$m .pt).png; done
+	for m in kitti linear ipbasic prior; do \
+	  $(DCR) eval-depth --model $$m --kitti ../shared/kitti_raw_sample --json runs/kitti_real_$$m.json --plot runs/kitti_real_$$m.png; done
