@@ -41,7 +41,7 @@ PRECISIONS = ("auto", "float32", "bfloat16")
 
 def resolve_precision(precision: str, device: torch.device) -> torch.dtype:
     """The compute dtype for the network's convolutions. "auto" picks bfloat16 on CPUs with native
-    bfloat16 dot products (AMX or AVX512-BF16), where oneDNN runs these networks 1.5-3.3x as fast and
+    bfloat16 dot products (AMX or AVX512-BF16), where oneDNN runs these networks 1.2-3.4x as fast and
     depth moves by about 0.1 % (median; sigma 1.5 %); float32 everywhere else (including CUDA)."""
     if precision not in PRECISIONS:
         raise ValueError(f"unknown precision {precision!r}; choose one of {', '.join(PRECISIONS)}")
