@@ -17,10 +17,15 @@ $(STAMP): requirements.txt setup.py setup.cfg package.xml
 
 venv: $(STAMP)
 
+# The main job on the built-in default: simulate the campus, reconstruct it from the 16-beam lidar
+# and the camera depth completed by the bundled model, and score the map against the ground truth.
 demo: $(STAMP)
 	rm -rf $(DEMO_BAG)
 	$(VENV)/bin/dcr simulate --out $(DEMO_BAG) --rig ncd --seed 7 --duration 10
-	@echo "demo: bag in $(DEMO_BAG), ground truth in $(DEMO_BAG)/ground_truth, sensors in $(DEMO_BAG)/contact_sheet.png"
+	$(VENV)/bin/dcr map --bag $(DEMO_BAG) --input completed --model default --out $(DEMO_BAG)/map
+	$(VENV)/bin/dcr eval-map --map $(DEMO_BAG)/map --gt $(DEMO_BAG)/ground_truth --json $(DEMO_BAG)/map/evaluation.json
+	@echo "demo: bag in $(DEMO_BAG), ground truth in $(DEMO_BAG)/ground_truth, sensors in $(DEMO_BAG)/contact_sheet.png,"
+	@echo "      map (bundled model, rho = 2) in $(DEMO_BAG)/map (map.npz, mesh.ply) scored in $(DEMO_BAG)/map/evaluation.json"
 
 test: $(STAMP)
 	$(PY) -m pytest test -q
