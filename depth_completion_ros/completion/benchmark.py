@@ -40,7 +40,7 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
     cuda_peak_memory_mb} for one network."""
     import torch
 
-    from .inference import DepthCompleter, resolve_precision
+    from .inference import DepthCompleter
     from .networks import build_network
 
     rng = np.random.default_rng(0)
@@ -53,7 +53,7 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
     net = build_network(arch)
     cpu = DepthCompleter(net, device="cpu")
     result = {"size": f"{width}x{height}", "cpu_hz": _time_frames(cpu, image, sparse, warmup, repeats),
-              "cpu_precision": str(resolve_precision("auto", torch.device("cpu"))).removeprefix("torch.")}
+              "cpu_precision": str(cpu.dtype).removeprefix("torch.")}
     result["peak_memory_mb"] = (_status_kb("VmHWM") - rss_before) / 1024.0
     float32 = DepthCompleter(net, device="cpu", precision="float32")
     result["cpu_hz_float32"] = _time_frames(float32, image, sparse, warmup, repeats)
