@@ -5,6 +5,7 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
+DCR := $(VENV)/bin/dcr
 DEMO_BAG ?= bags/demo
 
 .PHONY: venv demo test clean-demo
@@ -21,9 +22,9 @@ venv: $(STAMP)
 # and the camera depth completed by the bundled model, and score the map against the ground truth.
 demo: $(STAMP)
 	rm -rf $(DEMO_BAG)
-	$(VENV)/bin/dcr simulate --out $(DEMO_BAG) --rig ncd --seed 7 --duration 10
-	$(VENV)/bin/dcr map --bag $(DEMO_BAG) --input completed --model default --out $(DEMO_BAG)/map
-	$(VENV)/bin/dcr eval-map --map $(DEMO_BAG)/map --gt $(DEMO_BAG)/ground_truth --json $(DEMO_BAG)/map/evaluation.json
+	$(DCR) simulate --out $(DEMO_BAG) --rig ncd --seed 7 --duration 10
+	$(DCR) map --bag $(DEMO_BAG) --input completed --model default --out $(DEMO_BAG)/map
+	$(DCR) eval-map --map $(DEMO_BAG)/map --gt $(DEMO_BAG)/ground_truth --json $(DEMO_BAG)/map/evaluation.json
 	@echo "demo: bag in $(DEMO_BAG), ground truth in $(DEMO_BAG)/ground_truth, sensors in $(DEMO_BAG)/contact_sheet.png,"
 	@echo "      map (bundled model, rho = 2) in $(DEMO_BAG)/map (map.npz, mesh.ply) scored in $(DEMO_BAG)/map/evaluation.json"
 
@@ -34,9 +35,9 @@ clean-demo:
 	rm -rf $(DEMO_BAG)
 
 # ---------------------------------------------------------------------------------------------
-# Retrain the bundled models from scratch (about an hour on 2 CPU cores) and score them.
+# Retrain the bundled models from scratch (about 35 minutes on 2 CPU cores once the datasets exist),
+# train the paper's schemes and score everything.
 # Seeds: train 11-18 (campus) and 1-8 (street) / 21-26 (kitti rig), validation 50 / 60, held-out test 100.
-DCR := $(VENV)/bin/dcr
 TRAIN := $(DCR) train --arch fastdepth --seed 0
 # Crops keep the full image height: shorter crops teach FastDepth*'s image-wide receptive field to
 # lean on the crop's top and bottom borders, and on full frames it then does worse than its prior.
@@ -89,7 +90,7 @@ paper-schemes: runs/street_rel_campus_unc.pt runs/campus_rel_campus_unc.pt
 
 evaluate-models: $(DATASETS)
 	for m in default linear ipbasic prior runs/street_rel_campus_unc.pt runs/campus_rel_campus_unc.pt; do \
-	  test -e $$m || case $$m in runs/*) continue;; esac; \
+	  case $$m in runs/*) test -e $$m || continue;; esac; \
 	  $(DCR) eval-depth --model $$m --data data/campus_test --json runs/test_$$(basename $$m .pt).json --plot runs/test_$$(basename $$m .pt).png; done
 	for m in kitti linear ipbasic prior; do \
 	  $(DCR) eval-depth --model $$m --kitti ../shared/kitti_raw_sample --json runs/kitti_real_$$m.json --plot runs/kitti_real_$$m.png; done

@@ -21,6 +21,7 @@ from .sensors.projection import project_to_depth
 from .sensors.se3 import check_rigid, invert
 
 INPUTS = ("raw16", "raw64", "completed")
+LIDAR_RATE_HZ = 5.0  # the paper integrates lidar at 5 Hz
 
 
 @dataclass(frozen=True)

@@ -60,7 +60,7 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
     result["cuda_hz"] = result["cuda_peak_memory_mb"] = None
     if torch.cuda.is_available():
         torch.cuda.reset_peak_memory_stats()
-        gpu = DepthCompleter(build_network(arch), device="cuda")
+        gpu = DepthCompleter(net, device="cuda")
         # More warm-up (cuDNN chooses its algorithms on the first calls) and frames: they are cheap.
         result["cuda_hz"] = _time_frames(gpu, image, sparse, warmup + 3, repeats * 4)
         result["cuda_peak_memory_mb"] = torch.cuda.max_memory_allocated() / 2**20

@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
+
+from ..cli import write_json
 
 
 def _pair(text: str, order: str) -> tuple[int, int]:
@@ -142,8 +143,7 @@ def run_eval_depth(args) -> int:
     print(f"{Path(args.model).stem:<16} {result['n_frames']:>6} "
           + " ".join(f"{'-' if result[k] is None else fmt.format(result[k]):>{w}}" for (k, _, fmt), w in zip(METRIC_COLUMNS, widths))
           + ("       -" if sky is None else f"  {100 * sky:6.1f}%"))
-    Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-    Path(args.json).write_text(json.dumps(result, indent=2) + "\n")
+    write_json(args.json, result)
     if args.plot and shown is not None:
         from .figure import write_evaluation_figure
 
@@ -175,6 +175,5 @@ def run_bench_net(args) -> int:
         print(f"{arch:<10} {r['cpu_hz']:>8.2f} {r['cpu_precision']:>9} {r['cpu_hz_float32']:>8.2f} "
               f"{r['cpu_hz'] / r['cpu_hz_float32']:>5.2f}x {target:>7} {cuda:>8} {r['peak_memory_mb']:>8.0f}")
     if args.json:
-        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps(results, indent=2) + "\n")
+        write_json(args.json, results)
     return 0

@@ -9,6 +9,13 @@ def valid_mask(target: torch.Tensor) -> torch.Tensor:
     return torch.isfinite(target) & (target > 0)
 
 
+def _scored(target: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """(mask of valid pixels, target with 1 elsewhere): no NaN or 0 reaches a loss's arithmetic,
+    whose gradient would otherwise turn NaN even at the masked-out pixels."""
+    mask = valid_mask(target)
+    return mask, torch.where(mask, target, torch.ones_like(target))
+
+
 def _masked_mean(values: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
     # With no valid pixel the loss is 0 but still connected to the graph, so backward() works.
     return values[mask].sum() / mask.sum().clamp(min=1)
@@ -16,35 +23,33 @@ def _masked_mean(values: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
 
 def rel_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     """REL = mean(|y - f| / y): scale-free, so near and far pixels weigh alike."""
-    mask = valid_mask(target)
-    y = torch.where(mask, target, torch.ones_like(target))
+    mask, y = _scored(target)
     return _masked_mean((y - pred).abs() / y, mask)
 
 
 def l1_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     """mean |y - f| in metres."""
-    mask = valid_mask(target)
-    return _masked_mean((torch.nan_to_num(target) - pred).abs(), mask)
+    mask, y = _scored(target)
+    return _masked_mean((y - pred).abs(), mask)
 
 
 def l2_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     """mean (y - f)^2 in square metres (the MSE, not its root)."""
-    mask = valid_mask(target)
-    return _masked_mean((torch.nan_to_num(target) - pred) ** 2, mask)
+    mask, y = _scored(target)
+    return _masked_mean((y - pred) ** 2, mask)
 
 
 def log_l1_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     """mean |log y - log f|: REL to first order, but unbounded for underestimates (REL saturates at 1),
     so a network that puts the sky (256 m) at the nearest wall's depth keeps being pulled outwards."""
-    mask = valid_mask(target)
-    y = torch.where(mask, target, torch.ones_like(target))
+    mask, y = _scored(target)
     return _masked_mean((torch.log(y) - torch.log(pred.clamp(min=1e-6))).abs(), mask)
 
 
 def uncertainty_loss(pred: torch.Tensor, log_var: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     """L_unc = mean(|y - f|^2 / sigma^2 + log sigma^2), written in log sigma^2 for stability."""
-    mask = valid_mask(target)
-    return _masked_mean((torch.nan_to_num(target) - pred) ** 2 * torch.exp(-log_var) + log_var, mask)
+    mask, y = _scored(target)
+    return _masked_mean((y - pred) ** 2 * torch.exp(-log_var) + log_var, mask)
 
 
 DEPTH_LOSSES = {"rel": rel_loss, "logl1": log_l1_loss, "l1": l1_loss, "l2": l2_loss}

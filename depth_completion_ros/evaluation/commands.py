@@ -6,6 +6,8 @@ import argparse
 import json
 from pathlib import Path
 
+from ..cli import write_json
+
 
 def register(sub: argparse._SubParsersAction):
     p = sub.add_parser("map", help="build an occupancy map from a bag offline (lidar at 5 Hz, completed depth)")
@@ -42,7 +44,5 @@ def _eval_map(args) -> int:
     metrics = evaluate_map(OccupancyMap.load(path), args.gt)
     print(" ".join(f"{k}={v:.4g}" for k, v in metrics.items()))
     if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(metrics, indent=2))
-        print(f"wrote {args.json}")
+        print(f"wrote {write_json(args.json, metrics)}")
     return 0

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 
@@ -10,11 +9,11 @@ import numpy as np
 from tqdm import tqdm
 
 from ..bagio.frames import read_odometry, scan_frames
+from ..cli import write_json
 from ..mapping import MapConfig, OccupancyMap
-from ..pipeline import PipelineConfig, ReconstructionPipeline
+from ..pipeline import LIDAR_RATE_HZ, PipelineConfig, ReconstructionPipeline
 from ..sim.calibration import load_calibration
 
-LIDAR_RATE_HZ = 5.0  # the paper integrates lidar at 5 Hz
 SCAN_RATE_HZ = 10.0  # the Ouster and Velodyne spin rate of NCD, KITTI and the simulator
 
 
@@ -70,5 +69,5 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
         "free_volume_m3": occupancy.free_volume(), "occupied_volume_m3": occupancy.occupied_volume(),
         "memory_mb": occupancy.memory_bytes() / 2**20, "map_config": occupancy.config.to_dict(),
     }
-    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    write_json(out / "summary.json", summary)
     return summary

@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import argparse
-import json
 import time
 from pathlib import Path
+
+from ..cli import write_json
 
 
 def register(subparsers):
@@ -27,6 +28,7 @@ def _bench_map(args: argparse.Namespace) -> int:
     import numpy as np
     import octomap
 
+    from ..pipeline import LIDAR_RATE_HZ
     from ..sensors import beam_mask, points_from_range_image, transform_points
     from ..sim.render import render_range_image
     from ..sim.rigs import get_rig
@@ -38,10 +40,9 @@ def _bench_map(args: argparse.Namespace) -> int:
     if args.scans < 1 or not 1 <= args.octomap_scans <= args.scans:
         raise ValueError("need --scans >= 1 and 1 <= --octomap-scans <= --scans")
     config = MapConfig()
-    rate_hz = 5.0  # the paper integrates lidar at 5 Hz
-    seq = Sequence(get_rig("ncd"), args.seed, args.scans / rate_hz + 0.5)
+    seq = Sequence(get_rig("ncd"), args.seed, args.scans / LIDAR_RATE_HZ + 0.5)
     lidar, mount = seq.rig.lidar, seq.rig.cameras[0]
-    stamps = seq.stamps(rate_hz)[: args.scans]
+    stamps = seq.stamps(LIDAR_RATE_HZ)[: args.scans]
     poses = [seq.trajectory.at(s) for s in stamps]
     scans = [render_range_image(seq.raycaster, T, lidar) for T in poses]
     sparse = beam_mask(np.arange(lidar.rings), keep_every=4)[:, None]
@@ -115,6 +116,5 @@ def _bench_map(args: argparse.Namespace) -> int:
     results.update(scans=args.scans, octomap_scans=args.octomap_scans, seed=args.seed,
                    resolution=config.resolution, max_range=config.max_range, threads=config.threads)
     if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(results, indent=2) + "\n")
+        write_json(args.json, results)
     return 0
