@@ -15,6 +15,7 @@ COMMAND_MODULES = (
     "depth_completion_ros.completion.commands",
     "depth_completion_ros.mapping.commands",
     "depth_completion_ros.evaluation.commands",
+    "depth_completion_ros.planning.commands",
 )
 
 
@@ -29,7 +30,7 @@ def write_json(path, data) -> Path:
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="dcr",
-        description="depth_completion_ros: simulate NCD-style data, train and evaluate depth completion, build and score maps.",
+        description="depth_completion_ros: simulate NCD-style data, train and evaluate depth completion, build and score maps, plan paths.",
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for name in COMMAND_MODULES:

@@ -12,7 +12,7 @@ from depth_completion_ros.sensors import beam_mask, rings_from_scan_order
 
 def test_frames_split_rings_into_input_and_held_out_truth(kitti_sample_dir):
     sample = KittiSample(kitti_sample_dir)
-    assert len(sample) == 10
+    assert len(sample) == 40
     image, sparse, held_out = sample.frame(0)
     assert image.shape == sparse.shape == held_out.shape == (375, 1242) and image.dtype == np.uint8
     n_in, n_out = np.count_nonzero(sparse), np.count_nonzero(held_out)

@@ -394,7 +394,7 @@ def kitti(kitti_sample_dir):
 
 
 def test_kitti_scans_recover_64_rings_with_ring_0_on_top(kitti):
-    assert len(kitti) == 10
+    assert len(kitti) == 40  # the sample holds 40 consecutive frames (4 s at 10 Hz)
     for i in range(len(kitti)):
         points = kitti.scan(i)[:, :3]
         rings = rings_from_scan_order(points, expected_rings=64)

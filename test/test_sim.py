@@ -244,6 +244,36 @@ def test_simulate_refuses_an_existing_output(tmp_path):
     assert dcr(["simulate", "--out", str(tmp_path), "--duration", "0.5"]) == 2
 
 
+def test_planning_queries_lie_on_the_route_either_side_of_the_passage(simulated_bags):
+    from depth_completion_ros.sim.planning_queries import read_query
+
+    sim = simulated_bags["mcap"]
+    courtyard, passage = (read_query(sim.ground_truth, name) for name in ("courtyard", "passage"))
+    np.testing.assert_array_equal(courtyard["goal"], passage["start"])
+    assert courtyard["start_time_s"] == 0.0 < courtyard["goal_time_s"] == passage["start_time_s"] < passage["goal_time_s"]
+    world, rig = make_world(sim.seed), get_rig(sim.rig)
+    trajectory = make_trajectory(world, rig.platform, sim.seed, passage["goal_time_s"] + 5.0, START_NS)
+    for query in (courtyard, passage):
+        for end in ("start", "goal"):
+            at = trajectory.at(START_NS + int(query[f"{end}_time_s"] * 1e9))[:3, 3]
+            np.testing.assert_allclose(query[end], at, atol=2e-3)
+    entrance, corner = world.route[1], world.route[2]
+    # The passage starts in the courtyard before the entrance and ends in the lane past the corner.
+    assert passage["start"][1] > entrance[1] + 2.0 and passage["goal"][1] == pytest.approx(corner[1], abs=0.3)
+    assert passage["goal"][0] > corner[0] + 2.5
+    with pytest.raises(ValueError, match="no query 'roof'"):
+        read_query(sim.ground_truth, "roof")
+
+
+def test_camera_rate_thins_the_images(tmp_path):
+    bag = simulate(tmp_path / "thin", get_rig("ncd"), 0, 0.4, "mcap", survey_radius=2.0, camera_rate=5.0)
+    with AnyReader([bag]) as reader:
+        images = [t for c, t, _ in reader.messages() if c.msgtype == "sensor_msgs/msg/Image"]
+    assert len(images) == 2 and np.diff(images)[0] == pytest.approx(2e8, abs=1)
+    with pytest.raises(ValueError, match="camera rate"):
+        simulate(tmp_path / "fast", get_rig("ncd"), 0, 0.4, "mcap", camera_rate=30.0)
+
+
 # ---------------------------------------------------------------- the simulator
 
 

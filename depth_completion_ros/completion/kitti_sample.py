@@ -1,4 +1,4 @@
-"""The real KITTI raw sample (ten HDL-64E scans + left colour camera) as completion frames.
+"""The real KITTI raw sample (forty HDL-64E scans + left colour camera) as completion frames.
 
 Held-out evaluation on real data: the sparse input is every 4th ring of the scan (a 16-beam
 lidar), the ground truth is the projection of the remaining rings. Frames have the same

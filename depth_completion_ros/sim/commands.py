@@ -17,6 +17,7 @@ def _seeds(text: str) -> list[int]:
 
 def register(sub: argparse._SubParsersAction):
     from .rigs import RIGS
+    from .sequence import CAMERA_HZ
     from .world import WORLD_STYLES
 
     p = sub.add_parser("simulate", help="write an NCD-style bag of a procedural world, with exact ground truth")
@@ -27,6 +28,8 @@ def register(sub: argparse._SubParsersAction):
     p.add_argument("--format", choices=("mcap", "sqlite3", "ros1"), default="mcap")
     p.add_argument("--style", choices=sorted(WORLD_STYLES), help="world style (default: the rig's)")
     p.add_argument("--survey-radius", type=float, default=50.0, help="survey surfaces within this range of the path (m)")
+    p.add_argument("--camera-rate", type=float, default=CAMERA_HZ,
+                   help=f"camera frames per second (at most the RealSense's {CAMERA_HZ:g}; the pipeline uses 5)")
     p.add_argument("--no-contact-sheet", action="store_true", help="skip OUT/contact_sheet.png")
     p.set_defaults(func=_simulate)
 
@@ -53,7 +56,8 @@ def _simulate(args) -> int:
 
     if args.duration <= 0:
         raise ValueError(f"--duration must be positive, got {args.duration}")
-    bag = simulate(args.out, get_rig(args.rig), args.seed, args.duration, args.format, args.style, args.survey_radius)
+    bag = simulate(args.out, get_rig(args.rig), args.seed, args.duration, args.format, args.style, args.survey_radius,
+                   args.camera_rate)
     print(f"wrote {bag} and {args.out / 'ground_truth'}")
     if not args.no_contact_sheet:
         png = write_contact_sheet(bag, load_calibration(args.out / "ground_truth"), args.out / "contact_sheet.png")

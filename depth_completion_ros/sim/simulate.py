@@ -14,13 +14,16 @@ from tqdm import tqdm
 from ..bagio.poses import write_poses_csv
 from ..bagio.writer import BagWriter
 from ..msgs import OUSTER_POINT_DTYPE, array_to_cloud, array_to_image, camera_to_camera_info, matrix_to_odometry
+from .planning_queries import campus_queries, write_queries
 from .rigs import Rig
-from .sequence import CAMERA_HZ, CAMERA_OFFSET_NS, LIDAR_HZ, Sequence
+from .sequence import CAMERA_HZ, CAMERA_OFFSET_NS, LIDAR_HZ, START_NS, Sequence
+from .trajectory import make_trajectory
 
 ODOM_HZ = 50.0
 SURVEY_DENSITY = 2500.0  # points per m^2: 2 cm mean spacing, like the Leica survey of NCD
 SURVEY_RADIUS = 50.0  # survey what the map can see: surfaces within max range of the trajectory
 ODOM_TOPIC = "/ground_truth/odom"
+QUERY_HORIZON_S = 600.0  # planning queries come from this much of the route, whatever the bag's length
 
 
 def ouster_points(scan: dict) -> np.ndarray:
@@ -37,14 +40,20 @@ def ouster_points(scan: dict) -> np.ndarray:
 
 
 def simulate(out: Path, rig: Rig, seed: int, duration: float, fmt: str, style: str | None = None,
-             survey_radius: float = SURVEY_RADIUS) -> Path:
-    """Render the sequence into a bag at `out` and ground truth into `out/ground_truth`. Returns the bag path."""
+             survey_radius: float = SURVEY_RADIUS, camera_rate: float = CAMERA_HZ) -> Path:
+    """Render the sequence into a bag at `out` and ground truth into `out/ground_truth`. Returns the bag path.
+
+    `camera_rate` below the RealSense's 15 Hz renders fewer images (the pipeline takes one per camera
+    per 5 Hz scan), which is most of the simulator's time.
+    """
     out = Path(out)
     if out.exists():
         raise ValueError(f"{out} already exists; remove it or choose another --out")
+    if not 0 < camera_rate <= CAMERA_HZ:
+        raise ValueError(f"camera rate must lie in (0, {CAMERA_HZ}] Hz, got {camera_rate}")
     seq = Sequence(rig, seed, duration, style)
     lidar_stamps = seq.stamps(LIDAR_HZ)
-    camera_stamps = seq.stamps(CAMERA_HZ, CAMERA_OFFSET_NS)
+    camera_stamps = seq.stamps(camera_rate, CAMERA_OFFSET_NS)
     odom_stamps = seq.stamps(ODOM_HZ)
     bag_dir = out if fmt != "ros1" else out / f"{out.name}.bag"
     gt = out / "ground_truth"
@@ -147,3 +156,6 @@ def write_ground_truth(gt: Path, seq: Sequence, lidar_stamps: np.ndarray, survey
     }
     with open(gt / "calibration.yaml", "w") as f:
         yaml.safe_dump(calibration, f, sort_keys=False)
+    if seq.style == "campus":
+        route = make_trajectory(seq.world, rig.platform, seq.seed, QUERY_HORIZON_S, START_NS)
+        write_queries(gt, campus_queries(seq.world.route, route))
