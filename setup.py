@@ -24,6 +24,7 @@ setup(
     entry_points={
         "console_scripts": [
             "dcr = depth_completion_ros.cli:main",
+            "rrt_star_planner = depth_completion_ros.nodes.rrt_star_planner:main",
         ],
     },
 )

@@ -1,0 +1,1 @@
+"""The rclpy nodes: thin wrappers over the core (parameters in, core calls, messages out)."""

@@ -1,0 +1,122 @@
+"""rrt_star_planner: the RRT* planning service on the mapper's known free space.
+
+Subscribes to `map_voxels` (latched) and rebuilds the safe-space checker whenever a new map
+arrives, never per request; `odom` gives the robot's latest pose. Serves `plan_path`
+(nav_msgs/srv/GetPlan: an empty start frame means the robot's latest pose, `tolerance` is the goal
+tolerance) and publishes each found path on `planned_path`. No path: an empty plan and one log
+line with the outcome.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from nav_msgs.msg import Odometry, Path
+from nav_msgs.srv import GetPlan
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.node import Node
+from sensor_msgs.msg import PointCloud2
+
+from ..msgs import RclpyTypes, cloud_to_leaves, matrix_to_pose_stamped, pose_msg_to_matrix, stamp_to_ns
+from ..planning import SafeSpace, plan
+from .common import LATCHED_QOS, SENSOR_QOS, Diagnostics, spin
+
+PARAMETERS = {  # name: (default, description)
+    "frame_id": ("map", "frame of the map, the requests and the paths"),
+    "robot_radius": (0.3, "metres: the robot is a sphere that may only enter known free space"),
+    "time_budget": (5.0, "seconds of RRT* per request"),
+    "iterations": (0, "stop RRT* after this many iterations if sooner (0: time only); reproducible for a seed"),
+    "seed": (0, "OMPL random seed"),
+    "range": (0.0, "RRT* range in metres (0: 5 % of the space's extent)"),
+    "planning_resolution": (0.0, "planning cell in metres, a multiple of the map's voxel (0: the voxel)"),
+    "unknown_is_free": (False, "treat unknown space as free (for comparison only)"),
+    "use_z_band": (False, "keep the robot's centre between z_min and z_max (ground robots)"),
+    "z_min": (0.0, "lowest centre height in metres when use_z_band"),
+    "z_max": (2.0, "highest centre height in metres when use_z_band"),
+}
+
+
+class RrtStarPlanner(Node):
+    def __init__(self, **node_options):
+        super().__init__("rrt_star_planner", **node_options)
+        for name, (default, description) in PARAMETERS.items():
+            self.declare_parameter(name, default, ParameterDescriptor(description=description))
+        self.p = {name: self.get_parameter(name).value for name in PARAMETERS}
+        if not self.p["robot_radius"] >= 0 or not self.p["time_budget"] > 0:
+            raise ValueError(f"robot_radius must be >= 0 and time_budget > 0, got {self.p['robot_radius']}, "
+                             f"{self.p['time_budget']}")
+        self.types = RclpyTypes()
+        self.diagnostics = Diagnostics(self)
+        self.space: SafeSpace | None = None
+        self.map_stamp_ns: int | None = None
+        self.robot_pose: np.ndarray | None = None
+        self.path_publisher = self.create_publisher(Path, "planned_path", LATCHED_QOS)
+        self.create_subscription(PointCloud2, "map_voxels", self.on_map, LATCHED_QOS)
+        self.create_subscription(Odometry, "odom", self.on_odom, SENSOR_QOS)
+        self.create_service(GetPlan, "plan_path", self.on_plan)
+        self.get_logger().info(f"waiting for map_voxels; robot radius {self.p['robot_radius']} m")
+
+    def on_map(self, msg: PointCloud2):
+        self.diagnostics.count("maps_in")
+        t0 = time.perf_counter()
+        try:
+            centres, sizes, log_odds = cloud_to_leaves(msg)
+            z_range = (self.p["z_min"], self.p["z_max"]) if self.p["use_z_band"] else None
+            resolution = self.p["planning_resolution"] or None
+            space = SafeSpace(centres, sizes, log_odds, float(sizes.min()) if len(sizes) else 1.0,
+                              self.p["robot_radius"], resolution=resolution,
+                              unknown_is_free=self.p["unknown_is_free"], z_range=z_range)
+        except ValueError as exc:
+            self.diagnostics.malformed("map_voxels", exc)
+            return
+        self.space, self.map_stamp_ns = space, stamp_to_ns(msg.header.stamp)
+        self.diagnostics.latency(time.perf_counter() - t0)
+        self.get_logger().info(f"checker rebuilt from {len(sizes)} leaves in {time.perf_counter() - t0:.2f} s "
+                               f"({int(space.safe.sum())} safe cells)")
+
+    def on_odom(self, msg: Odometry):
+        try:
+            self.robot_pose = pose_msg_to_matrix(msg)
+        except ValueError as exc:
+            self.diagnostics.malformed("odom", exc)
+
+    def on_plan(self, request: GetPlan.Request, response: GetPlan.Response) -> GetPlan.Response:
+        self.diagnostics.count("requests")
+        now_ns = self.get_clock().now().nanoseconds
+        response.plan.header.frame_id = self.p["frame_id"]
+        response.plan.header.stamp = self.get_clock().now().to_msg()
+        if self.space is None:
+            self.get_logger().warning("plan_path: no map received yet on map_voxels")
+            return response
+        for name, pose in (("start", request.start), ("goal", request.goal)):
+            frame = pose.header.frame_id
+            if frame not in ("", self.p["frame_id"]):
+                self.get_logger().warning(f"plan_path: {name} is in frame {frame!r}, plans are in {self.p['frame_id']!r}")
+                return response
+        if request.start.header.frame_id == "":
+            if self.robot_pose is None:
+                self.get_logger().warning("plan_path: empty start frame but no pose received yet on odom")
+                return response
+            start = self.robot_pose[:3, 3]
+        else:
+            start = pose_msg_to_matrix(request.start)[:3, 3]
+        goal = pose_msg_to_matrix(request.goal)[:3, 3]
+        result = plan(self.space, start, goal, time_budget=self.p["time_budget"], seed=self.p["seed"],
+                      range_m=self.p["range"] or None, goal_tolerance=max(0.0, float(request.tolerance)),
+                      iterations=self.p["iterations"] or None)
+        self.diagnostics.count(f"plans_{result.outcome}")
+        if not result.found:
+            self.get_logger().info(f"plan_path: {result.outcome}: {result.message}")
+            return response
+        orientation = np.eye(4)
+        for waypoint in result.waypoints:
+            orientation[:3, 3] = waypoint
+            response.plan.poses.append(matrix_to_pose_stamped(orientation, self.p["frame_id"], now_ns, self.types))
+        self.path_publisher.publish(response.plan)
+        self.get_logger().info(f"plan_path: {result.message}")
+        return response
+
+
+def main(args=None):
+    spin(RrtStarPlanner, args)
