@@ -39,6 +39,13 @@ def test_map_writes_a_loadable_map_mesh_and_summary(raw_maps):
         assert occ.free_volume() == pytest.approx(summary["free_volume_m3"])
 
 
+def test_map_until_integrates_only_the_first_seconds(raw_maps, tmp_path):
+    bag, maps = raw_maps
+    summary = build_map(bag.root, tmp_path / "early", "raw16", until_s=0.2)
+    assert summary["scans"] == 2 and summary["until_s"] == 0.2  # the scans at 0 and 0.2 s
+    assert summary["free_volume_m3"] < maps["raw16"][1]["free_volume_m3"]
+
+
 def test_sixty_four_beams_see_more_free_space_than_sixteen(raw_maps):
     _, maps = raw_maps
     assert maps["raw64"][1]["free_volume_m3"] > 1.2 * maps["raw16"][1]["free_volume_m3"]

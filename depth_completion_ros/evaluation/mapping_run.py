@@ -18,8 +18,10 @@ SCAN_RATE_HZ = 10.0  # the Ouster and Velodyne spin rate of NCD, KITTI and the s
 
 
 def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", model: str = "default",
-              rho: float = 2.0, calibration: Path | None = None, map_config: MapConfig | None = None) -> dict:
-    """Integrate every selected frame of `bag` and write OUT/map.npz, OUT/mesh.ply and OUT/summary.json."""
+              rho: float = 2.0, calibration: Path | None = None, map_config: MapConfig | None = None,
+              until_s: float | None = None) -> dict:
+    """Integrate every selected frame of `bag` (up to `until_s` seconds after its first scan) and write
+    OUT/map.npz, OUT/mesh.ply and OUT/summary.json."""
     bag = Path(bag)
     calib = load_calibration(calibration or bag / "ground_truth")
     selected = calib.cameras if cameras == "all" else [c for c in calib.cameras if c.name == cameras]
@@ -39,7 +41,11 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     every = max(1, round(SCAN_RATE_HZ / LIDAR_RATE_HZ))
     timings = {"scan_s": [], "camera_s": []}
     frames = 0
+    first_ns = None
     for frame in tqdm(scan_frames(bag, calib.lidar_topic, camera_topics, every), desc=f"map {input_kind}", unit="scan"):
+        first_ns = frame.stamp_ns if first_ns is None else first_ns
+        if until_s is not None and frame.stamp_ns - first_ns > until_s * 1e9:
+            break
         if not trajectory.covers(frame.stamp_ns):
             continue
         T_world_lidar = trajectory.at(frame.stamp_ns)
@@ -62,7 +68,7 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     occupancy.write_mesh(out / "mesh.ply")
     summary = {
         "bag": str(bag), "input": input_kind, "cameras": [c.name for c in selected] if pipeline.uses_cameras else [],
-        "model": model if pipeline.uses_cameras else None, "rho": rho, "scans": frames,
+        "model": model if pipeline.uses_cameras else None, "rho": rho, "until_s": until_s, "scans": frames,
         "camera_frames": len(timings["camera_s"]),
         "mean_scan_s": float(np.mean(timings["scan_s"])),
         "mean_camera_s": float(np.mean(timings["camera_s"])) if timings["camera_s"] else None,

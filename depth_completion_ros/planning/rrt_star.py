@@ -1,8 +1,9 @@
 """RRT* (OMPL) through known free space: the paper's planning experiment, arrays in and out.
 
 OMPL's RRT* plans in R^3 for a path-length objective; its motion checks go to SafeSpace in one
-vectorised call per motion (never a Python call per interpolated state). The solution is
-simplified, interpolated and every segment re-checked before it is returned.
+call per motion (an exact traversal of the grid cells, never a Python call per interpolated
+state). The solution is simplified, interpolated and every segment re-checked before it is
+returned.
 """
 
 from __future__ import annotations
@@ -154,14 +155,18 @@ def plan(space, start, goal, robot_radius: float = 0.3, time_budget: float = 5.0
     if exact:
         path = problem.getSolutionPath()
         og.PathSimplifier(si).simplifyMax(path)
-        length = path.length()
-        path.interpolate(max(path.getStateCount(), int(np.ceil(length / WAYPOINT_SPACING_M)) + 1))
+        vertices = np.array([_xyz(s) for s in path.getStates()])
+        path.interpolate(max(path.getStateCount(), int(np.ceil(path.length() / WAYPOINT_SPACING_M)) + 1))
         waypoints = np.array([_xyz(s) for s in path.getStates()])
     result.planning_s = time.perf_counter() - t0
     if not exact:
         result.message = (f"no path within {time_budget} s ({result.iterations} RRT* iterations) through known free "
                           f"space for a robot of radius {space.robot_radius} m")
         return result
+    if not np.all(space.segments_valid(waypoints[:-1], waypoints[1:])):
+        # Interpolated states land a rounding error off the checked segments, which can tip one onto
+        # a cell boundary: return the checked vertices themselves.
+        waypoints = vertices
     if not np.all(space.segments_valid(waypoints[:-1], waypoints[1:])):
         raise RuntimeError("OMPL returned a path whose segments fail the collision check")
     result.outcome, result.waypoints = "found", waypoints

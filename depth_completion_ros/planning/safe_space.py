@@ -89,6 +89,38 @@ def _clear_cells(passable, radius_cells):
     return clear
 
 
+@njit(cache=True, nogil=True)
+def _segments_clear(safe, a, b):
+    """Whether every grid cell that each segment a[i] -> b[i] (in cell units) passes through is safe:
+    an exact voxel traversal (Amanatides and Woo), so any part of a clear segment is clear too."""
+    out = np.ones(len(a), np.bool_)
+    cell = np.empty(3, np.int64)
+    step = np.empty(3, np.int64)
+    t_max = np.empty(3)
+    t_delta = np.empty(3)
+    for i in range(len(a)):
+        for k in range(3):
+            cell[k] = int(np.floor(a[i, k]))
+            d = b[i, k] - a[i, k]
+            if d > 0:
+                step[k], t_max[k], t_delta[k] = 1, (cell[k] + 1 - a[i, k]) / d, 1.0 / d
+            elif d < 0:
+                step[k], t_max[k], t_delta[k] = -1, (cell[k] - a[i, k]) / d, -1.0 / d
+            else:
+                step[k], t_max[k], t_delta[k] = 0, np.inf, np.inf
+        while True:
+            if not (0 <= cell[0] < safe.shape[0] and 0 <= cell[1] < safe.shape[1] and 0 <= cell[2] < safe.shape[2]) \
+                    or not safe[cell[0], cell[1], cell[2]]:
+                out[i] = False
+                break
+            k = 0 if t_max[0] <= t_max[1] and t_max[0] <= t_max[2] else (1 if t_max[1] <= t_max[2] else 2)
+            if t_max[k] > 1.0:
+                break
+            cell[k] += step[k]
+            t_max[k] += t_delta[k]
+    return out
+
+
 class SafeSpace:
     """Collision checker for a spherical robot on an occupancy map's observed leaves.
 
@@ -184,13 +216,12 @@ class SafeSpace:
         return inside & self.safe[idx[:, 0], idx[:, 1], idx[:, 2]]
 
     def segments_valid(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        """Validity of each straight motion a[i] -> b[i], from states at most half a map voxel apart."""
+        """Validity of each straight motion a[i] -> b[i]: every state along it is valid (every grid
+        cell it passes through is checked, however short its stretch in the cell)."""
         a, b = np.asarray(a, np.float64).reshape(-1, 3), np.asarray(b, np.float64).reshape(-1, 3)
-        steps = np.maximum(np.ceil(np.linalg.norm(b - a, axis=1) / (0.5 * self.map_resolution)), 1).astype(np.int64)
-        owner = np.repeat(np.arange(len(a)), steps + 1)
-        t = (np.arange(len(owner)) - np.repeat(np.cumsum(steps + 1) - (steps + 1), steps + 1)) / steps[owner]
-        ok = self.is_valid(a[owner] + t[:, None] * (b - a)[owner])
-        return np.logical_and.reduceat(ok, np.cumsum(steps + 1) - (steps + 1)) if len(a) else np.ones(0, bool)
+        if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
+            return np.zeros(len(a), bool)
+        return _segments_clear(self.safe, a / self.resolution - self.origin_cell, b / self.resolution - self.origin_cell)
 
     def nearest_valid(self, point: np.ndarray, tolerance: float) -> np.ndarray | None:
         """The valid cell centre nearest to `point` within `tolerance` metres, or None."""
