@@ -4,7 +4,7 @@ Names load on first use (PEP 562) so that `dcr --help`, which imports mapping.co
 pay for numba.
 """
 
-import importlib
+from .. import lazy_exports
 
 _EXPORTS = {
     "MapConfig": ".config",
@@ -16,8 +16,4 @@ _EXPORTS = {
 }
 __all__ = sorted(_EXPORTS)
 
-
-def __getattr__(name):
-    if name not in _EXPORTS:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    return getattr(importlib.import_module(_EXPORTS[name], __name__), name)
+__getattr__ = lazy_exports(__name__, _EXPORTS)

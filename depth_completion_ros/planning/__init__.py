@@ -3,7 +3,7 @@
 Names load on first use (PEP 562) so that `dcr --help` does not pay for numba or OMPL.
 """
 
-import importlib
+from .. import lazy_exports
 
 _EXPORTS = {
     "SafeSpace": ".safe_space",
@@ -12,8 +12,4 @@ _EXPORTS = {
 }
 __all__ = sorted(_EXPORTS)
 
-
-def __getattr__(name):
-    if name not in _EXPORTS:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    return getattr(importlib.import_module(_EXPORTS[name], __name__), name)
+__getattr__ = lazy_exports(__name__, _EXPORTS)
