@@ -172,6 +172,8 @@ class SafeSpace:
             reach = int(np.ceil((self.robot_radius + self.margin) / map_resolution)) + factor
             lo_voxel[2] = max(lo_voxel[2], int(np.floor(z_lo / map_resolution)) - reach)
             hi_voxel[2] = min(hi_voxel[2], int(np.ceil(z_hi / map_resolution)) + reach)
+            in_band = (first[:, 2] + extent > lo_voxel[2] - factor) & (first[:, 2] < hi_voxel[2] + factor)
+            first, extent, log_odds = first[in_band], extent[in_band], log_odds[in_band]
         # One unknown cell of padding all round: beyond the box nothing is known.
         self.origin_cell = np.floor_divide(lo_voxel, factor) - 1
         origin = self.origin_cell * factor  # in map voxels
