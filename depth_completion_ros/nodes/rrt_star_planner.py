@@ -64,7 +64,7 @@ class RrtStarPlanner(Node):
             centres, sizes, log_odds = cloud_to_leaves(msg)
             z_range = (self.p["z_min"], self.p["z_max"]) if self.p["use_z_band"] else None
             resolution = self.p["planning_resolution"] or None
-            space = SafeSpace(centres, sizes, log_odds, float(sizes.min()) if len(sizes) else 1.0,
+            space = SafeSpace(centres, sizes, log_odds, float(sizes.min()),  # the finest leaf is the voxel
                               self.p["robot_radius"], resolution=resolution,
                               unknown_is_free=self.p["unknown_is_free"], z_range=z_range)
         except ValueError as exc:

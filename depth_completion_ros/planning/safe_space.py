@@ -26,11 +26,11 @@ def _rasterise(first, extent, is_free, origin, factor, free_count, occupied):
     """Add every leaf (min corner `first` and edge `extent` in map voxels) to the planning cells it
     overlaps: the overlap volume (in voxels) to free_count for free leaves, a flag for occupied ones."""
     shape = free_count.shape
+    lo = np.empty(3, np.int64)
+    c0 = np.empty(3, np.int64)
+    c1 = np.empty(3, np.int64)
     for i in range(len(first)):
         n = extent[i]
-        lo = np.empty(3, np.int64)
-        c0 = np.empty(3, np.int64)
-        c1 = np.empty(3, np.int64)
         for a in range(3):
             lo[a] = first[i, a] - origin[a]
             c0[a] = max(lo[a] // factor, 0)
