@@ -16,6 +16,7 @@ COMMAND_MODULES = (
     "depth_completion_ros.mapping.commands",
     "depth_completion_ros.evaluation.commands",
     "depth_completion_ros.planning.commands",
+    "depth_completion_ros.nodes.launch",
 )
 
 

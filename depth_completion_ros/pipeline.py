@@ -35,12 +35,25 @@ class PipelineConfig:
         if self.keep_every_nth_ring < 1:
             raise ValueError(f"keep_every_nth_ring must be >= 1, got {self.keep_every_nth_ring}")
 
+    def kept_returns(self, xyz: np.ndarray, rings: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Finite returns of the beams this input keeps (all 64 for raw64): N x 3 points and their rings.
+
+        Keeping is idempotent (kept rings keep their indices), so a cloud already thinned by the sync
+        node passes through unchanged."""
+        xyz = np.asarray(xyz, dtype=np.float32).reshape(-1, 3)
+        rings = np.asarray(rings).reshape(-1)
+        valid = np.all(np.isfinite(xyz), axis=1) & (np.einsum("ij,ij->i", xyz, xyz) > 0)
+        if self.input != "raw64":
+            valid &= beam_mask(rings, self.keep_every_nth_ring)
+        return xyz[valid], rings[valid]
+
 
 class ReconstructionPipeline:
+    """The map and the steps that feed it. `completer` may be left out where the completion runs
+    elsewhere (the mapper node fuses what the depth_completion node sends)."""
+
     def __init__(self, occupancy: OccupancyMap, lidar: SphericalLidar, config: PipelineConfig = PipelineConfig(),
                  completer=None):
-        if config.input == "completed" and completer is None:
-            raise ValueError("input 'completed' needs a depth completer (a network or a baseline)")
         self.map = occupancy
         self.lidar = lidar
         self.config = config
@@ -50,30 +63,29 @@ class ReconstructionPipeline:
     def uses_cameras(self) -> bool:
         return self.config.input == "completed"
 
-    def sparse_points(self, xyz: np.ndarray, rings: np.ndarray) -> np.ndarray:
-        """Returns of the beams this pipeline keeps (all 64 for raw64), N x 3 in the lidar frame."""
-        xyz = np.asarray(xyz, dtype=np.float32).reshape(-1, 3)
-        rings = np.asarray(rings).reshape(-1)
-        valid = np.all(np.isfinite(xyz), axis=1) & (np.einsum("ij,ij->i", xyz, xyz) > 0)
-        if self.config.input != "raw64":
-            valid &= beam_mask(rings, self.config.keep_every_nth_ring)
-        return xyz[valid], rings[valid]
-
     def integrate_scan(self, xyz: np.ndarray, rings: np.ndarray, T_world_lidar: np.ndarray) -> int:
         """Fuse one scan (organised or not) of the kept beams; returns the number of returns used."""
-        points, kept_rings = self.sparse_points(xyz, rings)
+        points, kept_rings = self.config.kept_returns(xyz, rings)
         if np.any(kept_rings >= self.lidar.rings) or np.any(kept_rings < 0):
             raise ValueError(f"ring indices must lie in [0, {self.lidar.rings}) for lidar {self.lidar.name!r}")
         ranges = range_image_from_points(points, self.lidar, kept_rings)
         self.map.integrate_scan(ranges, self.lidar, T_world_lidar)
         return len(points)
 
-    def integrate_camera(self, image: np.ndarray, camera: PinholeCamera, T_world_cam: np.ndarray,
-                         xyz: np.ndarray, rings: np.ndarray, T_world_lidar: np.ndarray):
-        """Complete the sparse projection of a scan in one camera and fuse it. Returns (sparse, depth, sigma)."""
-        T_cam_lidar = invert(check_rigid(T_world_cam, "T_world_cam")) @ check_rigid(T_world_lidar, "T_world_lidar")
-        points, _ = self.sparse_points(xyz, rings)
-        sparse = project_to_depth(points, T_cam_lidar, camera, max_range=self.map.config.max_range)
-        depth, sigma = self.completer.complete(image, sparse)
+    def fuse_completion(self, depth: np.ndarray, sigma: np.ndarray, camera: PinholeCamera, T_world_cam: np.ndarray):
+        """Fuse completed depth and its sigma; pixels with sigma > rho * sigma(d) are rejected by the map."""
         self.map.integrate_depth(depth, sigma, camera, T_world_cam)
-        return sparse, depth, sigma
+
+    def integrate_cameras(self, views: list, xyz: np.ndarray, rings: np.ndarray, T_world_lidar: np.ndarray) -> list:
+        """Complete the sparse projection of a scan in every camera of `views` [(image, camera, T_world_cam)]
+        as one batch, and fuse each. Returns [(sparse, depth, sigma)] in the order of `views`."""
+        if self.completer is None:
+            raise ValueError("integrating camera images needs a depth completer (a network or a baseline)")
+        points, _ = self.config.kept_returns(xyz, rings)
+        sparses = [project_to_depth(points, invert(check_rigid(T_world_cam, "T_world_cam")) @ check_rigid(T_world_lidar, "T_world_lidar"),
+                                    camera, max_range=self.map.config.max_range)
+                   for _, camera, T_world_cam in views]
+        completions = self.completer.complete_batch([image for image, _, _ in views], sparses)
+        for (_, camera, T_world_cam), (depth, sigma) in zip(views, completions):
+            self.fuse_completion(depth, sigma, camera, T_world_cam)
+        return [(sparse, depth, sigma) for sparse, (depth, sigma) in zip(sparses, completions)]

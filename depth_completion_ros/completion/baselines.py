@@ -11,7 +11,7 @@ import numpy as np
 from scipy import ndimage
 from scipy.interpolate import LinearNDInterpolator
 
-from .inputs import check_frame
+from .inputs import ImageByImage, check_frame
 from .sigma import linear_sigma
 
 
@@ -23,7 +23,7 @@ def fill_nearest(depth: np.ndarray, filled: np.ndarray) -> np.ndarray:
     return depth[tuple(idx)]
 
 
-class LinearInterpolation:
+class LinearInterpolation(ImageByImage):
     """Linear interpolation on the Delaunay triangulation of the sparse pixels; outside their
     convex hull the nearest filled pixel's depth is used."""
 
@@ -46,7 +46,7 @@ _DIAMOND_5 = np.array(
 )
 
 
-class IPBasic:
+class IPBasic(ImageByImage):
     """IP-Basic (Ku et al. 2018, "fill_in_fast" with extrapolation and bilateral blur).
 
     Depth is inverted (offset - d) so that dilation prefers near points, then dilated with a

@@ -86,17 +86,24 @@ class DepthCompleter:
 
     def complete(self, image: np.ndarray, sparse: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Dense depth and sigma (float32 H x W, metres) from a grey uint8 image and sparse depth."""
-        image, sparse = check_frame(image, sparse)
+        return self.complete_batch([image], [sparse])[0]
+
+    def complete_batch(self, images: list, sparses: list) -> list:
+        """[(depth, sigma)] for frames of one size in one forward pass (the cameras of one stamp)."""
+        frames = [check_frame(image, sparse) for image, sparse in zip(images, sparses)]
+        if len({image.shape for image, _ in frames}) > 1:
+            return [self.complete_batch([image], [sparse])[0] for image, sparse in frames]
         autocast = torch.autocast(self.device.type, dtype=self.dtype, enabled=self.dtype != torch.float32)
         with torch.inference_mode(), autocast:
             # Copies, so read-only (e.g. from ROS message buffers) or flipped arrays are fine.
-            x = torch.tensor(np.ascontiguousarray(image), device=self.device)[None, None].float()
-            d = torch.tensor(np.ascontiguousarray(sparse), device=self.device)[None, None]
+            x = torch.tensor(np.stack([image for image, _ in frames]), device=self.device)[:, None].float()
+            d = torch.tensor(np.stack([sparse for _, sparse in frames]), device=self.device)[:, None]
             depth, log_var = self.net(
                 x.contiguous(memory_format=torch.channels_last), d.contiguous(memory_format=torch.channels_last)
             )
             sigma = torch.exp(0.5 * log_var)
-        return depth[0, 0].cpu().numpy(), sigma[0, 0].cpu().numpy()
+        depth, sigma = depth[:, 0].float().cpu().numpy(), sigma[:, 0].float().cpu().numpy()
+        return list(zip(depth, sigma))
 
 
 def make_completer(name: str, device: str = "auto", precision: str = "auto"):

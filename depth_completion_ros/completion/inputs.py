@@ -17,3 +17,10 @@ def check_frame(image: np.ndarray, sparse: np.ndarray) -> tuple[np.ndarray, np.n
     if not np.all(np.isfinite(sparse)) or np.any(sparse < 0):
         raise ValueError("sparse depth must be finite and >= 0 (0 = no return)")
     return image, sparse.astype(np.float32, copy=False)
+
+
+class ImageByImage:
+    """`complete_batch` for methods that complete one image at a time (the classical baselines)."""
+
+    def complete_batch(self, images: list, sparses: list) -> list:
+        return [self.complete(image, sparse) for image, sparse in zip(images, sparses)]

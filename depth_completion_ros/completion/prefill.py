@@ -15,7 +15,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from .inputs import check_frame
+from .inputs import ImageByImage, check_frame
 from .sigma import linear_sigma
 
 _FAR = 1.0e4  # metres; inverted depth (FAR - d) makes max-pooling pick the nearest return
@@ -55,7 +55,7 @@ def lidar_prior(sparse: torch.Tensor, ring_gap_px: int = 5, min_depth: float = 0
     return torch.where(result > 0, 1.0 / result.clamp(min=1e-6), torch.zeros_like(result))
 
 
-class RingPrior:
+class RingPrior(ImageByImage):
     """The prior alone as a completion baseline (what the networks refine), with the linear sigma model."""
 
     name = "prior"

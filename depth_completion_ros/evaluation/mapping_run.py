@@ -39,7 +39,7 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     camera_topics = {c.name: (c.image_topic, c.info_topic) for c in selected} if pipeline.uses_cameras else {}
     extrinsics = {c.name: c.T_lidar_cam for c in selected}
     every = max(1, round(SCAN_RATE_HZ / LIDAR_RATE_HZ))
-    timings = {"scan_s": [], "camera_s": []}
+    timings = {"scan_s": [], "camera_s": [], "camera_frames": 0}
     frames = 0
     first_ns = None
     for frame in tqdm(scan_frames(bag, calib.lidar_topic, camera_topics, every), desc=f"map {input_kind}", unit="scan"):
@@ -52,13 +52,13 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
         t0 = time.perf_counter()
         pipeline.integrate_scan(frame.xyz, frame.rings, T_world_lidar)
         timings["scan_s"].append(time.perf_counter() - t0)
-        for name, (stamp, image, camera) in frame.images.items():
-            if not trajectory.covers(stamp):
-                continue
-            T_world_cam = trajectory.at(stamp) @ extrinsics[name]
+        views = [(image, camera, trajectory.at(stamp) @ extrinsics[name])
+                 for name, (stamp, image, camera) in frame.images.items() if trajectory.covers(stamp)]
+        if views:
             t0 = time.perf_counter()
-            pipeline.integrate_camera(image, camera, T_world_cam, frame.xyz, frame.rings, T_world_lidar)
-            timings["camera_s"].append(time.perf_counter() - t0)
+            pipeline.integrate_cameras(views, frame.xyz, frame.rings, T_world_lidar)
+            timings["camera_s"].append((time.perf_counter() - t0) / len(views))
+            timings["camera_frames"] += len(views)
         frames += 1
     if frames == 0:
         raise ValueError(f"{bag}: no scans inside the pose trajectory")
@@ -69,7 +69,7 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     summary = {
         "bag": str(bag), "input": input_kind, "cameras": [c.name for c in selected] if pipeline.uses_cameras else [],
         "model": model if pipeline.uses_cameras else None, "rho": rho, "until_s": until_s, "scans": frames,
-        "camera_frames": len(timings["camera_s"]),
+        "camera_frames": timings["camera_frames"],
         "mean_scan_s": float(np.mean(timings["scan_s"])),
         "mean_camera_s": float(np.mean(timings["camera_s"])) if timings["camera_s"] else None,
         "free_volume_m3": occupancy.free_volume(), "occupied_volume_m3": occupancy.occupied_volume(),

@@ -3,16 +3,70 @@
 from __future__ import annotations
 
 from collections import Counter
+from pathlib import Path
 
+import numpy as np
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.executors import ExternalShutdownException
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
-SENSOR_QOS = QoSProfile(depth=5, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)
+from ..sensors.se3 import check_rigid
+from ..sim.calibration import load_calibration
+
+# Sensor inputs keep the last few messages; a bag player in lockstep sends bursts of a few per topic.
+SENSOR_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)
+# Poses come at 50 Hz and are interpolated over: keep a second of them.
+POSE_QOS = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)
 # Map outputs are latched: a subscriber that joins late gets the latest map at once.
 LATCHED_QOS = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+# Parameters the nodes of one rig share (the `/**` section of a config file); defaults in one place.
+RIG_PARAMETERS = {  # name: (default, description)
+    "input": ("completed", "what the map fuses: raw16 | raw64 | completed (16 beams + completed camera depth)"),
+    "lidar_topic": ("/os1_cloud_node/points", "the lidar's PointCloud2 topic"),
+    "odometry_topic": ("/ground_truth/odom", "nav_msgs/Odometry of the lidar in the map frame"),
+    "map_frame": ("map", "frame of the map, the poses and the paths"),
+    "camera_namespaces": (["/camera/infra1"], "namespaces with image_rect_raw and camera_info, in fusion order"),
+    "camera_extrinsics": (None, "T_lidar_cam of every camera, 16 row-major numbers each (else calibration_file)"),
+    "calibration_file": ("", "a calibration.yaml (as `dcr simulate` writes) giving the cameras' extrinsics"),
+    "keep_every_nth_ring": (4, "beams kept for the sparse lidar: every n-th ring (64 -> 16 beams)"),
+    "every_nth_scan": (2, "scans integrated: every n-th (10 Hz lidar -> the paper's 5 Hz)"),
+    "sync_slop": (0.05, "seconds: images and scans match when their stamps differ by less"),
+    "max_range": (50.0, "metres: only depth within this range is projected and integrated"),
+}
+
+
+def declare_parameters(node, parameters: dict) -> dict:
+    """Declare {name: (default, description)} with descriptors and return their values.
+
+    A None default declares a dynamically typed parameter that may stay unset."""
+    for name, (default, description) in parameters.items():
+        node.declare_parameter(name, default, ParameterDescriptor(description=description,
+                                                                  dynamic_typing=default is None))
+    return {name: node.get_parameter(name).value for name in parameters}
+
+
+def camera_extrinsics(namespaces: list[str], flat, calibration_file: str) -> dict[str, np.ndarray]:
+    """T_lidar_cam of every camera namespace: from 16 numbers per camera, or from a calibration.yaml."""
+    if flat is not None and len(flat) > 0:
+        values = np.asarray(flat, dtype=float)
+        if values.size != 16 * len(namespaces):
+            raise ValueError(f"camera_extrinsics needs 16 numbers per camera ({16 * len(namespaces)} for "
+                             f"{len(namespaces)} cameras), got {values.size}")
+        return {ns: check_rigid(T, f"camera_extrinsics of {ns}") for ns, T in zip(namespaces, values.reshape(-1, 4, 4))}
+    if not calibration_file:
+        raise ValueError("no extrinsics: set camera_extrinsics or calibration_file")
+    if not Path(calibration_file).exists():
+        raise ValueError(f"calibration_file {calibration_file} does not exist")
+    by_namespace = {c.image_topic.rsplit("/", 1)[0]: c.T_lidar_cam for c in load_calibration(calibration_file).cameras}
+    missing = [ns for ns in namespaces if ns not in by_namespace]
+    if missing:
+        raise ValueError(f"{calibration_file} has no camera for {missing} (it has {sorted(by_namespace)})")
+    return {ns: check_rigid(by_namespace[ns], f"T_lidar_cam of {ns}") for ns in namespaces}
 
 
 class Diagnostics:

@@ -93,3 +93,42 @@ class PoseTrajectory:
             for k in range(3):
                 out[:, k, 3] = np.interp(t, self._times, self.poses[:, k, 3])
         return out[0] if np.ndim(stamp_ns) == 0 else out
+
+
+class PoseBuffer:
+    """The newest poses of a live odometry stream (at most `max_poses`), interpolated like PoseTrajectory."""
+
+    def __init__(self, max_poses: int = 3000):
+        self.stamps_ns = np.empty(0, np.int64)
+        self.poses = np.empty((0, 4, 4))
+        self.max_poses = max_poses
+
+    def __len__(self) -> int:
+        return len(self.stamps_ns)
+
+    def clear(self):
+        self.__init__(self.max_poses)
+
+    @property
+    def latest_ns(self) -> int | None:
+        return int(self.stamps_ns[-1]) if len(self.stamps_ns) else None
+
+    def append(self, stamp_ns: int, pose: np.ndarray):
+        """Add the newest pose; ValueError if its stamp is not after the last one's."""
+        if len(self.stamps_ns) and stamp_ns <= self.stamps_ns[-1]:
+            raise ValueError(f"pose stamp {stamp_ns} ns is not after the previous {self.stamps_ns[-1]} ns")
+        keep = max(0, len(self.stamps_ns) + 1 - self.max_poses)
+        self.stamps_ns = np.append(self.stamps_ns[keep:], np.int64(stamp_ns))
+        self.poses = np.concatenate([self.poses[keep:], check_rigid(pose, "odometry pose")[None]])
+
+    def covers(self, stamp_ns: int) -> bool:
+        return bool(len(self.stamps_ns)) and bool(self.stamps_ns[0] <= stamp_ns <= self.stamps_ns[-1])
+
+    def at(self, stamp_ns: int) -> np.ndarray:
+        """The pose at `stamp_ns`, from the two poses around it; ValueError outside the buffer."""
+        if not self.covers(stamp_ns):
+            span = f"[{self.stamps_ns[0]}, {self.stamps_ns[-1]}]" if len(self) else "(no poses yet)"
+            raise ValueError(f"no pose for stamp {stamp_ns} ns: the odometry covers {span} ns")
+        i = int(np.searchsorted(self.stamps_ns, stamp_ns, side="left"))
+        lo, hi = max(0, i - 1), i + 1
+        return PoseTrajectory(self.stamps_ns[lo:hi], self.poses[lo:hi]).at(stamp_ns)

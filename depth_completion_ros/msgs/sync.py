@@ -1,0 +1,144 @@
+"""Matching messages of several topics by stamp, as the nodes need it (no rclpy).
+
+`ApproximateTimeSynchronizer` follows the rules of message_filters' Python implementation (not on
+PyPI here); `ScanAssembler` gathers each kept scan with the completed depth its cameras send for
+it, so the mapper fuses a scan and its views together, in order, without waiting forever.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections import deque
+from dataclasses import dataclass, field
+
+
+class ApproximateTimeSynchronizer:
+    """message_filters.ApproximateTimeSynchronizer over integer stamps (ns).
+
+    One queue per input keyed by stamp; a new message evicts its queue's oldest stamps beyond
+    `queue_size`; candidates from every other input lie within `slop` (inclusive) of the new stamp,
+    nearest first; the first combination in itertools.product order whose spread is strictly below
+    `slop` is passed to `callback` in input order and removed. At most one set per message, so a
+    slop of 0 never matches.
+    """
+
+    def __init__(self, num_inputs: int, queue_size: int, slop_s: float, callback):
+        if num_inputs < 1 or queue_size < 1 or not slop_s >= 0:
+            raise ValueError(f"need num_inputs >= 1, queue_size >= 1 and slop >= 0, got {num_inputs}, "
+                             f"{queue_size}, {slop_s}")
+        self.queues: list[dict] = [{} for _ in range(num_inputs)]
+        self.queue_size = queue_size
+        self.slop_ns = round(slop_s * 1e9)
+        self.callback = callback
+
+    def clear(self):
+        for queue in self.queues:
+            queue.clear()
+
+    def add(self, index: int, stamp_ns: int, message) -> bool:
+        """Queue `message` of input `index`; returns whether it completed a set."""
+        queue = self.queues[index]
+        queue[stamp_ns] = message
+        while len(queue) > self.queue_size:
+            del queue[min(queue)]
+        candidates = []
+        for other, other_queue in enumerate(self.queues):
+            if other == index:
+                continue
+            near = sorted((s for s in other_queue if abs(s - stamp_ns) <= self.slop_ns), key=lambda s: abs(s - stamp_ns))
+            if not near:
+                return False
+            candidates.append(near)
+        for combination in itertools.product(*candidates):
+            stamps = [*combination[:index], stamp_ns, *combination[index:]]
+            if max(stamps) - min(stamps) < self.slop_ns and all(s in q for q, s in zip(self.queues, stamps)):
+                messages = [q.pop(s) for q, s in zip(self.queues, stamps)]
+                self.callback(*messages)
+                return True
+        return False
+
+
+@dataclass
+class PendingScan:
+    stamp_ns: int
+    scan: object
+    arrived_s: float
+    views: dict = field(default_factory=dict)  # camera -> (stamp_ns, view)
+
+
+class ScanAssembler:
+    """Each scan with the view (completed depth) of every camera within `slop` of it.
+
+    A scan is ready, oldest first, once every camera has either sent its view or sent a view newer
+    than the scan (the completion node skipped it to keep up), and the poses reach every stamp it
+    needs; after `timeout_s` it goes with what it has. Views that arrive before their scan wait in a
+    short per-camera queue; views for a scan already handed out are late and are counted by the caller.
+    """
+
+    def __init__(self, cameras: list[str], slop_s: float, timeout_s: float, max_pending: int = 10):
+        self.cameras = list(cameras)
+        self.slop_ns = round(slop_s * 1e9)
+        self.timeout_s = timeout_s
+        self.pending: deque[PendingScan] = deque()
+        self.early = {c: deque(maxlen=max_pending) for c in self.cameras}
+        self.newest_view_ns = {c: None for c in self.cameras}
+        self.max_pending = max_pending
+        self.last_out_ns: int | None = None
+
+    def clear(self):
+        self.pending.clear()
+        for queue in self.early.values():
+            queue.clear()
+        self.newest_view_ns = {c: None for c in self.cameras}
+        self.last_out_ns = None
+
+    def add_scan(self, stamp_ns: int, scan, now_s: float) -> list[PendingScan]:
+        """Queue a scan; returns the scans pushed out because more than `max_pending` wait."""
+        frame = PendingScan(stamp_ns, scan, now_s)
+        for camera, queue in self.early.items():
+            for item in list(queue):
+                if abs(item[0] - stamp_ns) <= self.slop_ns:
+                    self._attach(frame, camera, item)
+                    queue.remove(item)
+        self.pending.append(frame)
+        dropped = []
+        while len(self.pending) > self.max_pending:
+            dropped.append(self.pending.popleft())
+        return dropped
+
+    def add_view(self, camera: str, stamp_ns: int, view) -> bool:
+        """Attach a camera's view to its scan; returns False if that scan was already handed out."""
+        newest = self.newest_view_ns[camera]
+        self.newest_view_ns[camera] = stamp_ns if newest is None else max(newest, stamp_ns)
+        near = [f for f in self.pending if abs(f.stamp_ns - stamp_ns) <= self.slop_ns]
+        if near:
+            self._attach(min(near, key=lambda f: abs(f.stamp_ns - stamp_ns)), camera, (stamp_ns, view))
+            return True
+        if self.last_out_ns is not None and stamp_ns <= self.last_out_ns + self.slop_ns:
+            return False
+        self.early[camera].append((stamp_ns, view))
+        return True
+
+    @staticmethod
+    def _attach(frame: PendingScan, camera: str, item: tuple):
+        current = frame.views.get(camera)
+        if current is None or abs(item[0] - frame.stamp_ns) < abs(current[0] - frame.stamp_ns):
+            frame.views[camera] = item
+
+    def _settled(self, frame: PendingScan) -> bool:
+        return all(c in frame.views or (self.newest_view_ns[c] or -1) > frame.stamp_ns + self.slop_ns
+                   for c in self.cameras)
+
+    def pop_ready(self, poses_until_ns: int | None, now_s: float) -> list[PendingScan]:
+        """The scans ready to fuse, oldest first (`poses_until_ns`: the newest pose stamp, None if none)."""
+        ready = []
+        while self.pending:
+            frame = self.pending[0]
+            needed = max([frame.stamp_ns, *(s for s, _ in frame.views.values())])
+            timed_out = now_s - frame.arrived_s >= self.timeout_s
+            posed = poses_until_ns is not None and poses_until_ns >= needed
+            if not timed_out and not (self._settled(frame) and posed):
+                break
+            ready.append(self.pending.popleft())
+            self.last_out_ns = frame.stamp_ns
+        return ready

@@ -1,0 +1,212 @@
+"""bag_player: replays a bag (ROS 1 .bag, ROS 2 mcap or sqlite3) into the graph, as stored.
+
+Messages go out as serialized CDR (ROS 1 messages converted by rosbags), never deserialised, with
+`/clock` at each message's log time. An NCD `registered_poses.csv` can be given: its poses go out
+as Odometry on `odometry_topic`, merged in time. `pacing: realtime` keeps the log's timing (scaled
+by `rate`); `lockstep` waits, before each scan the graph integrates (every `every_nth_scan`-th of
+`lidar_topic`), for the mapper's `integrated` stamp of the previous one, so every frame is
+processed and the map is deterministic. `start` / `duration` cut the bag (seconds from its
+start), `loop` replays it, `remap` renames topics ("from:=to").
+"""
+
+from __future__ import annotations
+
+import heapq
+import importlib
+import threading
+import time
+from pathlib import Path
+
+import rclpy
+from rclpy.node import Node
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import serialize_message
+from rosbags.typesys import Stores, get_typestore
+from rosgraph_msgs.msg import Clock
+from std_msgs.msg import Header
+
+from ..bagio.poses import read_poses_csv
+from ..bagio.reader import open_bag
+from ..msgs import RclpyTypes, matrix_to_odometry, ns_to_stamp, stamp_to_ns
+from .common import RIG_PARAMETERS, Diagnostics, declare_parameters
+
+PARAMETERS = {
+    "bag": ("", "the bag: a ROS 2 bag directory, a .bag/.mcap/.db3 file, or a folder with one .bag"),
+    "rate": (1.0, "playback speed for realtime pacing (2.0: twice as fast)"),
+    "start": (0.0, "seconds into the bag to start at"),
+    "duration": (0.0, "seconds to play (0: to the end)"),
+    "loop": (False, "play the bag again when it ends"),
+    "remap": (None, "topic renames, a list of '/from:=/to'"),
+    "pacing": ("realtime", "realtime | lockstep (wait for the mapper after every integrated scan)"),
+    "lockstep_timeout": (60.0, "seconds lockstep waits for the mapper before going on (and warning)"),
+    "poses_csv": ("", "an NCD registered_poses.csv to publish as Odometry on odometry_topic"),
+    "lidar_frame": ("os1_lidar", "child frame of the Odometry from poses_csv"),
+    "exit_on_end": (True, "stop the node when the bag has played"),
+    "wait_for_graph": (30.0, "seconds to wait, before playing, for subscribers on lidar_topic and wait_for_topics "
+                             "(and, for lockstep, the mapper's integrated)"),
+    "wait_for_topics": (None, "more topics that need a subscriber before playing (e.g. the completion's inputs)"),
+    **{name: RIG_PARAMETERS[name] for name in ("lidar_topic", "odometry_topic", "map_frame", "every_nth_scan")},
+}
+PLAYER_QOS = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)
+ROS2_TYPES = get_typestore(Stores.ROS2_JAZZY)
+
+
+def message_class(msgtype: str):
+    package, kind, name = msgtype.split("/")
+    try:
+        return getattr(importlib.import_module(f"{package}.{kind}"), name)
+    except (ImportError, AttributeError) as exc:
+        raise ValueError(f"no ROS 2 message type {msgtype} is installed ({exc})") from exc
+
+
+def parse_remaps(remaps: list[str] | None) -> dict[str, str]:
+    rules = {}
+    for rule in remaps or []:
+        source, sep, target = rule.partition(":=")
+        if not sep or not source.startswith("/") or not target.startswith("/"):
+            raise ValueError(f"remap {rule!r} must read '/from:=/to'")
+        rules[source] = target
+    return rules
+
+
+class BagPlayer(Node):
+    def __init__(self, **node_options):
+        super().__init__("bag_player", **node_options)
+        self.p = p = declare_parameters(self, PARAMETERS)
+        if p["pacing"] not in ("realtime", "lockstep"):
+            raise ValueError(f"pacing must be realtime or lockstep, got {p['pacing']!r}")
+        if not p["rate"] > 0 or p["start"] < 0 or p["duration"] < 0 or p["every_nth_scan"] < 1:
+            raise ValueError("rate must be positive, start and duration >= 0, every_nth_scan >= 1")
+        if not p["bag"]:
+            raise ValueError("parameter 'bag' is not set")
+        self.remaps = parse_remaps(p["remap"])
+        with open_bag(Path(p["bag"])) as reader:  # fails here, with the reason, if the bag is unreadable
+            self.connections = [(c.topic, c.msgtype) for c in reader.connections]
+            self.bag_start_ns = reader.start_time
+        self.poses = read_poses_csv(Path(p["poses_csv"])) if p["poses_csv"] else None
+        self.types = RclpyTypes()
+        self.diagnostics = Diagnostics(self)
+        self.publishers_ = {}
+        for topic, msgtype in dict(self.connections).items():
+            self.publishers_[topic] = self.create_publisher(message_class(msgtype), self.remaps.get(topic, topic), PLAYER_QOS)
+        if self.poses is not None:
+            from nav_msgs.msg import Odometry
+
+            self.odometry_publisher = self.create_publisher(Odometry, p["odometry_topic"], PLAYER_QOS)
+        self.clock_publisher = self.create_publisher(Clock, "/clock", 10)
+        self.acked_ns = -1
+        self.ack = threading.Condition()
+        self.create_subscription(Header, "integrated", self.on_integrated, 10)
+        self.finished = threading.Event()
+        self.failed: str | None = None
+        self.thread = threading.Thread(target=self.play, name="bag_player", daemon=True)
+        self.get_logger().info(f"playing {p['bag']} ({len(self.publishers_)} topics, {p['pacing']} pacing"
+                               f"{', rate ' + str(p['rate']) if p['pacing'] == 'realtime' else ''})")
+        self.thread.start()
+
+    def on_integrated(self, msg: Header):
+        with self.ack:
+            self.acked_ns = stamp_to_ns(msg.stamp)
+            self.ack.notify_all()
+
+    def records(self, reader):
+        """(t_ns, topic, cdr bytes) in time order: the bag's messages within start/duration, and the poses."""
+        begin = self.bag_start_ns + round(self.p["start"] * 1e9)
+        end = begin + round(self.p["duration"] * 1e9) if self.p["duration"] > 0 else None
+        convert = not reader.is2
+
+        def bag():
+            connections = [c for c in reader.connections if c.topic in self.publishers_]
+            for conn, t_ns, raw in reader.messages(connections=connections, start=begin, stop=end):
+                yield t_ns, conn.topic, bytes(ROS2_TYPES.ros1_to_cdr(raw, conn.msgtype)) if convert else bytes(raw)
+
+        def poses():
+            for stamp, pose in zip(self.poses.stamps_ns, self.poses.poses):
+                if stamp >= begin and (end is None or stamp < end):
+                    odom = matrix_to_odometry(pose, self.p["map_frame"], self.p["lidar_frame"], int(stamp), self.types)
+                    yield int(stamp), None, serialize_message(odom)
+
+        return heapq.merge(bag(), poses(), key=lambda r: r[0]) if self.poses is not None else bag()
+
+    def wait_for_mapper(self, stamp_ns: int):
+        with self.ack:
+            if not self.ack.wait_for(lambda: self.acked_ns >= stamp_ns or not rclpy.ok(context=self.context),
+                                     timeout=self.p["lockstep_timeout"]):
+                self.diagnostics.count("lockstep_timeouts")
+                self.get_logger().warning(f"lockstep: no 'integrated' for scan {stamp_ns} ns within "
+                                          f"{self.p['lockstep_timeout']} s; going on")
+
+    def graph_ready(self) -> bool:
+        topics = [self.remaps.get(self.p["lidar_topic"], self.p["lidar_topic"]), *(self.p["wait_for_topics"] or [])]
+        if any(self.count_subscribers(t) == 0 for t in topics):
+            return False
+        return self.p["pacing"] != "lockstep" or self.count_publishers("integrated") > 0
+
+    def play(self):
+        deadline = time.monotonic() + self.p["wait_for_graph"]
+        while not self.graph_ready() and rclpy.ok(context=self.context):
+            if time.monotonic() > deadline:
+                self.get_logger().warning(f"the graph is not up after {self.p['wait_for_graph']} s; playing anyway")
+                break
+            time.sleep(0.05)
+        try:
+            while True:
+                self.play_once()
+                if not self.p["loop"] or not rclpy.ok(context=self.context):
+                    break
+                self.get_logger().info("bag ended: looping")
+        except Exception as exc:  # a bag that breaks mid-way: say so, stop playing
+            self.failed = f"playback of {self.p['bag']} failed: {exc}"
+            self.get_logger().error(self.failed)
+        self.finished.set()
+
+    def play_once(self):
+        lockstep = self.p["pacing"] == "lockstep"
+        scans, previous_kept, wall0, log0 = 0, None, None, None
+        with self.ack:
+            self.acked_ns = -1
+        with open_bag(Path(self.p["bag"])) as reader:
+            for t_ns, topic, cdr in self.records(reader):
+                if not rclpy.ok(context=self.context):
+                    return
+                if topic == self.p["lidar_topic"]:
+                    if scans % self.p["every_nth_scan"] == 0:
+                        if lockstep and previous_kept is not None:
+                            self.wait_for_mapper(previous_kept)
+                        previous_kept = t_ns
+                    scans += 1
+                if not lockstep:
+                    wall0, log0 = (time.monotonic(), t_ns) if wall0 is None else (wall0, log0)
+                    delay = wall0 + (t_ns - log0) * 1e-9 / self.p["rate"] - time.monotonic()
+                    if delay > 0:
+                        time.sleep(delay)
+                self.clock_publisher.publish(Clock(clock=ns_to_stamp(t_ns, self.types)))
+                (self.odometry_publisher if topic is None else self.publishers_[topic]).publish(cdr)
+                self.diagnostics.count("messages_out")
+        if lockstep and previous_kept is not None:
+            self.wait_for_mapper(previous_kept)
+        self.get_logger().info(f"bag played: {self.diagnostics.counts['messages_out']} messages")
+
+
+def main(args=None):
+    """Play until the bag ends (with exit_on_end) or Ctrl-C; exit 1 if the bag could not be played."""
+    rclpy.init(args=args)
+    try:
+        node = BagPlayer()
+    except ValueError as exc:
+        print(f"bag_player: error: {exc}")
+        rclpy.try_shutdown()
+        raise SystemExit(1) from None
+    try:
+        while rclpy.ok() and not (node.p["exit_on_end"] and node.finished.is_set()):
+            rclpy.spin_once(node, timeout_sec=0.1)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    raise SystemExit(1 if node.failed else 0)
+
+
+if __name__ == "__main__":
+    main()

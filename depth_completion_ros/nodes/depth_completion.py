@@ -1,0 +1,128 @@
+"""depth_completion: dense depth and its uncertainty from every camera's image and sparse depth.
+
+Pairs `<ns>/image_sync` with `<ns>/sparse_depth` by exact stamp and completes the cameras of one
+stamp in one batch with the network (the bundled `default` unless `model` names a checkpoint) or a
+baseline (`linear`, `ipbasic`), publishing `<ns>/depth` and `<ns>/depth_uncertainty` (32FC1,
+metres; sigma). Each camera holds only its newest pair: when pairs come faster than the network
+completes them, the older ones are dropped and counted, so no queue grows.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+
+from rclpy.node import Node
+from sensor_msgs.msg import Image
+
+from ..msgs import RclpyTypes, array_to_image, image_to_array, stamp_to_ns
+from .common import RIG_PARAMETERS, SENSOR_QOS, Diagnostics, declare_parameters, spin
+
+PARAMETERS = {
+    "camera_namespaces": RIG_PARAMETERS["camera_namespaces"],
+    "model": ("default", "bundled network (default, kitti), a checkpoint path, or a baseline (linear, ipbasic)"),
+    "device": ("auto", "torch device for networks: auto | cpu | cuda"),
+    "precision": ("auto", "network precision: auto | float32 | bfloat16 | float16"),
+    "batch_wait": (0.5, "seconds to wait for the other cameras of a stamp before completing without them"),
+}
+PAIR_BUFFER = 10  # unmatched images or sparse depths kept per camera while their partner is on its way
+
+
+class DepthCompletion(Node):
+    def __init__(self, **node_options):
+        super().__init__("depth_completion", **node_options)
+        self.p = declare_parameters(self, PARAMETERS)
+        from ..completion.inference import make_completer  # torch loads here, not at import
+
+        self.completer = make_completer(self.p["model"], self.p["device"], self.p["precision"])
+        self.types = RclpyTypes()
+        self.diagnostics = Diagnostics(self)
+        self.namespaces = list(self.p["camera_namespaces"])
+        self.halves = {ns: ({}, {}) for ns in self.namespaces}  # images, sparse depths by stamp
+        self.newest = {}  # ns -> (stamp, image msg, sparse array, arrived_s): the next pair to complete
+        self.condition = threading.Condition()
+        self.running = True
+        self.publishers_ = {ns: (self.create_publisher(Image, f"{ns}/depth", SENSOR_QOS),
+                                 self.create_publisher(Image, f"{ns}/depth_uncertainty", SENSOR_QOS))
+                            for ns in self.namespaces}
+        for ns in self.namespaces:
+            self.create_subscription(Image, f"{ns}/image_sync", lambda m, ns=ns: self.on_half(ns, 0, m), SENSOR_QOS)
+            self.create_subscription(Image, f"{ns}/sparse_depth", lambda m, ns=ns: self.on_half(ns, 1, m), SENSOR_QOS)
+        self.worker = threading.Thread(target=self.complete_loop, name="depth_completion", daemon=True)
+        self.worker.start()
+        self.get_logger().info(f"completing {self.namespaces} with {self.p['model']!r}")
+
+    def on_half(self, ns: str, which: int, msg: Image):
+        stamp = stamp_to_ns(msg.header.stamp)
+        try:
+            array = image_to_array(msg, ("mono8", "32FC1")[which])
+        except ValueError as exc:
+            self.diagnostics.malformed(("image_sync", "sparse_depth")[which], exc)
+            return
+        self.diagnostics.count("messages_in")
+        mine, other = self.halves[ns][which], self.halves[ns][1 - which]
+        if stamp not in other:
+            mine[stamp] = (msg, array)
+            while len(mine) > PAIR_BUFFER:
+                del mine[min(mine)]
+                self.diagnostics.count("dropped_unpaired")
+            return
+        partner = other.pop(stamp)
+        image_msg, image = (msg, array) if which == 0 else partner
+        sparse = array if which == 1 else partner[1]
+        if image.shape != sparse.shape:
+            self.diagnostics.malformed("size", f"{ns}: image {image.shape} and sparse depth {sparse.shape} differ")
+            return
+        with self.condition:
+            if ns in self.newest:
+                self.diagnostics.count("dropped")
+            self.newest[ns] = (stamp, image_msg, image, sparse, time.monotonic())
+            self.condition.notify()
+
+    def next_batch(self) -> list:
+        """The pending cameras of the oldest pending stamp, once all cameras have it or moved past it."""
+        with self.condition:
+            while self.running:
+                if self.newest:
+                    stamp = min(item[0] for item in self.newest.values())
+                    batch = [ns for ns in self.namespaces if ns in self.newest and self.newest[ns][0] == stamp]
+                    waited = time.monotonic() - min(self.newest[ns][4] for ns in batch)
+                    others_done = all(ns in self.newest for ns in self.namespaces)
+                    if others_done or waited >= self.p["batch_wait"]:
+                        return [(ns, self.newest.pop(ns)) for ns in batch]
+                self.condition.wait(timeout=0.05)
+        return []
+
+    def complete_loop(self):
+        while self.running:
+            batch = self.next_batch()
+            if not batch:
+                continue
+            t0 = time.perf_counter()
+            try:
+                results = self.completer.complete_batch([item[2] for _, item in batch], [item[3] for _, item in batch])
+            except ValueError as exc:
+                self.diagnostics.malformed("frame", exc)
+                continue
+            for (ns, (stamp, image_msg, *_)), (depth, sigma) in zip(batch, results):
+                frame = image_msg.header.frame_id
+                depth_pub, sigma_pub = self.publishers_[ns]
+                depth_pub.publish(array_to_image(depth, "32FC1", frame, stamp, self.types))
+                sigma_pub.publish(array_to_image(sigma, "32FC1", frame, stamp, self.types))
+            self.diagnostics.count("completed", len(batch))
+            self.diagnostics.latency(time.perf_counter() - t0)
+
+    def destroy_node(self):
+        with self.condition:
+            self.running = False
+            self.condition.notify_all()
+        self.worker.join(timeout=10)
+        return super().destroy_node()
+
+
+def main(args=None):
+    spin(DepthCompletion, args)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,230 @@
+"""`dcr launch CONFIG`: start a rig's node graph (no ROS launch package is on PyPI, so this is it).
+
+Each node runs as its own process (default) or all in one process on a MultiThreadedExecutor
+(`--single-process`), with the config file's sections as parameters and the command line's
+overrides after them. Log lines carry the node's name. Ctrl-C, or the end of the bag with
+`--exit-on-bag-end`, shuts everything down; the exit status is 1 if a node died.
+"""
+
+from __future__ import annotations
+
+import atexit
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import yaml
+
+NODES = ("bag_player", "lidar_camera_sync", "depth_completion", "occupancy_mapper", "rrt_star_planner")
+CLASSES = {"bag_player": "BagPlayer", "lidar_camera_sync": "LidarCameraSync", "depth_completion": "DepthCompletion",
+           "occupancy_mapper": "OccupancyMapper", "rrt_star_planner": "RrtStarPlanner"}
+
+
+def register(sub):
+    p = sub.add_parser("launch", help="start the ROS 2 node graph of a rig (config/*.yaml) on a bag or live topics")
+    p.add_argument("config", type=Path, help="parameter file, e.g. config/sim_campus.yaml")
+    p.add_argument("--bag", type=Path, help="replay this bag (else the graph waits for live sensor topics)")
+    p.add_argument("--pacing", choices=("realtime", "lockstep"), help="bag replay pacing (default: the config's)")
+    p.add_argument("--rate", type=float, help="realtime playback speed (default: the config's, else 1)")
+    p.add_argument("--single-process", action="store_true", help="all nodes in one process (MultiThreadedExecutor)")
+    p.add_argument("--exit-on-bag-end", action="store_true", help="shut the graph down when the bag has played")
+    p.add_argument("--save-map", type=Path, help="at shutdown, save the map (map.npz, mesh.ply) into this folder")
+    p.add_argument("-p", "--param", action="append", default=[], metavar="NAME:=VALUE",
+                   help="parameter override for every node that has it, e.g. -p input:=raw16 (repeatable)")
+    p.set_defaults(func=run)
+
+
+def shared_parameters(config: Path) -> dict:
+    with open(config) as f:
+        data = yaml.safe_load(f) or {}
+    if not isinstance(data, dict):
+        raise ValueError(f"{config}: not a ROS 2 parameter file (no node sections)")
+    values = {}
+    for section in data.values():
+        if isinstance(section, dict):
+            values.update(section.get("ros__parameters", {}))
+    return values
+
+
+def plan_graph(args) -> tuple[list[str], list[str]]:
+    """The nodes to start and the ROS arguments every one of them gets."""
+    config = args.config.resolve()
+    if not config.is_file():
+        raise FileNotFoundError(f"no parameter file at {config}")
+    params = shared_parameters(config)
+    overrides = []
+    for item in args.param:
+        if ":=" not in item:
+            raise ValueError(f"-p {item!r} must read NAME:=VALUE")
+        name, value = item.split(":=", 1)
+        params[name] = yaml.safe_load(value)
+        overrides.append(item)
+    nodes = [n for n in NODES if (n != "bag_player" or args.bag) and (n != "depth_completion" or params.get("input", "completed") == "completed")]
+    if args.bag:
+        overrides += [f"bag:={args.bag.resolve()}", f"exit_on_end:={'true' if args.exit_on_bag_end else 'false'}"]
+        overrides += [f"pacing:={args.pacing}"] if args.pacing else []
+        overrides += [f"rate:={args.rate}"] if args.rate else []
+        overrides += calibration_overrides(args.bag.resolve() / "ground_truth" / "calibration.yaml", params)
+        if "depth_completion" in nodes:  # wait for the network to load before playing
+            overrides.append(f"wait_for_topics:=[{', '.join(ns + '/image_sync' for ns in params.get('camera_namespaces', []))}]")
+    if args.save_map:
+        overrides.append(f"map_dir:={args.save_map.resolve()}")
+    return nodes, ["--ros-args", "--params-file", str(config), "--params-file", str(override_file(nodes, overrides))]
+
+
+class _NoAliases(yaml.SafeDumper):
+    """rcl's parameter parser refuses YAML anchors and aliases."""
+
+    def ignore_aliases(self, data):
+        return True
+
+
+def override_file(nodes: list[str], overrides: list[str]) -> Path:
+    """The overrides as a second parameter file with a section per node: a node's own section in the
+    config would win over `-p` (which applies to all nodes), but not over a later file's section."""
+    values = {}
+    for item in overrides:
+        name, value = item.split(":=", 1)
+        values[name] = yaml.safe_load(value)
+    fd, path = tempfile.mkstemp(prefix="dcr_launch_", suffix=".yaml")
+    atexit.register(os.unlink, path)
+    with os.fdopen(fd, "w") as f:
+        yaml.dump({name: {"ros__parameters": values} for name in nodes}, f, Dumper=_NoAliases)
+    return Path(path)
+
+
+def calibration_overrides(calibration: Path, params: dict) -> list[str]:
+    """A simulated bag's calibration.yaml gives the extrinsics the config leaves out, and says which
+    of the config's cameras the bag has (the ncd rig has only the front one)."""
+    if not calibration.is_file() or params.get("calibration_file") or params.get("camera_extrinsics"):
+        return []
+    from ..sim.calibration import load_calibration
+
+    present = {c.image_topic.rsplit("/", 1)[0] for c in load_calibration(calibration).cameras}
+    wanted = params.get("camera_namespaces", [])
+    kept = [ns for ns in wanted if ns in present]
+    overrides = [f"calibration_file:={calibration}"]
+    if kept != wanted:
+        print(f"dcr launch: the bag has cameras {kept} of the config's {wanted}", flush=True)
+        overrides.append(f"camera_namespaces:=[{', '.join(kept)}]")
+    return overrides
+
+
+def run(args) -> int:
+    nodes, ros_args = plan_graph(args)
+    print(f"dcr launch: {', '.join(nodes)} ({'one process' if args.single_process else 'one process each'})", flush=True)
+    if args.single_process:
+        return run_single_process(nodes, ros_args, args)
+    return run_processes(nodes, ros_args, args)
+
+
+def call_save_map(context=None) -> str:
+    """Ask the mapper to save its map; returns its answer."""
+    import rclpy
+    from std_srvs.srv import Trigger
+
+    node = rclpy.create_node("dcr_launch_save_map", context=context)
+    try:
+        client = node.create_client(Trigger, "/occupancy_mapper/save_map")
+        if not client.wait_for_service(timeout_sec=10.0):
+            return "the mapper's save_map service did not appear"
+        future = client.call_async(Trigger.Request())
+        executor = rclpy.executors.SingleThreadedExecutor(context=context)
+        executor.add_node(node)
+        executor.spin_until_future_complete(future, timeout_sec=120.0)
+        return future.result().message if future.done() else "save_map timed out"
+    finally:
+        node.destroy_node()
+
+
+def _relay(name: str, stream, width: int):
+    for line in iter(stream.readline, ""):
+        sys.stdout.write(f"[{name:<{width}}] {line}")
+        sys.stdout.flush()
+
+
+def run_processes(nodes: list[str], ros_args: list[str], args) -> int:
+    width = max(map(len, nodes))
+    env = dict(os.environ, PYTHONUNBUFFERED="1")
+    procs = {}
+    for name in nodes:
+        procs[name] = subprocess.Popen([sys.executable, "-m", f"depth_completion_ros.nodes.{name}", *ros_args],
+                                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
+                                       start_new_session=True)
+        threading.Thread(target=_relay, args=(name, procs[name].stdout, width), daemon=True).start()
+    died = []
+    interrupted = False
+    try:
+        while True:
+            time.sleep(0.2)
+            ended = {n: p.poll() for n, p in procs.items() if p.poll() is not None}
+            died = [n for n, code in ended.items() if code != 0]
+            if died or ("bag_player" in ended and args.exit_on_bag_end):
+                break
+    except KeyboardInterrupt:
+        interrupted = True
+    if args.save_map and not died:
+        import rclpy
+
+        rclpy.init()
+        print(f"dcr launch: {call_save_map()}", flush=True)
+        rclpy.try_shutdown()
+    for p in procs.values():
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGINT)
+    for name, p in procs.items():
+        try:
+            code = p.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            os.killpg(p.pid, signal.SIGKILL)
+            code = p.wait()
+        if code not in (0, -signal.SIGINT) and name not in died:
+            died.append(name)
+    if died:
+        print(f"dcr launch: node(s) died: {', '.join(died)}", file=sys.stderr, flush=True)
+        return 1
+    return 130 if interrupted else 0
+
+
+def run_single_process(nodes: list[str], ros_args: list[str], args) -> int:
+    import importlib
+
+    import rclpy
+    from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+
+    rclpy.init()
+    instances = []
+    try:
+        for name in nodes:
+            cls = getattr(importlib.import_module(f"depth_completion_ros.nodes.{name}"), CLASSES[name])
+            instances.append(cls(cli_args=ros_args))
+        executor = MultiThreadedExecutor()
+        for node in instances:
+            executor.add_node(node)
+        player = next((n for n in instances if n.get_name() == "bag_player"), None)
+        try:
+            while rclpy.ok() and not (player is not None and args.exit_on_bag_end and player.finished.is_set()):
+                executor.spin_once(timeout_sec=0.1)
+        except (KeyboardInterrupt, ExternalShutdownException):
+            pass
+        if args.save_map:
+            print(f"dcr launch: {call_save_map_in(executor, instances)}", flush=True)
+        return 1 if player is not None and player.failed else 0
+    finally:
+        for node in instances:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+def call_save_map_in(executor, instances) -> str:
+    mapper = next((n for n in instances if n.get_name() == "occupancy_mapper"), None)
+    if mapper is None:
+        return "no mapper to save"
+    from std_srvs.srv import Trigger
+
+    return mapper.on_save(Trigger.Request(), Trigger.Response()).message

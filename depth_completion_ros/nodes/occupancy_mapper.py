@@ -1,0 +1,281 @@
+"""occupancy_mapper: the multi-resolution occupancy map, fused from kept scans and completed depth.
+
+Fuses every scan on `lidar_kept` (raw16 / raw64) and, for `input: completed`, the `<ns>/depth` and
+`<ns>/depth_uncertainty` of every camera for it (rho rejection in the map), each at the pose
+interpolated from the odometry and the static extrinsics. A scan and its views are fused together,
+in stamp order, on a worker thread (the map is not thread-safe, so one fuses at a time); after each
+the stamp goes out on `integrated`. Every `publish_period` seconds, if the map changed and someone
+listens, it publishes latched: `occupied_cells` (PointCloud2 of occupied voxel centres),
+`occupied_cells_vis_array` (MarkerArray, one CUBE_LIST per octree depth), optionally
+`free_cells_vis_array`, and `map_voxels` (every known leaf, for planners). Services: `~/save_map`
+(map file and mesh into `map_dir`) and `~/reset`.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from pathlib import Path
+
+from nav_msgs.msg import Odometry
+from rclpy.node import Node
+from sensor_msgs.msg import CameraInfo, Image, PointCloud2
+from std_msgs.msg import Header
+from std_srvs.srv import Empty, Trigger
+from visualization_msgs.msg import MarkerArray
+
+from ..bagio.frames import scan_arrays
+from ..mapping import MapConfig, OccupancyMap
+from ..mapping.kernels import ROOT_SCALE
+from ..mapping.octree import finest_voxels
+from ..msgs import (XYZ_DTYPE, RclpyTypes, array_to_cloud, camera_info_to_camera, image_to_array, leaves_to_cloud,
+                    make_header, pose_msg_to_matrix, stamp_to_ns)
+from ..msgs.markers import leaves_to_markers
+from ..msgs.sync import ScanAssembler
+from ..pipeline import PipelineConfig, ReconstructionPipeline
+from ..sensors.lidar import LIDARS
+from ..sensors.se3 import PoseBuffer
+from .common import (LATCHED_QOS, POSE_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics,
+                     declare_parameters, spin)
+
+import numpy as np
+
+PARAMETERS = {
+    **RIG_PARAMETERS,
+    "lidar_model": ("os1-64", f"the lidar's beam layout: {sorted(LIDARS)}"),
+    "voxel_size": (0.065, "metres: the finest voxel (the paper's 0.065 m)"),
+    "rejection_ratio": (2.0, "rho: completed depth with sigma_p > rho * sigma(d) is not fused"),
+    "map_threads": (2, "threads for one frame's voxel updates"),
+    "publish_period": (1.0, "seconds between map publications (when the map changed)"),
+    "publish_free_cells": (False, "also publish free_cells_vis_array"),
+    "colour_by_height": (True, "colour the markers by height (else one colour)"),
+    "camera_timeout": (5.0, "seconds a scan waits for its cameras' completed depth before fusing without it"),
+    "map_dir": ("map", "folder ~/save_map writes map.npz and mesh.ply into"),
+}
+
+
+class OccupancyMapper(Node):
+    def __init__(self, **node_options):
+        super().__init__("occupancy_mapper", **node_options)
+        self.p = p = declare_parameters(self, PARAMETERS)
+        if p["lidar_model"] not in LIDARS:
+            raise ValueError(f"lidar_model must be one of {sorted(LIDARS)}, got {p['lidar_model']!r}")
+        if not p["publish_period"] > 0:
+            raise ValueError(f"publish_period must be positive, got {p['publish_period']}")
+        config = MapConfig(resolution=p["voxel_size"], max_range=p["max_range"], rejection_ratio=p["rejection_ratio"],
+                           threads=p["map_threads"])
+        self.pipeline = ReconstructionPipeline(OccupancyMap(config), LIDARS[p["lidar_model"]],
+                                               PipelineConfig(p["input"], p["keep_every_nth_ring"]))
+        self.namespaces = list(p["camera_namespaces"]) if self.pipeline.uses_cameras else []
+        self.T_lidar_cam = camera_extrinsics(self.namespaces, p["camera_extrinsics"], p["calibration_file"]) \
+            if self.namespaces else {}
+        self.types = RclpyTypes()
+        self.diagnostics = Diagnostics(self)
+        self.lock = threading.Condition()  # inputs: poses, assembler, camera models
+        self.map_lock = threading.Lock()  # the map: one integrate, reset, save or snapshot at a time
+        self.poses = PoseBuffer()
+        self.assembler = ScanAssembler(self.namespaces, p["sync_slop"], p["camera_timeout"])
+        self.cameras = {}
+        self.halves = {ns: ({}, {}) for ns in self.namespaces}
+        self.last_scan_ns: int | None = None
+        self.version = 0
+        self.published = {}
+        self.running = True
+
+        self.integrated_publisher = self.create_publisher(Header, "integrated", 10)
+        self.map_publishers = {name: self.create_publisher(kind, name, LATCHED_QOS) for name, kind in (
+            ("occupied_cells", PointCloud2), ("occupied_cells_vis_array", MarkerArray), ("map_voxels", PointCloud2),
+            *((("free_cells_vis_array", MarkerArray),) if p["publish_free_cells"] else ()))}
+        self.create_subscription(PointCloud2, "lidar_kept", self.on_scan, SENSOR_QOS)
+        self.create_subscription(Odometry, p["odometry_topic"], self.on_odom, POSE_QOS)
+        for ns in self.namespaces:
+            self.create_subscription(Image, f"{ns}/depth", lambda m, ns=ns: self.on_half(ns, 0, m), SENSOR_QOS)
+            self.create_subscription(Image, f"{ns}/depth_uncertainty", lambda m, ns=ns: self.on_half(ns, 1, m), SENSOR_QOS)
+            self.create_subscription(CameraInfo, f"{ns}/camera_info", lambda m, ns=ns: self.on_info(ns, m), SENSOR_QOS)
+        self.create_service(Trigger, "~/save_map", self.on_save)
+        self.create_service(Empty, "~/reset", self.on_reset)
+        self.create_timer(p["publish_period"], self.publish_map)
+        self.worker = threading.Thread(target=self.integrate_loop, name="occupancy_mapper", daemon=True)
+        self.worker.start()
+        self.get_logger().info(f"mapping {p['input']} at {config.resolution} m, rho {config.rejection_ratio}, "
+                               f"cameras {self.namespaces or 'none'}")
+
+    # ------------------------------------------------------------------ inputs (executor thread)
+    def on_odom(self, msg: Odometry):
+        try:
+            stamp, pose = stamp_to_ns(msg.header.stamp), pose_msg_to_matrix(msg)
+            with self.lock:
+                if self.poses.latest_ns is not None and stamp <= self.poses.latest_ns:
+                    self.diagnostics.malformed("odometry_backwards", f"pose stamp {stamp} ns after "
+                                                                     f"{self.poses.latest_ns} ns; poses restart")
+                    self.poses.clear()
+                self.poses.append(stamp, pose)
+                self.lock.notify()
+        except ValueError as exc:
+            self.diagnostics.malformed("odometry", exc)
+
+    def on_scan(self, msg: PointCloud2):
+        self.diagnostics.count("scans_in")
+        stamp = stamp_to_ns(msg.header.stamp)
+        try:
+            xyz, rings = scan_arrays(msg)
+            if not np.isfinite(xyz).all(axis=-1).any():
+                raise ValueError("the cloud has no finite points")
+        except ValueError as exc:
+            self.diagnostics.malformed("cloud", exc)
+            return
+        with self.lock:
+            if self.last_scan_ns is not None and stamp <= self.last_scan_ns:
+                self.diagnostics.malformed("stamp_backwards", f"scan stamp {stamp} ns after {self.last_scan_ns} ns; "
+                                                              "waiting scans dropped, the map is kept")
+                self.assembler.clear()
+            self.last_scan_ns = stamp
+            for dropped in self.assembler.add_scan(stamp, (xyz, rings), time.monotonic()):
+                self.diagnostics.count("scans_dropped")
+            self.lock.notify()
+
+    def on_info(self, ns: str, msg: CameraInfo):
+        try:
+            camera = camera_info_to_camera(msg)
+        except ValueError as exc:
+            self.diagnostics.malformed("camera_info", exc)
+            return
+        with self.lock:
+            self.cameras[ns] = camera
+
+    def on_half(self, ns: str, which: int, msg: Image):
+        stamp = stamp_to_ns(msg.header.stamp)
+        try:
+            array = image_to_array(msg, "32FC1")
+        except ValueError as exc:
+            self.diagnostics.malformed(("depth", "depth_uncertainty")[which], exc)
+            return
+        mine, other = self.halves[ns][which], self.halves[ns][1 - which]
+        if stamp not in other:
+            mine[stamp] = array
+            while len(mine) > 10:
+                del mine[min(mine)]
+            return
+        depth, sigma = (array, other.pop(stamp)) if which == 0 else (other.pop(stamp), array)
+        with self.lock:
+            camera = self.cameras.get(ns)
+            if camera is None or camera.shape != depth.shape or sigma.shape != depth.shape:
+                why = f"no camera_info on {ns}/camera_info yet" if camera is None else \
+                    f"{ns}: depth {depth.shape}, sigma {sigma.shape} and camera_info {camera.shape} disagree"
+                self.diagnostics.malformed("depth", why)
+                return
+            if not self.assembler.add_view(ns, stamp, (depth, sigma, camera)):
+                self.diagnostics.count("views_late")
+            self.lock.notify()
+
+    # ------------------------------------------------------------------ fusion (worker thread)
+    def integrate_loop(self):
+        while self.running:
+            with self.lock:
+                frames = self.assembler.pop_ready(self.poses.latest_ns, time.monotonic())
+                if not frames:
+                    self.lock.wait(timeout=0.05)
+                    continue
+                posed = [self.pose_frame(frame) for frame in frames]
+            for frame, poses in zip(frames, posed):
+                if poses is not None:
+                    self.fuse(frame, *poses)
+
+    def pose_frame(self, frame):
+        """(T_world_lidar, {ns: T_world_cam}) of a frame, or None (counted) if the odometry misses it."""
+        if not self.poses.covers(frame.stamp_ns):
+            self.diagnostics.malformed("no_pose", f"no odometry around scan stamp {frame.stamp_ns} ns")
+            return None
+        cams = {}
+        for ns, (stamp, _) in frame.views.items():
+            if self.poses.covers(stamp):
+                cams[ns] = self.poses.at(stamp) @ self.T_lidar_cam[ns]
+            else:
+                self.diagnostics.malformed("no_pose", f"no odometry around {ns} image stamp {stamp} ns")
+        return self.poses.at(frame.stamp_ns), cams
+
+    def fuse(self, frame, T_world_lidar, T_world_cams):
+        t0 = time.perf_counter()
+        xyz, rings = frame.scan
+        try:
+            with self.map_lock:
+                self.pipeline.integrate_scan(xyz, rings, T_world_lidar)
+                for ns in self.namespaces:
+                    if ns in T_world_cams:
+                        depth, sigma, camera = frame.views[ns][1]
+                        self.pipeline.fuse_completion(depth, sigma, camera, T_world_cams[ns])
+                self.version += 1
+        except ValueError as exc:
+            self.diagnostics.malformed("frame", exc)
+            return
+        self.diagnostics.count("scans_fused")
+        self.diagnostics.count("views_fused", len(T_world_cams))
+        self.diagnostics.count("scans_without_cameras", int(bool(self.namespaces) and not T_world_cams))
+        self.diagnostics.latency(time.perf_counter() - t0)
+        self.integrated_publisher.publish(make_header(self.p["map_frame"], frame.stamp_ns, self.types))
+
+    # ------------------------------------------------------------------ outputs (executor thread)
+    def publish_map(self):
+        wanted = [name for name, pub in self.map_publishers.items()
+                  if pub.get_subscription_count() > 0 and self.published.get(name) != self.version]
+        if not wanted:
+            return
+        with self.map_lock:
+            version = self.version
+            centres, sizes, log_odds = self.pipeline.map.leaves()
+        stamp = self.get_clock().now().nanoseconds
+        frame, res = self.p["map_frame"], self.pipeline.map.config.resolution
+        occupied = log_odds > 0
+        for name in wanted:
+            if name == "map_voxels":
+                msg = leaves_to_cloud(centres, sizes, log_odds, frame, stamp, self.types)
+            elif name == "occupied_cells":
+                voxels = np.concatenate([np.empty((0, 3)), *finest_voxels(centres[occupied], sizes[occupied], res)])
+                points = np.empty(len(voxels), XYZ_DTYPE)
+                points["x"], points["y"], points["z"] = voxels.T
+                msg = array_to_cloud(points, frame, stamp, self.types)
+            else:
+                keep = occupied if name == "occupied_cells_vis_array" else log_odds < 0
+                colour = (0.0, 0.0, 1.0, 1.0) if name == "occupied_cells_vis_array" else (0.0, 1.0, 0.0, 0.3)
+                msg = leaves_to_markers(centres[keep], sizes[keep], res, ROOT_SCALE, frame, stamp, self.types,
+                                        colour, self.p["colour_by_height"] and name == "occupied_cells_vis_array")
+            self.map_publishers[name].publish(msg)
+            self.published[name] = version
+        self.diagnostics.count("maps_out")
+
+    def on_save(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
+        folder = Path(self.p["map_dir"])
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            with self.map_lock:
+                self.pipeline.map.save(folder / "map.npz")
+                self.pipeline.map.write_mesh(folder / "mesh.ply")
+        except (OSError, ValueError) as exc:
+            response.success, response.message = False, f"could not save the map into {folder}: {exc}"
+            self.get_logger().error(response.message)
+            return response
+        response.success, response.message = True, f"saved {folder / 'map.npz'} and {folder / 'mesh.ply'}"
+        self.get_logger().info(response.message)
+        return response
+
+    def on_reset(self, request: Empty.Request, response: Empty.Response) -> Empty.Response:
+        with self.lock:
+            self.assembler.clear()
+        with self.map_lock:
+            self.pipeline.map.reset()
+            self.version += 1
+        self.get_logger().info("map reset")
+        return response
+
+    def destroy_node(self):
+        self.running = False
+        self.worker.join(timeout=10)
+        return super().destroy_node()
+
+
+def main(args=None):
+    spin(OccupancyMapper, args)
+
+
+if __name__ == "__main__":
+    main()

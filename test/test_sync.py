@@ -1,0 +1,128 @@
+"""Matching by stamp without ROS: message_filters' ApproximateTimeSynchronizer rules, the mapper's
+scan assembly, and the live pose buffer."""
+
+import numpy as np
+import pytest
+
+from depth_completion_ros.msgs.sync import ApproximateTimeSynchronizer, ScanAssembler
+from depth_completion_ros.sensors.se3 import PoseBuffer, PoseTrajectory, make_pose
+
+MS = 1_000_000
+
+
+def synchroniser(n=2, queue_size=10, slop_s=0.1):
+    sets = []
+    return ApproximateTimeSynchronizer(n, queue_size, slop_s, lambda *m: sets.append(m)), sets
+
+
+def test_slop_is_inclusive_for_candidates_but_strict_for_the_spread():
+    sync, sets = synchroniser(slop_s=0.1)
+    sync.add(1, 100 * MS, "b")
+    assert not sync.add(0, 0, "a")  # 100 ms apart: a candidate, but a spread of exactly slop is not below it
+    assert sync.add(0, 1 * MS, "a2")  # 99 ms apart
+    assert sets == [("a2", "b")]
+    assert sync.queues[0] == {0: "a"} and sync.queues[1] == {}  # the matched messages are removed
+
+
+def test_sets_come_in_input_order_with_the_nearest_candidate_first():
+    sync, sets = synchroniser(slop_s=0.1)
+    sync.add(0, 30 * MS, "far")
+    sync.add(0, -20 * MS, "near")
+    sync.add(1, 0, "new")  # both within slop: the nearer (-20 ms) wins
+    assert sets == [("near", "new")]
+
+
+def test_the_first_combination_in_product_order_wins_not_the_tightest():
+    sync, sets = synchroniser(n=3, slop_s=0.09)
+    sync.add(1, 40 * MS, "b+40")
+    sync.add(1, -50 * MS, "b-50")
+    sync.add(2, -55 * MS, "c-55")
+    sync.add(2, 60 * MS, "c+60")
+    # Candidates nearest first: b (40, -50), c (-55, 60). (40, -55) spreads 95 ms >= 90; the next in
+    # product order, (40, 60), spreads 60 ms and is taken, though (-50, -55) would be tighter.
+    assert sync.add(0, 0, "a")
+    assert sets == [("a", "b+40", "c+60")]
+
+
+def test_one_set_per_message_and_a_zero_slop_never_matches():
+    sync, sets = synchroniser(slop_s=0.1)
+    sync.add(0, 0, "a0")
+    sync.add(0, 10 * MS, "a1")
+    sync.add(1, 5 * MS, "b")
+    assert len(sets) == 1 and len(sync.queues[0]) == 1
+    zero, none = synchroniser(slop_s=0.0)
+    zero.add(0, 7, "a")
+    assert not zero.add(1, 7, "b") and none == []
+
+
+def test_queue_size_evicts_the_oldest_even_the_new_message():
+    sync, sets = synchroniser(queue_size=2, slop_s=0.1)
+    for stamp in (0, 1000 * MS, 2000 * MS):
+        sync.add(0, stamp, stamp)
+    assert sorted(sync.queues[0]) == [1000 * MS, 2000 * MS]
+    sync.add(1, 3000 * MS, "b1")
+    sync.add(1, 4000 * MS, "b2")
+    assert not sync.add(1, 5 * MS, "old")  # older than both it holds: evicted at once, nothing matches
+    assert sorted(sync.queues[1]) == [3000 * MS, 4000 * MS] and sets == []
+
+
+def test_bad_synchroniser_arguments_are_refused():
+    with pytest.raises(ValueError, match="queue_size"):
+        ApproximateTimeSynchronizer(2, 0, 0.1, print)
+
+
+def test_a_scan_goes_out_when_every_camera_answered_and_the_poses_reach_it():
+    assembler = ScanAssembler(["front", "left"], slop_s=0.05, timeout_s=10.0)
+    assembler.add_scan(100 * MS, "scan", now_s=0.0)
+    assembler.add_view("front", 104 * MS, "f")
+    assert assembler.pop_ready(poses_until_ns=200 * MS, now_s=0.1) == []  # left is missing
+    assembler.add_view("left", 98 * MS, "l")
+    assert assembler.pop_ready(poses_until_ns=103 * MS, now_s=0.1) == []  # no pose at the front image yet
+    (frame,) = assembler.pop_ready(poses_until_ns=104 * MS, now_s=0.1)
+    assert frame.views == {"front": (104 * MS, "f"), "left": (98 * MS, "l")}
+    assert not assembler.add_view("front", 110 * MS, "late")  # its scan is gone
+
+
+def test_a_camera_that_moved_past_a_scan_or_a_timeout_releases_it():
+    assembler = ScanAssembler(["front", "left"], slop_s=0.05, timeout_s=1.0)
+    assembler.add_view("left", 95 * MS, "early")  # before its scan: waits for it
+    assembler.add_scan(100 * MS, "s1", now_s=0.0)
+    assembler.add_scan(300 * MS, "s2", now_s=0.0)
+    assembler.add_view("front", 302 * MS, "f2")  # front skipped s1 (the newest-first completion)
+    (s1,) = assembler.pop_ready(poses_until_ns=10**12, now_s=0.1)
+    assert s1.scan == "s1" and s1.views == {"left": (95 * MS, "early")}
+    assert assembler.pop_ready(poses_until_ns=10**12, now_s=0.5) == []  # s2 still waits for left
+    (s2,) = assembler.pop_ready(poses_until_ns=None, now_s=1.0)  # timed out: goes with what it has
+    assert s2.views == {"front": (302 * MS, "f2")}
+
+
+def test_without_cameras_scans_wait_only_for_poses_and_too_many_are_pushed_out():
+    assembler = ScanAssembler([], slop_s=0.05, timeout_s=5.0, max_pending=2)
+    dropped = [d for t in (1, 2, 3) for d in assembler.add_scan(t * 100 * MS, t, now_s=0.0)]
+    assert [d.scan for d in dropped] == [1]
+    assert [f.scan for f in assembler.pop_ready(poses_until_ns=250 * MS, now_s=0.0)] == [2]
+
+
+def _poses(n=20):
+    """A turning, accelerating path: n poses 20 ms apart."""
+    from scipy.spatial.transform import Rotation
+
+    stamps = 1_000 * MS + np.arange(n) * 20 * MS
+    rotations = Rotation.from_euler("z", np.linspace(0, 1.0, n)[:, None]).as_matrix()
+    poses = np.stack([make_pose(R, (0.1 * i, 0.02 * i * i, 0.0)) for i, R in enumerate(rotations)])
+    return stamps, poses
+
+
+def test_pose_buffer_interpolates_like_the_trajectory_and_keeps_the_newest():
+    stamps, poses = _poses()
+    buffer = PoseBuffer(max_poses=8)
+    for stamp, pose in zip(stamps, poses):
+        buffer.append(int(stamp), pose)
+    assert len(buffer) == 8 and buffer.latest_ns == stamps[-1]
+    full = PoseTrajectory(stamps, poses)
+    for query in (stamps[-8], stamps[-5] + 7 * MS, stamps[-1]):
+        np.testing.assert_allclose(buffer.at(int(query)), full.at(int(query)), atol=1e-12)
+    with pytest.raises(ValueError, match="no pose for stamp"):
+        buffer.at(int(stamps[0]))
+    with pytest.raises(ValueError, match="not after"):
+        buffer.append(int(stamps[-1]), poses[-1])
