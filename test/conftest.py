@@ -37,6 +37,36 @@ class SimulatedBag:
         return self.root / "ground_truth"
 
 
+@pytest.fixture(scope="session")
+def ros():
+    """An rclpy context on a random ROS domain, seen only on this machine (the real DDS)."""
+    rclpy = pytest.importorskip("rclpy")
+    import random
+
+    os.environ["ROS_DOMAIN_ID"] = str(random.randint(1, 101))
+    os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    from rclpy.context import Context
+
+    context = Context()
+    rclpy.init(context=context)
+    yield context
+    rclpy.shutdown(context=context)
+
+
+@pytest.fixture(scope="session")
+def spin_until():
+    """spin_until(executor, condition, timeout_s): spin until condition() holds, failing on timeout."""
+    import time
+
+    def spin(executor, condition, timeout_s=30.0):
+        deadline = time.monotonic() + timeout_s
+        while not condition():
+            assert time.monotonic() < deadline, "timed out waiting for the nodes"
+            executor.spin_once(timeout_sec=0.02)
+
+    return spin
+
+
 @pytest.fixture(scope="module")
 def torch_one_thread():
     """One torch thread per test process: the CPUs are shared, and OpenMP spin-waits stall otherwise."""

@@ -1,7 +1,6 @@
 """Nodes in-process, over the real DDS on an isolated domain: crafted inputs in, outputs checked."""
 
-import os
-import random
+from contextlib import contextmanager
 
 import numpy as np
 import pytest
@@ -11,29 +10,7 @@ from test_planning import GOAL, START, as_leaves, brute_force_path_ok, room_voxe
 rclpy = pytest.importorskip("rclpy")
 
 
-@pytest.fixture(scope="module")
-def ros():
-    """An rclpy context on a random domain, seen only on this machine."""
-    os.environ["ROS_DOMAIN_ID"] = str(random.randint(1, 101))
-    os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
-    from rclpy.context import Context
-
-    context = Context()
-    rclpy.init(context=context)
-    yield context
-    rclpy.shutdown(context=context)
-
-
-def spin_until(executor, condition, timeout_s=20.0):
-    import time
-
-    deadline = time.monotonic() + timeout_s
-    while not condition():
-        assert time.monotonic() < deadline, "timed out waiting for the nodes"
-        executor.spin_once(timeout_sec=0.05)
-
-
-def test_planner_node_serves_paths_on_the_latched_map(ros):
+def test_planner_node_serves_paths_on_the_latched_map(ros, spin_until):
     from nav_msgs.msg import Odometry, Path
     from nav_msgs.srv import GetPlan
     from rclpy.executors import SingleThreadedExecutor
@@ -108,3 +85,194 @@ def test_planner_node_serves_paths_on_the_latched_map(ros):
         executor.shutdown()
         planner.destroy_node()
         tester.destroy_node()
+
+
+# ---------------------------------------------------------------------------------------------
+# Crafted sensors: a small camera looking along the lidar's +x, and an organised 64-ring scan of a
+# wavy surface 3-5 m ahead, with a few returns missing.
+MS = 1_000_000
+T0 = 1_700_000_000 * 10**9
+
+
+def small_camera():
+    from depth_completion_ros.sensors.camera import PinholeCamera
+
+    return PinholeCamera.from_intrinsics(64, 48, 40.0, 40.0, 31.5, 23.5, frame_id="cam_optical")
+
+
+def front_extrinsics():
+    from depth_completion_ros.sim.rigs import get_rig
+
+    return get_rig("ncd").cameras[0].T_lidar_cam
+
+
+def crafted_scan(columns=48):
+    from depth_completion_ros.msgs import OUSTER_POINT_DTYPE
+    from depth_completion_ros.sensors.lidar import OS1_64
+
+    elevation = np.deg2rad(OS1_64.elevations)[:, None]
+    azimuth = np.deg2rad(np.linspace(-40, 40, columns))[None, :]
+    rng = 4.0 + 0.8 * np.sin(3 * azimuth) * np.cos(5 * elevation)
+    points = np.zeros((64, columns), OUSTER_POINT_DTYPE)
+    points["x"] = rng * np.cos(elevation) * np.cos(azimuth)
+    points["y"] = rng * np.cos(elevation) * np.sin(azimuth)
+    points["z"] = rng * np.sin(elevation)
+    points["ring"] = np.arange(64)[:, None]
+    points[5:9, 10:14] = 0  # no returns
+    return points
+
+
+def moving_pose(t_ns):
+    pose = np.eye(4)
+    pose[:3, 3] = (1.0 * (t_ns - T0) * 1e-9, 0.0, 0.0)  # 1 m/s along x
+    return pose
+
+
+@contextmanager
+def graph(ros, *nodes):
+    """An executor spinning `nodes` with a tester node beside them; everything destroyed afterwards."""
+    from rclpy.executors import SingleThreadedExecutor
+
+    tester = rclpy.create_node("tester", context=ros)
+    executor = SingleThreadedExecutor(context=ros)
+    for node in (*nodes, tester):
+        executor.add_node(node)
+    try:
+        yield tester, executor
+    finally:
+        executor.shutdown()
+        for node in nodes:
+            node.destroy_node()
+        tester.destroy_node()
+
+
+def inbox(tester, msg_type, topic, qos=10):
+    received = []
+    tester.create_subscription(msg_type, topic, received.append, qos)
+    return received
+
+
+def test_sync_node_projects_the_kept_beams_with_the_motion_between_scan_and_image(ros, spin_until):
+    from nav_msgs.msg import Odometry
+    from rclpy.parameter import Parameter
+    from sensor_msgs.msg import CameraInfo, Image, PointCloud2
+
+    from depth_completion_ros.bagio.frames import scan_arrays
+    from depth_completion_ros.msgs import (RclpyTypes, array_to_cloud, array_to_image, camera_to_camera_info,
+                                           image_to_array, matrix_to_odometry)
+    from depth_completion_ros.nodes.lidar_camera_sync import LidarCameraSync
+    from depth_completion_ros.sensors.projection import project_to_depth
+    from depth_completion_ros.sensors.se3 import invert
+
+    types, camera = RclpyTypes(), small_camera()
+    node = LidarCameraSync(context=ros, parameter_overrides=[
+        Parameter("lidar_topic", value="/points"), Parameter("odometry_topic", value="/odom"),
+        Parameter("camera_namespaces", value=["/front"]),
+        Parameter("camera_extrinsics", value=front_extrinsics().reshape(-1).tolist())])
+    with graph(ros, node) as (tester, executor):
+        scans = tester.create_publisher(PointCloud2, "/points", 10)
+        images = tester.create_publisher(Image, "/front/image_rect_raw", 10)
+        infos = tester.create_publisher(CameraInfo, "/front/camera_info", 10)
+        odom = tester.create_publisher(Odometry, "/odom", 100)
+        kept, sparse, synced = (inbox(tester, Image if t != "lidar_kept" else PointCloud2, t)
+                                for t in ("lidar_kept", "/front/sparse_depth", "/front/image_sync"))
+        spin_until(executor, lambda: all(p.get_subscription_count() for p in (scans, images, infos, odom)))
+        image = (np.arange(48 * 64) % 251).astype(np.uint8).reshape(48, 64)
+
+        def frame(scan_ns, image_ns, scan=None, image_msg=None):
+            scans.publish(array_to_cloud(crafted_scan() if scan is None else scan, "os1_lidar", scan_ns, types))
+            scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", scan_ns + 100 * MS, types))  # skipped
+            images.publish(image_msg or array_to_image(image, "mono8", "cam_optical", image_ns, types))
+
+        # An image before any camera_info: refused and counted.
+        frame(T0 + 10 * MS, T0 + 14 * MS)
+        spin_until(executor, lambda: node.diagnostics.counts["malformed_no_camera_info"] == 1)
+        infos.publish(camera_to_camera_info(camera, T0, types))
+        for t in range(0, 1000, 20):
+            odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
+        spin_until(executor, lambda: node.poses.latest_ns == T0 + 980 * MS)
+        frame(T0 + 210 * MS, T0 + 224 * MS)
+        spin_until(executor, lambda: len(sparse) == 1 and len(synced) == 1 and len(kept) == 2)
+
+        # Every other scan, 16 of 64 rings, and the core projection with the 14 ms of motion.
+        xyz, rings = scan_arrays(kept[1])
+        assert set(np.unique(rings)) == set(range(0, 64, 4)) and len(kept[1].fields) == 4
+        expected_points = crafted_scan().reshape(-1)
+        expected_points = expected_points[(expected_points["ring"] % 4 == 0) & (expected_points["x"] != 0)]
+        np.testing.assert_array_equal(xyz, np.stack([expected_points[k] for k in "xyz"], axis=1))
+        T_cam_lidar = invert(front_extrinsics()) @ invert(moving_pose(T0 + 224 * MS)) @ moving_pose(T0 + 210 * MS)
+        expected = project_to_depth(xyz, T_cam_lidar, camera, max_range=50.0)
+        got = image_to_array(sparse[0], "32FC1")
+        assert sparse[0].header.stamp == synced[0].header.stamp and sparse[0].header.frame_id == "cam_optical"
+        assert (expected > 0).sum() > 40
+        np.testing.assert_allclose(got, expected, atol=1e-5)
+        assert np.array_equal(got > 0, expected > 0)
+        np.testing.assert_array_equal(image_to_array(synced[0], "mono8"), image)
+
+        # Bad input is counted, once logged, and skipped.
+        nan_scan = crafted_scan()
+        for k in "xyz":
+            nan_scan[k] = np.nan
+        frame(T0 + 410 * MS, T0 + 414 * MS, scan=nan_scan)
+        frame(T0 + 610 * MS, T0 + 614 * MS,
+              image_msg=array_to_image(np.zeros((48, 64, 3), np.uint8), "rgb8", "cam_optical", T0 + 614 * MS, types))
+        frame(T0 + 810 * MS, T0 + 814 * MS,
+              image_msg=array_to_image(np.zeros((24, 32), np.uint8), "mono8", "cam_optical", T0 + 814 * MS, types))
+        counts = node.diagnostics.counts
+        spin_until(executor, lambda: counts["malformed_cloud"] == 1 and counts["malformed_image_encoding"] == 1
+                   and counts["malformed_image_size"] == 1)
+        # A bag that loops: stamps go back, the synchronisers start afresh, and good input works again.
+        frame(T0 + 10 * MS, T0 + 14 * MS)
+        spin_until(executor, lambda: counts["malformed_stamp_backwards"] == 1 and len(sparse) == 2)
+        assert counts["pairs_without_motion_compensation"] == 1  # only the first, before any odometry
+
+
+def test_completion_node_batches_the_cameras_of_a_stamp_and_counts_what_it_drops(ros, spin_until, torch_one_thread):
+    from rclpy.parameter import Parameter
+    from sensor_msgs.msg import Image
+
+    from depth_completion_ros.completion.inference import DepthCompleter
+    from depth_completion_ros.msgs import RclpyTypes, array_to_image, image_to_array
+    from depth_completion_ros.nodes.depth_completion import DepthCompletion
+
+    types = RclpyTypes()
+    node = DepthCompletion(context=ros, parameter_overrides=[Parameter("camera_namespaces", value=["/a", "/b"]),
+                                                            Parameter("device", value="cpu")])
+    rng = np.random.default_rng(0)
+    image = rng.integers(0, 255, (48, 64), dtype=np.uint8)
+    sparse = np.where(rng.random((48, 64)) < 0.05, rng.uniform(2, 8, (48, 64)), 0).astype(np.float32)
+    with graph(ros, node) as (tester, executor):
+        pubs = {(ns, kind): tester.create_publisher(Image, f"{ns}/{kind}", 10)
+                for ns in ("/a", "/b") for kind in ("image_sync", "sparse_depth")}
+        outs = {(ns, kind): inbox(tester, Image, f"{ns}/{kind}") for ns in ("/a", "/b") for kind in ("depth", "depth_uncertainty")}
+        spin_until(executor, lambda: all(p.get_subscription_count() for p in pubs.values()))
+
+        def send(ns, stamp, img=image, encoding="mono8"):
+            pubs[(ns, "sparse_depth")].publish(array_to_image(sparse, "32FC1", "cam", stamp, types))
+            pubs[(ns, "image_sync")].publish(array_to_image(img, encoding, "cam", stamp, types))
+
+        send("/a", T0)
+        send("/b", T0)
+        spin_until(executor, lambda: all(len(o) == 1 for o in outs.values()))
+        depth, sigma = (image_to_array(outs[("/b", k)][0], "32FC1") for k in ("depth", "depth_uncertainty"))
+        expected_depth, expected_sigma = DepthCompleter("default", device="cpu").complete(image, sparse)
+        assert depth.shape == (48, 64) and np.all(sigma > 0)
+        np.testing.assert_allclose(depth, expected_depth, rtol=1e-4, atol=1e-4)
+        np.testing.assert_allclose(sigma, expected_sigma, rtol=1e-4, atol=1e-4)
+        assert node.diagnostics.counts["completed"] == 2 and outs[("/a", "depth")][0].header.stamp.sec == T0 // 10**9
+
+        # A burst faster than the network: the newest is completed, the rest dropped and counted.
+        for k in range(1, 9):
+            send("/a", T0 + k * 100 * MS)
+        counts = node.diagnostics.counts
+        spin_until(executor, lambda: counts["completed"] + counts["dropped"] == 10 and not node.newest
+                   and len(outs[("/a", "depth")]) == counts["completed"] - 1)
+        assert counts["dropped"] >= 1 and outs[("/a", "depth")][-1].header.stamp.nanosec == 800 * MS % 10**9
+
+        # Bad input (a colour image, sizes that disagree) is refused; good input still works.
+        send("/b", T0 + 5 * MS, img=np.zeros((48, 64, 3), np.uint8), encoding="rgb8")
+        send("/b", T0 + 6 * MS, img=np.zeros((24, 32), np.uint8))
+        spin_until(executor, lambda: counts["malformed_image_sync"] == 1 and counts["malformed_size"] == 1)
+        before = len(outs[("/b", "depth")])
+        send("/b", T0 + 7 * MS)
+        spin_until(executor, lambda: len(outs[("/b", "depth")]) == before + 1)

@@ -71,14 +71,19 @@ def test_bad_synchroniser_arguments_are_refused():
         ApproximateTimeSynchronizer(2, 0, 0.1, print)
 
 
+def until(latest_ns):
+    """poses_cover for odometry from 0 up to latest_ns."""
+    return lambda stamp: 0 <= stamp <= latest_ns
+
+
 def test_a_scan_goes_out_when_every_camera_answered_and_the_poses_reach_it():
     assembler = ScanAssembler(["front", "left"], slop_s=0.05, timeout_s=10.0)
     assembler.add_scan(100 * MS, "scan", now_s=0.0)
     assembler.add_view("front", 104 * MS, "f")
-    assert assembler.pop_ready(poses_until_ns=200 * MS, now_s=0.1) == []  # left is missing
+    assert assembler.pop_ready(until(200 * MS), now_s=0.1) == []  # left is missing
     assembler.add_view("left", 98 * MS, "l")
-    assert assembler.pop_ready(poses_until_ns=103 * MS, now_s=0.1) == []  # no pose at the front image yet
-    (frame,) = assembler.pop_ready(poses_until_ns=104 * MS, now_s=0.1)
+    assert assembler.pop_ready(until(103 * MS), now_s=0.1) == []  # no pose at the front image yet
+    (frame,) = assembler.pop_ready(until(104 * MS), now_s=0.1)
     assert frame.views == {"front": (104 * MS, "f"), "left": (98 * MS, "l")}
     assert not assembler.add_view("front", 110 * MS, "late")  # its scan is gone
 
@@ -89,10 +94,10 @@ def test_a_camera_that_moved_past_a_scan_or_a_timeout_releases_it():
     assembler.add_scan(100 * MS, "s1", now_s=0.0)
     assembler.add_scan(300 * MS, "s2", now_s=0.0)
     assembler.add_view("front", 302 * MS, "f2")  # front skipped s1 (the newest-first completion)
-    (s1,) = assembler.pop_ready(poses_until_ns=10**12, now_s=0.1)
+    (s1,) = assembler.pop_ready(until(10**12), now_s=0.1)
     assert s1.scan == "s1" and s1.views == {"left": (95 * MS, "early")}
-    assert assembler.pop_ready(poses_until_ns=10**12, now_s=0.5) == []  # s2 still waits for left
-    (s2,) = assembler.pop_ready(poses_until_ns=None, now_s=1.0)  # timed out: goes with what it has
+    assert assembler.pop_ready(until(10**12), now_s=0.5) == []  # s2 still waits for left
+    (s2,) = assembler.pop_ready(until(-1), now_s=1.0)  # timed out: goes with what it has
     assert s2.views == {"front": (302 * MS, "f2")}
 
 
@@ -100,7 +105,23 @@ def test_without_cameras_scans_wait_only_for_poses_and_too_many_are_pushed_out()
     assembler = ScanAssembler([], slop_s=0.05, timeout_s=5.0, max_pending=2)
     dropped = [d for t in (1, 2, 3) for d in assembler.add_scan(t * 100 * MS, t, now_s=0.0)]
     assert [d.scan for d in dropped] == [1]
-    assert [f.scan for f in assembler.pop_ready(poses_until_ns=250 * MS, now_s=0.0)] == [2]
+    assert [f.scan for f in assembler.pop_ready(until(250 * MS), now_s=0.0)] == [2]
+
+
+def test_after_time_jumps_back_only_the_previous_pass_is_forgotten():
+    assembler = ScanAssembler(["front"], slop_s=0.05, timeout_s=5.0)
+    assembler.add_scan(900 * MS, "old scan", now_s=0.0)
+    assembler.add_view("front", 904 * MS, "old view")
+    assembler.add_view("front", 104 * MS, "new view")  # the looped bag's first view overtook its scan
+    assembler.forget_after(100 * MS)
+    assembler.add_scan(100 * MS, "new scan", now_s=0.0)
+    (frame,) = assembler.pop_ready(until(10**12), now_s=0.0)
+    assert frame.scan == "new scan" and frame.views == {"front": (104 * MS, "new view")}
+    sync, sets = synchroniser()
+    sync.add(0, 900 * MS, "old")
+    sync.add(1, 104 * MS, "new image")
+    sync.forget_after(100 * MS)
+    assert sync.add(0, 100 * MS, "new scan") and sets == [("new scan", "new image")] and sync.queues[0] == {}
 
 
 def _poses(n=20):

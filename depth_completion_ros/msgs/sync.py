@@ -31,9 +31,13 @@ class ApproximateTimeSynchronizer:
         self.slop_ns = round(slop_s * 1e9)
         self.callback = callback
 
-    def clear(self):
+    def forget_after(self, stamp_ns: int):
+        """Drop what is queued with stamps after `stamp_ns` (plus slop): after time jumps back, as when a
+        bag loops, the previous pass's messages would otherwise crowd out the new ones (not in
+        message_filters, which leaves this to the user)."""
         for queue in self.queues:
-            queue.clear()
+            for stale in [s for s in queue if s > stamp_ns + self.slop_ns]:
+                del queue[stale]
 
     def add(self, index: int, stamp_ns: int, message) -> bool:
         """Queue `message` of input `index`; returns whether it completed a set."""
@@ -86,10 +90,15 @@ class ScanAssembler:
         self.last_out_ns: int | None = None
 
     def clear(self):
-        self.pending.clear()
-        for queue in self.early.values():
-            queue.clear()
-        self.newest_view_ns = {c: None for c in self.cameras}
+        self.forget_after(-(2**62))
+
+    def forget_after(self, stamp_ns: int):
+        """Drop the scans and views stamped after `stamp_ns` (plus slop), for when time jumps back."""
+        limit = stamp_ns + self.slop_ns
+        self.pending = deque(f for f in self.pending if f.stamp_ns <= limit)
+        for camera, queue in self.early.items():
+            self.early[camera] = deque((item for item in queue if item[0] <= limit), maxlen=queue.maxlen)
+            self.newest_view_ns[camera] = max((item[0] for item in self.early[camera]), default=None)
         self.last_out_ns = None
 
     def add_scan(self, stamp_ns: int, scan, now_s: float) -> list[PendingScan]:
@@ -129,14 +138,13 @@ class ScanAssembler:
         return all(c in frame.views or (self.newest_view_ns[c] or -1) > frame.stamp_ns + self.slop_ns
                    for c in self.cameras)
 
-    def pop_ready(self, poses_until_ns: int | None, now_s: float) -> list[PendingScan]:
-        """The scans ready to fuse, oldest first (`poses_until_ns`: the newest pose stamp, None if none)."""
+    def pop_ready(self, poses_cover, now_s: float) -> list[PendingScan]:
+        """The scans ready to fuse, oldest first; `poses_cover(stamp_ns)` says whether the odometry has it."""
         ready = []
         while self.pending:
             frame = self.pending[0]
-            needed = max([frame.stamp_ns, *(s for s, _ in frame.views.values())])
             timed_out = now_s - frame.arrived_s >= self.timeout_s
-            posed = poses_until_ns is not None and poses_until_ns >= needed
+            posed = all(poses_cover(s) for s in (frame.stamp_ns, *(s for s, _ in frame.views.values())))
             if not timed_out and not (self._settled(frame) and posed):
                 break
             ready.append(self.pending.popleft())

@@ -79,8 +79,8 @@ class LidarCameraSync(Node):
             self.diagnostics.malformed("stamp_backwards", f"scan stamp {stamp} ns after {self.last_scan_ns} ns; "
                                                           "synchronisers reset")
             for synchroniser in self.synchronisers.values():
-                synchroniser.clear()
-            self.waiting.clear()
+                synchroniser.forget_after(stamp)
+            self.waiting = deque(item for item in self.waiting if item[2] <= stamp)
             self.scans_seen = 0
         self.last_scan_ns = stamp
         keep = self.scans_seen % self.p["every_nth_scan"] == 0
@@ -122,6 +122,11 @@ class LidarCameraSync(Node):
 
     def on_image(self, ns: str, msg: Image):
         self.diagnostics.count("images_in")
+        try:
+            image_to_array(msg, "mono8")  # refused before it can take a scan's place in the synchroniser
+        except ValueError as exc:
+            self.diagnostics.malformed("image_encoding", f"{ns}: {exc}")
+            return
         self.synchronisers[ns].add(1, stamp_to_ns(msg.header.stamp), msg)
 
     def on_pair(self, ns: str, scan: tuple, msg: Image):
@@ -133,12 +138,12 @@ class LidarCameraSync(Node):
         while self.waiting:
             arrived_s, ns, scan_ns, points, msg = self.waiting[0]
             image_ns = stamp_to_ns(msg.header.stamp)
-            posed = self.poses.latest_ns is not None and self.poses.latest_ns >= max(scan_ns, image_ns)
+            posed = self.poses.covers(scan_ns) and self.poses.covers(image_ns)
             if not posed and time.monotonic() - arrived_s < self.p["pose_wait"]:
                 return
             self.waiting.popleft()
             T_cam_lidar = self.T_cam_lidar[ns]
-            if self.poses.covers(scan_ns) and self.poses.covers(image_ns):
+            if posed:
                 T_cam_lidar = T_cam_lidar @ invert(self.poses.at(image_ns)) @ self.poses.at(scan_ns)
             else:
                 self.diagnostics.count("pairs_without_motion_compensation")
@@ -146,16 +151,14 @@ class LidarCameraSync(Node):
 
     def project(self, ns: str, points: np.ndarray, T_cam_lidar: np.ndarray, msg: Image):
         t0 = time.perf_counter()
-        try:
-            camera = self.cameras.get(ns)
-            if camera is None:
-                raise ValueError(f"no camera_info received yet on {ns}/camera_info")
-            image = image_to_array(msg, "mono8")
-            if image.shape != camera.shape:
-                raise ValueError(f"{ns} image is {image.shape[1]}x{image.shape[0]} but its camera_info says "
-                                 f"{camera.width}x{camera.height}")
-        except ValueError as exc:
-            self.diagnostics.malformed("image", exc)
+        camera = self.cameras.get(ns)
+        if camera is None:
+            self.diagnostics.malformed("no_camera_info", f"no camera_info received yet on {ns}/camera_info")
+            return
+        image = image_to_array(msg, "mono8")
+        if image.shape != camera.shape:
+            self.diagnostics.malformed("image_size", f"{ns} image is {image.shape[1]}x{image.shape[0]} but its "
+                                                     f"camera_info says {camera.width}x{camera.height}")
             return
         sparse = project_to_depth(points, T_cam_lidar, camera, max_range=self.p["max_range"])
         self.sparse_publishers[ns].publish(

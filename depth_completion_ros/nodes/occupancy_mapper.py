@@ -128,7 +128,7 @@ class OccupancyMapper(Node):
             if self.last_scan_ns is not None and stamp <= self.last_scan_ns:
                 self.diagnostics.malformed("stamp_backwards", f"scan stamp {stamp} ns after {self.last_scan_ns} ns; "
                                                               "waiting scans dropped, the map is kept")
-                self.assembler.clear()
+                self.assembler.forget_after(stamp)
             self.last_scan_ns = stamp
             for dropped in self.assembler.add_scan(stamp, (xyz, rings), time.monotonic()):
                 self.diagnostics.count("scans_dropped")
@@ -172,7 +172,7 @@ class OccupancyMapper(Node):
     def integrate_loop(self):
         while self.running:
             with self.lock:
-                frames = self.assembler.pop_ready(self.poses.latest_ns, time.monotonic())
+                frames = self.assembler.pop_ready(self.poses.covers, time.monotonic())
                 if not frames:
                     self.lock.wait(timeout=0.05)
                     continue
