@@ -276,3 +276,122 @@ def test_completion_node_batches_the_cameras_of_a_stamp_and_counts_what_it_drops
         before = len(outs[("/b", "depth")])
         send("/b", T0 + 7 * MS)
         spin_until(executor, lambda: len(outs[("/b", "depth")]) == before + 1)
+
+
+def voxel_set(points, resolution=0.065):
+    return set(map(tuple, np.floor(np.asarray(points) / resolution).astype(np.int64).tolist()))
+
+
+def call(executor, spin_until, client, request):
+    spin_until(executor, client.service_is_ready)
+    future = client.call_async(request)
+    spin_until(executor, future.done)
+    return future.result()
+
+
+@pytest.mark.parametrize("input_kind", ["raw16", "completed"])
+def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros, spin_until, tmp_path, input_kind):
+    from nav_msgs.msg import Odometry
+    from rclpy.parameter import Parameter
+    from sensor_msgs.msg import CameraInfo, Image, PointCloud2
+    from std_msgs.msg import Header
+    from std_srvs.srv import Empty, Trigger
+    from visualization_msgs.msg import MarkerArray
+
+    from depth_completion_ros.bagio.frames import scan_arrays
+    from depth_completion_ros.mapping import MapConfig, OccupancyMap
+    from depth_completion_ros.msgs import (RclpyTypes, array_to_cloud, array_to_image, camera_to_camera_info,
+                                           cloud_to_array, cloud_to_leaves, matrix_to_odometry)
+    from depth_completion_ros.nodes.common import LATCHED_QOS
+    from depth_completion_ros.nodes.occupancy_mapper import OccupancyMapper
+    from depth_completion_ros.pipeline import PipelineConfig, ReconstructionPipeline
+    from depth_completion_ros.sensors.lidar import OS1_64
+
+    types, camera = RclpyTypes(), small_camera()
+    node = OccupancyMapper(context=ros, parameter_overrides=[
+        Parameter("input", value=input_kind), Parameter("odometry_topic", value="/odom"),
+        Parameter("camera_namespaces", value=["/front"]), Parameter("publish_period", value=0.2),
+        Parameter("camera_extrinsics", value=front_extrinsics().reshape(-1).tolist()),
+        Parameter("camera_timeout", value=1.0), Parameter("publish_free_cells", value=True),
+        Parameter("map_dir", value=str(tmp_path / "saved"))])
+    core = ReconstructionPipeline(OccupancyMap(MapConfig()), OS1_64, PipelineConfig(input_kind))
+    depth = np.full((48, 64), 4.5, np.float32)
+    sigma = np.full((48, 64), 0.05, np.float32)
+    with graph(ros, node) as (tester, executor):
+        scans = tester.create_publisher(PointCloud2, "lidar_kept", 10)
+        odom = tester.create_publisher(Odometry, "/odom", 100)
+        infos = tester.create_publisher(CameraInfo, "/front/camera_info", 10)
+        depths = tester.create_publisher(Image, "/front/depth", 10)
+        sigmas = tester.create_publisher(Image, "/front/depth_uncertainty", 10)
+        integrated = inbox(tester, Header, "integrated")
+        outs = {name: inbox(tester, kind, name, LATCHED_QOS) for name, kind in (
+            ("occupied_cells", PointCloud2), ("map_voxels", PointCloud2), ("occupied_cells_vis_array", MarkerArray),
+            ("free_cells_vis_array", MarkerArray))}
+        publishers = (scans, odom) + ((infos, depths, sigmas) if input_kind == "completed" else ())
+        spin_until(executor, lambda: all(p.get_subscription_count() for p in publishers))
+        counts = node.diagnostics.counts
+
+        # A scan before any odometry waits for its pose, then is dropped as having none.
+        scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 - 500 * MS, types))
+        spin_until(executor, lambda: counts["malformed_no_pose"] == 1)
+        infos.publish(camera_to_camera_info(camera, T0, types))
+        for t in range(0, 1000, 20):
+            odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
+        spin_until(executor, lambda: node.poses.latest_ns == T0 + 980 * MS)
+
+        scan_ns, image_ns = T0 + 100 * MS, T0 + 104 * MS
+        scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", scan_ns, types))
+        core.integrate_scan(*scan_arrays(array_to_cloud(crafted_scan(), "os1_lidar", scan_ns, types)), moving_pose(scan_ns))
+        if input_kind == "completed":
+            depths.publish(array_to_image(depth, "32FC1", "cam_optical", image_ns, types))
+            sigmas.publish(array_to_image(sigma, "32FC1", "cam_optical", image_ns, types))
+            core.fuse_completion(depth, sigma, camera, moving_pose(image_ns) @ front_extrinsics())
+        spin_until(executor, lambda: len(integrated) == 1)
+        assert integrated[0].frame_id == "map" and integrated[0].stamp.nanosec == 100 * MS
+        assert counts["views_fused"] == (1 if input_kind == "completed" else 0)
+        np.testing.assert_array_equal(node.pipeline.map.occupied_voxels(), core.map.occupied_voxels())
+
+        # The latched topics: occupied voxel centres, every known leaf, one CUBE_LIST per depth.
+        spin_until(executor, lambda: all(len(o) for o in outs.values()))
+        cells = cloud_to_array(outs["occupied_cells"][-1])
+        assert voxel_set(np.stack([cells[k] for k in "xyz"], 1)) == voxel_set(core.map.occupied_voxels())
+        centres, sizes, log_odds = cloud_to_leaves(outs["map_voxels"][-1])
+        expected = core.map.leaves()
+        np.testing.assert_allclose(centres, expected[0], atol=1e-5)
+        np.testing.assert_array_equal(log_odds, expected[2])
+        markers = outs["occupied_cells_vis_array"][-1].markers
+        assert [m.id for m in markers] == list(range(11)) and {m.ns for m in markers} == {"map"}
+        assert {m.type for m in markers} == {6} and markers[10].scale.x == pytest.approx(0.065)
+        assert markers[0].scale.x == pytest.approx(0.065 * 1024)
+        assert sum(len(m.points) for m in markers) == int((expected[2] > 0).sum())
+        assert all((m.action == 0) == (len(m.points) > 0) and len(m.colors) == len(m.points) for m in markers)
+        assert sum(len(m.points) for m in outs["free_cells_vis_array"][-1].markers) == int((expected[2] < 0).sum())
+
+        # Bad clouds are counted and skipped: the map stays as it was.
+        nan_scan = crafted_scan()
+        nan_scan["x"] = np.nan
+        scans.publish(array_to_cloud(nan_scan, "os1_lidar", T0 + 300 * MS, types))
+        no_xyz = np.zeros(10, [("intensity", "<f4")])
+        scans.publish(array_to_cloud(no_xyz, "os1_lidar", T0 + 310 * MS, types))
+        spin_until(executor, lambda: counts["malformed_cloud"] == 2)
+        if input_kind == "completed":  # a sigma image of the wrong size is refused
+            depths.publish(array_to_image(depth, "32FC1", "cam_optical", T0 + 504 * MS, types))
+            sigmas.publish(array_to_image(sigma[:10], "32FC1", "cam_optical", T0 + 504 * MS, types))
+            spin_until(executor, lambda: counts["malformed_depth"] == 1)
+        # No completed depth comes (the completion node is down): the scan is fused alone after the timeout.
+        scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + 500 * MS, types))
+        spin_until(executor, lambda: len(integrated) == 2)
+        core.integrate_scan(*scan_arrays(array_to_cloud(crafted_scan(), "os1_lidar", 0, types)), moving_pose(T0 + 500 * MS))
+        np.testing.assert_array_equal(node.pipeline.map.occupied_voxels(), core.map.occupied_voxels())
+        assert counts["scans_without_cameras"] == (1 if input_kind == "completed" else 0)
+
+        # ~/save_map writes a map file and a mesh; ~/reset empties the map, and that is published.
+        saver = tester.create_client(Trigger, "/occupancy_mapper/save_map")
+        answer = call(executor, spin_until, saver, Trigger.Request())
+        assert answer.success, answer.message
+        saved = OccupancyMap.load(tmp_path / "saved" / "map.npz")
+        np.testing.assert_array_equal(saved.occupied_voxels(), core.map.occupied_voxels())
+        assert (tmp_path / "saved" / "mesh.ply").stat().st_size > 0
+        call(executor, spin_until, tester.create_client(Empty, "/occupancy_mapper/reset"), Empty.Request())
+        spin_until(executor, lambda: len(cloud_to_leaves(outs["map_voxels"][-1])[1]) == 0)
+        assert node.pipeline.map.free_volume() == 0

@@ -68,6 +68,8 @@ def plan_graph(args) -> tuple[list[str], list[str]]:
     if args.bag:
         overrides += [f"bag:={args.bag.resolve()}", f"exit_on_end:={'true' if args.exit_on_bag_end else 'false'}"]
         overrides += [f"pacing:={args.pacing}"] if args.pacing else []
+        if (args.pacing or params.get("pacing")) == "lockstep":  # every frame waits for its cameras, however slow
+            overrides.append(f"camera_timeout:={params.get('lockstep_timeout', 60.0)}")
         overrides += [f"rate:={args.rate}"] if args.rate else []
         overrides += calibration_overrides(args.bag.resolve() / "ground_truth" / "calibration.yaml", params)
         if "depth_completion" in nodes:  # wait for the network to load before playing

@@ -79,7 +79,7 @@ class OccupancyMapper(Node):
         self.halves = {ns: ({}, {}) for ns in self.namespaces}
         self.last_scan_ns: int | None = None
         self.version = 0
-        self.published = {}
+        self.published = {}  # topic -> map version it last carried (none until the first frame)
         self.running = True
 
         self.integrated_publisher = self.create_publisher(Header, "integrated", 10)
@@ -217,7 +217,7 @@ class OccupancyMapper(Node):
     # ------------------------------------------------------------------ outputs (executor thread)
     def publish_map(self):
         wanted = [name for name, pub in self.map_publishers.items()
-                  if pub.get_subscription_count() > 0 and self.published.get(name) != self.version]
+                  if pub.get_subscription_count() > 0 and self.published.get(name, 0) != self.version]
         if not wanted:
             return
         with self.map_lock:

@@ -1,0 +1,180 @@
+"""The bag player and the whole node graph over the real DDS: bags replayed as stored, the graph in
+lockstep against `dcr map` on the same bag, and `dcr launch` as users start it."""
+
+import subprocess
+import sys
+import threading
+
+import numpy as np
+import pytest
+
+rclpy = pytest.importorskip("rclpy")
+
+
+def test_player_replays_ros1_messages_as_stored_with_poses_remaps_and_a_window(ros, spin_until, simulated_bags):
+    from nav_msgs.msg import Odometry
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.parameter import Parameter
+    from rclpy.serialization import deserialize_message
+    from rosgraph_msgs.msg import Clock
+    from sensor_msgs.msg import PointCloud2
+
+    from depth_completion_ros.bagio.poses import read_poses_csv
+    from depth_completion_ros.bagio.reader import open_bag, read_messages
+    from depth_completion_ros.msgs import pose_msg_to_matrix, stamp_to_ns
+    from depth_completion_ros.nodes.bag_player import BagPlayer
+
+    bag = simulated_bags["ros1"]
+    with open_bag(bag.bag) as reader:
+        start_ns = reader.start_time
+        stored = [(t, m) for _, _, t, m in read_messages(reader, ["/os1_cloud_node/points"])]
+    window = (start_ns + 100_000_000, start_ns + 350_000_000)
+    expected = [m for t, m in stored if window[0] <= t < window[1]]
+    poses = read_poses_csv(bag.ground_truth / "registered_poses.csv")
+    tester = rclpy.create_node("player_tester", context=ros)
+    clouds, odoms, remapped, clock = [], [], [], []
+    tester.create_subscription(PointCloud2, "/os1_cloud_node/points", clouds.append, 100, raw=True)
+    tester.create_subscription(Odometry, "/csv_odom", odoms.append, 100)
+    tester.create_subscription(Odometry, "/remapped_odom", remapped.append, 100)
+    tester.create_subscription(Clock, "/clock", clock.append, 100)
+    executor = SingleThreadedExecutor(context=ros)
+    executor.add_node(tester)
+    player = BagPlayer(context=ros, parameter_overrides=[
+        Parameter("bag", value=str(bag.bag)), Parameter("rate", value=5.0), Parameter("start", value=0.1),
+        Parameter("duration", value=0.25), Parameter("poses_csv", value=str(bag.ground_truth / "registered_poses.csv")),
+        Parameter("odometry_topic", value="/csv_odom"), Parameter("remap", value=["/ground_truth/odom:=/remapped_odom"]),
+        Parameter("wait_for_topics", value=["/csv_odom", "/remapped_odom"])])
+    executor.add_node(player)
+    try:
+        spin_until(executor, lambda: player.finished.is_set() and len(clouds) == len(expected) and len(odoms) > 0)
+        assert player.failed is None and len(expected) == 3
+        for raw, original in zip(clouds, expected):  # the ROS 1 bytes, converted to CDR, decode to the same cloud
+            cloud = deserialize_message(raw, PointCloud2)
+            assert stamp_to_ns(cloud.header.stamp) == stamp_to_ns(original.header.stamp)
+            assert (cloud.height, cloud.width, cloud.point_step) == (original.height, original.width, original.point_step)
+            assert bytes(cloud.data) == original.data.tobytes() and [f.name for f in cloud.fields] == [f.name for f in original.fields]
+        csv_inside = [s for s in poses.stamps_ns if window[0] <= s < window[1]]
+        spin_until(executor, lambda: len(odoms) == len(csv_inside))
+        for msg in odoms:
+            np.testing.assert_allclose(pose_msg_to_matrix(msg), poses.at(stamp_to_ns(msg.header.stamp)), atol=1e-9)
+        assert len(remapped) > 0 and all(window[0] <= stamp_to_ns(c.clock) < window[1] for c in clock)
+    finally:
+        executor.shutdown()
+        player.destroy_node()
+        tester.destroy_node()
+
+
+def test_player_refuses_an_unreadable_bag_with_the_reason(ros, tmp_path):
+    from rclpy.parameter import Parameter
+
+    from depth_completion_ros.nodes.bag_player import BagPlayer
+
+    corrupt = tmp_path / "corrupt.bag"
+    corrupt.write_bytes(b"#ROSBAG V2.0\n" + bytes(range(256)) * 4)
+    with pytest.raises(ValueError, match="cannot read bag .*corrupt.bag"):
+        BagPlayer(context=ros, parameter_overrides=[Parameter("bag", value=str(corrupt))])
+    with pytest.raises(ValueError, match="pacing"):
+        BagPlayer(context=ros, parameter_overrides=[Parameter("bag", value=str(corrupt)), Parameter("pacing", value="fast")])
+
+
+def launch_args(config, bag, *params, pacing="lockstep", single_process=True):
+    from argparse import Namespace
+
+    return Namespace(config=config, bag=bag, pacing=pacing, rate=None, single_process=single_process,
+                     exit_on_bag_end=True, save_map=None, param=list(params))
+
+
+def brute_force_clear(occupancy, waypoints, radius):
+    """Every map voxel within `radius` of the path (sampled every 2 cm) is known free."""
+    offsets = np.stack(np.meshgrid(*[np.arange(-radius, radius + 1e-9, 0.03)] * 3, indexing="ij"), -1).reshape(-1, 3)
+    offsets = offsets[np.linalg.norm(offsets, axis=1) <= radius]
+    for a, b in zip(waypoints[:-1], waypoints[1:]):
+        for t in np.linspace(0, 1, max(2, int(np.linalg.norm(b - a) / 0.02) + 1)):
+            if np.any(occupancy.classify(a + t * (b - a) + offsets) != -1):
+                return False
+    return True
+
+
+def test_the_whole_graph_in_lockstep_builds_the_offline_map_and_plans_in_it(ros, spin_until, simulated_bags, tmp_path,
+                                                                          torch_one_thread):
+    import importlib
+    from pathlib import Path
+
+    from nav_msgs.msg import Path as PathMsg
+    from nav_msgs.srv import GetPlan
+    from rclpy.executors import MultiThreadedExecutor
+    from sensor_msgs.msg import PointCloud2
+    from visualization_msgs.msg import MarkerArray
+
+    from depth_completion_ros.evaluation.mapping_run import build_map
+    from depth_completion_ros.mapping import OccupancyMap
+    from depth_completion_ros.msgs import RclpyTypes, matrix_to_pose_stamped, stamp_to_ns
+    from depth_completion_ros.nodes.common import LATCHED_QOS
+    from depth_completion_ros.nodes.launch import CLASSES, plan_graph
+
+    bag = simulated_bags["mcap"]  # maths3cam: three cameras
+    config = Path(__file__).resolve().parents[1] / "config" / "sim_campus.yaml"
+    names, ros_args = plan_graph(launch_args(config, bag.root, "publish_period:=0.5", "device:=cpu"))
+    assert names == ["bag_player", "lidar_camera_sync", "depth_completion", "occupancy_mapper", "rrt_star_planner"]
+    executor = MultiThreadedExecutor(context=ros)
+    tester = rclpy.create_node("graph_tester", context=ros)
+    outs = {name: [] for name in ("occupied_cells", "occupied_cells_vis_array", "map_voxels", "planned_path")}
+    for name, kind in (("occupied_cells", PointCloud2), ("occupied_cells_vis_array", MarkerArray),
+                       ("map_voxels", PointCloud2), ("planned_path", PathMsg)):
+        tester.create_subscription(kind, name, outs[name].append, LATCHED_QOS)
+    nodes = {}
+    try:
+        for name in names:
+            module = importlib.import_module(f"depth_completion_ros.nodes.{name}")
+            nodes[name] = getattr(module, CLASSES[name])(context=ros, cli_args=ros_args)
+            executor.add_node(nodes[name])
+        executor.add_node(tester)
+        player, mapper, planner = nodes["bag_player"], nodes["occupancy_mapper"], nodes["rrt_star_planner"]
+        spin_until(executor, player.finished.is_set, timeout_s=240)
+        assert player.failed is None and player.diagnostics.counts["lockstep_timeouts"] == 0
+        assert mapper.diagnostics.counts["scans_fused"] == 3 and mapper.diagnostics.counts["views_fused"] == 9
+        assert nodes["depth_completion"].diagnostics.counts["dropped"] == 0
+
+        offline = build_map(bag.root, tmp_path / "offline", "completed", cameras="all")
+        assert offline["scans"] == 3 and offline["camera_frames"] == 9
+        reference = OccupancyMap.load(tmp_path / "offline" / "map.npz")
+        with mapper.map_lock:
+            np.testing.assert_array_equal(mapper.pipeline.map.occupied_voxels(), reference.occupied_voxels())
+            assert mapper.pipeline.map.free_volume() == pytest.approx(reference.free_volume(), rel=1e-12)
+
+        spin_until(executor, lambda: all(outs[n] for n in ("occupied_cells", "occupied_cells_vis_array", "map_voxels"))
+                   and mapper.published.get("map_voxels") == mapper.version
+                   and planner.map_stamp_ns == stamp_to_ns(outs["map_voxels"][-1].header.stamp), timeout_s=120)
+        # Plan between two places of the largest connected safe region of the final map, as far apart as
+        # a few hundred samples of it give.
+        from scipy import ndimage
+
+        space = planner.space
+        regions, _ = ndimage.label(space.safe, structure=np.ones((3, 3, 3)))
+        largest = np.argmax(np.bincount(regions.ravel())[1:]) + 1
+        safe = np.argwhere(regions == largest)
+        rng = np.random.default_rng(0)
+        centres = (space.origin_cell + safe[rng.choice(len(safe), 300, replace=False)] + 0.5) * space.resolution
+        start = centres[0]
+        goal = centres[np.argmax(np.linalg.norm(centres - start, axis=1))]
+        assert np.linalg.norm(goal - start) > 1.0
+        types, pose = RclpyTypes(), np.eye(4)
+        request = GetPlan.Request()
+        pose[:3, 3] = start
+        request.start = matrix_to_pose_stamped(pose, "map", 0, types)
+        pose[:3, 3] = goal
+        request.goal = matrix_to_pose_stamped(pose, "map", 0, types)
+        client = tester.create_client(GetPlan, "plan_path")
+        spin_until(executor, client.service_is_ready)
+        future = client.call_async(request)
+        spin_until(executor, future.done, timeout_s=60)
+        waypoints = np.array([[p.pose.position.x, p.pose.position.y, p.pose.position.z] for p in future.result().plan.poses])
+        assert len(waypoints) >= 2, "no path between two safe cells of the graph's map"
+        np.testing.assert_allclose(waypoints[[0, -1]], [start, goal], atol=1e-6)
+        assert brute_force_clear(reference, waypoints, planner.p["robot_radius"])
+        spin_until(executor, lambda: len(outs["planned_path"]) == 1)
+    finally:
+        executor.shutdown()
+        for node in nodes.values():
+            node.destroy_node()
+        tester.destroy_node()
