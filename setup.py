@@ -13,7 +13,7 @@ setup(
         ("share/" + package_name, ["package.xml"]),
         ("share/" + package_name + "/config", glob("config/*.yaml")),
     ],
-    package_data={package_name: ["models/*.pt", "models/*.md"]},
+    package_data={package_name: ["models/*.pt", "models/*.md", "nodes/fastdds.xml"]},
     install_requires=["setuptools"],
     zip_safe=True,
     maintainer="depth_completion_ros developers",
@@ -24,7 +24,8 @@ setup(
     entry_points={
         "console_scripts": [
             "dcr = depth_completion_ros.cli:main",
-            "rrt_star_planner = depth_completion_ros.nodes.rrt_star_planner:main",
+            *(f"{node} = depth_completion_ros.nodes.{node}:main" for node in (
+                "bag_player", "lidar_camera_sync", "depth_completion", "occupancy_mapper", "rrt_star_planner")),
         ],
     },
 )

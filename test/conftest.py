@@ -47,6 +47,10 @@ def ros():
     os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     from rclpy.context import Context
 
+    from depth_completion_ros.nodes.common import use_graph_transport
+
+    use_graph_transport()
+
     context = Context()
     rclpy.init(context=context)
     yield context

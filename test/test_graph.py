@@ -178,3 +178,38 @@ def test_the_whole_graph_in_lockstep_builds_the_offline_map_and_plans_in_it(ros,
         for node in nodes.values():
             node.destroy_node()
         tester.destroy_node()
+
+
+def run_launch(bag, tmp_path, *extra, timeout=240):
+    import os
+    import random
+
+    env = dict(os.environ, ROS_DOMAIN_ID=str(random.randint(102, 200)), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    command = [sys.executable, "-m", "depth_completion_ros.cli", "launch", "config/sim_campus.yaml", "--bag", str(bag),
+               "--pacing", "lockstep", "--exit-on-bag-end", "-p", "input:=raw16", *extra]
+    from pathlib import Path
+
+    return subprocess.run(command, cwd=Path(__file__).resolve().parents[1], env=env, capture_output=True, text=True,
+                          timeout=timeout)
+
+
+def test_dcr_launch_runs_each_node_in_its_own_process_and_saves_the_offline_map(simulated_bags, tmp_path):
+    from depth_completion_ros.evaluation.mapping_run import build_map
+    from depth_completion_ros.mapping import OccupancyMap
+
+    bag = simulated_bags["ros1"]  # the one-camera ncd rig as a ROS 1 bag
+    done = run_launch(bag.root, tmp_path, "--save-map", str(tmp_path / "graph"))
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    lines = done.stdout.splitlines()
+    assert any(line.startswith("[occupancy_mapper ] ") for line in lines)
+    assert any(line.startswith("[bag_player       ] ") and "bag played" in line for line in lines)
+    assert "depth_completion" not in done.stdout.splitlines()[0]  # raw16 needs no completion node
+    build_map(bag.root, tmp_path / "offline", "raw16")
+    np.testing.assert_array_equal(OccupancyMap.load(tmp_path / "graph" / "map.npz").occupied_voxels(),
+                                  OccupancyMap.load(tmp_path / "offline" / "map.npz").occupied_voxels())
+
+
+def test_dcr_launch_fails_when_a_node_dies(simulated_bags, tmp_path):
+    done = run_launch(simulated_bags["ros1"].root, tmp_path, "-p", "publish_period:=-1.0", timeout=120)
+    assert done.returncode == 1
+    assert "publish_period must be positive" in done.stdout and "node(s) died: occupancy_mapper" in done.stderr

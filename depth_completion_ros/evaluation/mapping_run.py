@@ -42,6 +42,7 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     timings = {"scan_s": [], "camera_s": [], "camera_frames": 0}
     frames = 0
     first_ns = None
+    loop_start = time.perf_counter()
     for frame in tqdm(scan_frames(bag, calib.lidar_topic, camera_topics, every), desc=f"map {input_kind}", unit="scan"):
         first_ns = frame.stamp_ns if first_ns is None else first_ns
         if until_s is not None and frame.stamp_ns - first_ns > until_s * 1e9:
@@ -60,6 +61,7 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
             timings["camera_s"].append((time.perf_counter() - t0) / len(views))
             timings["camera_frames"] += len(views)
         frames += 1
+    loop_s = time.perf_counter() - loop_start
     if frames == 0:
         raise ValueError(f"{bag}: no scans inside the pose trajectory")
     out = Path(out)
@@ -69,7 +71,7 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     summary = {
         "bag": str(bag), "input": input_kind, "cameras": [c.name for c in selected] if pipeline.uses_cameras else [],
         "model": model if pipeline.uses_cameras else None, "rho": rho, "until_s": until_s, "scans": frames,
-        "camera_frames": timings["camera_frames"],
+        "camera_frames": timings["camera_frames"], "loop_s": loop_s,
         "mean_scan_s": float(np.mean(timings["scan_s"])),
         "mean_camera_s": float(np.mean(timings["camera_s"])) if timings["camera_s"] else None,
         "free_volume_m3": occupancy.free_volume(), "occupied_volume_m3": occupancy.occupied_volume(),

@@ -28,7 +28,7 @@ from std_msgs.msg import Header
 from ..bagio.poses import read_poses_csv
 from ..bagio.reader import open_bag
 from ..msgs import RclpyTypes, matrix_to_odometry, ns_to_stamp, stamp_to_ns
-from .common import RIG_PARAMETERS, Diagnostics, declare_parameters
+from .common import RIG_PARAMETERS, Diagnostics, declare_parameters, use_graph_transport
 
 PARAMETERS = {
     "bag": ("", "the bag: a ROS 2 bag directory, a .bag/.mcap/.db3 file, or a folder with one .bag"),
@@ -96,7 +96,7 @@ class BagPlayer(Node):
         self.clock_publisher = self.create_publisher(Clock, "/clock", 10)
         self.acked_ns = -1
         self.ack = threading.Condition()
-        self.create_subscription(Header, "integrated", self.on_integrated, 10)
+        self.ack_subscription = self.create_subscription(Header, "integrated", self.on_integrated, 10)
         self.finished = threading.Event()
         self.failed: str | None = None
         self.thread = threading.Thread(target=self.play, name="bag_player", daemon=True)
@@ -137,10 +137,14 @@ class BagPlayer(Node):
                                           f"{self.p['lockstep_timeout']} s; going on")
 
     def graph_ready(self) -> bool:
-        topics = [self.remaps.get(self.p["lidar_topic"], self.p["lidar_topic"]), *(self.p["wait_for_topics"] or [])]
-        if any(self.count_subscribers(t) == 0 for t in topics):
+        """Someone takes the lidar and every wait_for_topics topic, the lidar publisher has matched every
+        subscriber the graph knows of (else the first scans are lost), and for lockstep the acks arrive."""
+        lidar = self.remaps.get(self.p["lidar_topic"], self.p["lidar_topic"])
+        if any(self.count_subscribers(t) == 0 for t in [lidar, *(self.p["wait_for_topics"] or [])]):
             return False
-        return self.p["pacing"] != "lockstep" or self.count_publishers("integrated") > 0
+        if lidar in self.publishers_ and self.publishers_[lidar].get_subscription_count() < self.count_subscribers(lidar):
+            return False
+        return self.p["pacing"] != "lockstep" or self.ack_subscription.get_publisher_count() > 0
 
     def play(self):
         deadline = time.monotonic() + self.p["wait_for_graph"]
@@ -190,6 +194,7 @@ class BagPlayer(Node):
 
 def main(args=None):
     """Play until the bag ends (with exit_on_end) or Ctrl-C; exit 1 if the bag could not be played."""
+    use_graph_transport()
     rclpy.init(args=args)
     try:
         node = BagPlayer()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from collections import Counter
 from pathlib import Path
 
@@ -38,6 +39,15 @@ RIG_PARAMETERS = {  # name: (default, description)
     "sync_slop": (0.05, "seconds: images and scans match when their stamps differ by less"),
     "max_range": (50.0, "metres: only depth within this range is projected and integrated"),
 }
+
+
+FASTDDS_PROFILE = Path(__file__).with_name("fastdds.xml")
+
+
+def use_graph_transport():
+    """Point Fast DDS at the package's large-data profile (see fastdds.xml) unless one is set; call it
+    before the rclpy context is initialised."""
+    os.environ.setdefault("FASTRTPS_DEFAULT_PROFILES_FILE", str(FASTDDS_PROFILE))
 
 
 def declare_parameters(node, parameters: dict) -> dict:
@@ -77,6 +87,7 @@ class Diagnostics:
         self.node = node
         self.counts = Counter()
         self.latencies: list[float] = []
+        self.busy_s = 0.0  # total processing time since start, for throughput accounting
         self._warned: set[str] = set()
         self._publisher = node.create_publisher(DiagnosticArray, "/diagnostics", 10)
         node.create_timer(period_s, self.publish)
@@ -86,6 +97,7 @@ class Diagnostics:
 
     def latency(self, seconds: float):
         self.latencies.append(seconds)
+        self.busy_s += seconds
 
     def malformed(self, kind: str, error: Exception | str):
         """Count a rejected input; log the first of its kind as a warning, the rest are counted."""
@@ -96,7 +108,7 @@ class Diagnostics:
             self.node.get_logger().warning(f"rejected {kind}: {error} (further ones are only counted in /diagnostics)")
 
     def publish(self):
-        values = dict(self.counts)
+        values = dict(self.counts, busy_s=self.busy_s)
         if self.latencies:
             values["latency_mean_ms"] = 1e3 * sum(self.latencies) / len(self.latencies)
             values["latency_max_ms"] = 1e3 * max(self.latencies)
@@ -112,6 +124,7 @@ class Diagnostics:
 
 def spin(node_class, args=None):
     """The main loop of a node's console script: init, spin until Ctrl-C or shutdown, clean up."""
+    use_graph_transport()
     rclpy.init(args=args)
     node = node_class()
     try:

@@ -56,6 +56,8 @@ class DepthCompletion(Node):
         stamp = stamp_to_ns(msg.header.stamp)
         try:
             array = image_to_array(msg, ("mono8", "32FC1")[which])
+            if array.size == 0:
+                raise ValueError("the image is empty")
         except ValueError as exc:
             self.diagnostics.malformed(("image_sync", "sparse_depth")[which], exc)
             return
@@ -101,7 +103,7 @@ class DepthCompletion(Node):
             t0 = time.perf_counter()
             try:
                 results = self.completer.complete_batch([item[2] for _, item in batch], [item[3] for _, item in batch])
-            except ValueError as exc:
+            except (ValueError, RuntimeError) as exc:  # the network refusing a frame must not stop the node
                 self.diagnostics.malformed("frame", exc)
                 continue
             for (ns, (stamp, image_msg, *_)), (depth, sigma) in zip(batch, results):

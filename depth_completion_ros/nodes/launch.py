@@ -118,6 +118,9 @@ def calibration_overrides(calibration: Path, params: dict) -> list[str]:
 
 
 def run(args) -> int:
+    from .common import use_graph_transport
+
+    use_graph_transport()  # for the node processes and this one alike
     nodes, ros_args = plan_graph(args)
     print(f"dcr launch: {', '.join(nodes)} ({'one process' if args.single_process else 'one process each'})", flush=True)
     if args.single_process:

@@ -17,6 +17,7 @@ import threading
 import time
 from pathlib import Path
 
+import numpy as np
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from sensor_msgs.msg import CameraInfo, Image, PointCloud2
@@ -37,8 +38,6 @@ from ..sensors.lidar import LIDARS
 from ..sensors.se3 import PoseBuffer
 from .common import (LATCHED_QOS, POSE_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics,
                      declare_parameters, spin)
-
-import numpy as np
 
 PARAMETERS = {
     **RIG_PARAMETERS,
@@ -147,6 +146,8 @@ class OccupancyMapper(Node):
         stamp = stamp_to_ns(msg.header.stamp)
         try:
             array = image_to_array(msg, "32FC1")
+            if array.size == 0:
+                raise ValueError("the image is empty")
         except ValueError as exc:
             self.diagnostics.malformed(("depth", "depth_uncertainty")[which], exc)
             return

@@ -1,0 +1,174 @@
+"""`dcr bench-graph`: the node graph against `dcr map` on the same bag, on the same machine.
+
+Lockstep: the offline pipeline's frame rate, then the graph's (`dcr launch`, every node its own
+process), their ratio, and the share of the graph's time spent outside the core (conversion,
+transport, waiting), from the busy time the nodes report on /diagnostics. Realtime: the graph
+replays the bag in a loop at `--rate` for `--minutes`, sampling every node's resident memory, and
+reports it at the start and the end with the drops and the mapper's fused-scan rate.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+NODE_NAMES = ("bag_player", "lidar_camera_sync", "depth_completion", "occupancy_mapper", "rrt_star_planner")
+
+
+def register(sub):
+    p = sub.add_parser("bench-graph", help="the node graph's throughput (against dcr map) or memory over a long replay")
+    p.add_argument("--bag", type=Path, required=True)
+    p.add_argument("--config", type=Path, default=Path("config/sim_campus.yaml"))
+    p.add_argument("--input", default="completed", choices=("raw16", "raw64", "completed"))
+    p.add_argument("--until", type=float, help="seconds of the bag to use (default: all)")
+    p.add_argument("--realtime", action="store_true", help="measure memory and drops in a looping realtime replay")
+    p.add_argument("--rate", type=float, default=1.0, help="realtime playback speed")
+    p.add_argument("--minutes", type=float, default=3.0, help="how long the realtime replay runs")
+    p.add_argument("-p", "--param", action="append", default=[], metavar="NAME:=VALUE",
+                   help="parameter override for the graph's nodes (as dcr launch -p)")
+    p.add_argument("--json", type=Path, help="write the results here")
+    p.set_defaults(func=run)
+
+
+class GraphWatcher:
+    """Listens to a running graph: `integrated` stamps with their arrival times and the nodes' diagnostics."""
+
+    def __init__(self):
+        import rclpy
+        from diagnostic_msgs.msg import DiagnosticArray
+        from std_msgs.msg import Header
+
+        rclpy.init()
+        self.node = rclpy.create_node("dcr_bench_graph")
+        self.integrated: list[float] = []
+        self.diagnostics: dict[str, dict] = {}
+        self.node.create_subscription(Header, "integrated", lambda _: self.integrated.append(time.monotonic()), 100)
+        self.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diagnostics, 100)
+        self.running = True
+        self.thread = threading.Thread(target=self._spin, daemon=True)
+        self.thread.start()
+
+    def _on_diagnostics(self, msg):
+        for status in msg.status:
+            self.diagnostics[status.name.strip("/")] = {kv.key: float(kv.value) for kv in status.values}
+
+    def _spin(self):
+        import rclpy
+
+        while self.running and rclpy.ok():
+            rclpy.spin_once(self.node, timeout_sec=0.1)
+
+    def close(self):
+        import rclpy
+
+        self.running = False
+        self.thread.join()
+        self.node.destroy_node()
+        rclpy.try_shutdown()
+
+
+def child_rss_mb(pid: int) -> dict[str, float]:
+    """Resident memory of each node process the launcher `pid` started, by node name."""
+    out = {}
+    for task in Path(f"/proc/{pid}/task").iterdir():
+        for child in (task / "children").read_text().split():
+            try:
+                cmdline = Path(f"/proc/{child}/cmdline").read_bytes().decode().split("\0")
+                name = next(n for n in NODE_NAMES if any(part.endswith(f"nodes.{n}") for part in cmdline))
+                status = Path(f"/proc/{child}/status").read_text()
+            except (OSError, StopIteration):
+                continue
+            out[name] = int(next(line.split()[1] for line in status.splitlines() if line.startswith("VmRSS:"))) / 1024
+    return out
+
+
+def launch(args, pacing: str, extra: list[str]) -> subprocess.Popen:
+    command = [sys.executable, "-m", "depth_completion_ros.cli", "launch", str(args.config), "--bag", str(args.bag),
+               "--pacing", pacing, "-p", f"input:={args.input}", *(arg for item in args.param for arg in ("-p", item)), *extra]
+    return subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+
+
+def run(args) -> int:
+    from ..cli import write_json
+    from .common import use_graph_transport
+
+    use_graph_transport()
+    os.environ.setdefault("ROS_DOMAIN_ID", str(random.randint(120, 220)))
+    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    results = realtime(args) if args.realtime else lockstep(args)
+    for key, value in results.items():
+        print(f"{key:>36}: {value}")
+    if args.json:
+        write_json(args.json, results)
+    return 0
+
+
+def lockstep(args) -> dict:
+    from ..evaluation.mapping_run import build_map
+
+    with tempfile.TemporaryDirectory() as tmp:
+        offline = build_map(args.bag, Path(tmp), args.input, cameras="all", until_s=args.until)
+    offline_fps = offline["scans"] / offline["loop_s"]
+    watcher = GraphWatcher()
+    extra = ["--exit-on-bag-end"] + (["-p", f"duration:={args.until + 0.05}"] if args.until else [])
+    started = time.monotonic()
+    proc = launch(args, "lockstep", extra)
+    code = proc.wait()
+    time.sleep(1.5)  # the last diagnostics
+    watcher.close()
+    stamps = watcher.integrated
+    if code != 0 or len(stamps) < 2:
+        raise ValueError(f"the graph failed (exit {code}, {len(stamps)} frames integrated)")
+    graph_s = stamps[-1] - stamps[0]
+    graph_fps = (len(stamps) - 1) / graph_s
+    busy = {name: values.get("busy_s", 0.0) for name, values in watcher.diagnostics.items()}
+    core_s = sum(busy.get(n, 0.0) for n in ("lidar_camera_sync", "depth_completion", "occupancy_mapper"))
+    return {
+        "bag": str(args.bag), "input": args.input, "offline_frames": offline["scans"],
+        "offline_frames_per_s": round(offline_fps, 3), "graph_frames": len(stamps),
+        "graph_frames_per_s": round(graph_fps, 3), "graph_over_offline": round(graph_fps / offline_fps, 3),
+        "graph_wall_s (first to last frame)": round(graph_s, 1), "graph_start_to_exit_s": round(time.monotonic() - started, 1),
+        "core_busy_s (sync+completion+mapper)": round(core_s, 1),
+        "share_outside_core": round(max(0.0, 1.0 - core_s * (len(stamps) - 1) / len(stamps) / graph_s), 3),
+        "busy_s_per_node": {k: round(v, 1) for k, v in busy.items()},
+    }
+
+
+def realtime(args) -> dict:
+    watcher = GraphWatcher()
+    proc = launch(args, "realtime", ["-p", f"rate:={args.rate}", "-p", "loop:=true"])
+    samples = []
+    deadline = time.monotonic() + args.minutes * 60
+    try:
+        while time.monotonic() < deadline and proc.poll() is None:
+            time.sleep(5.0)
+            samples.append((time.monotonic(), child_rss_mb(proc.pid)))
+    finally:
+        os.killpg(proc.pid, signal.SIGINT)
+        proc.wait(timeout=60)
+        watcher.close()
+    if len(samples) < 4:
+        raise ValueError("the graph stopped before the measurement was done")
+    start, end = samples[2][1], samples[-1][1]  # after the first 15 s of start-up
+    span = samples[-1][0] - samples[2][0]
+    in_span = [t for t in watcher.integrated if samples[2][0] <= t <= samples[-1][0]]
+    d = watcher.diagnostics
+    return {
+        "bag": str(args.bag), "input": args.input, "rate": args.rate, "minutes": args.minutes,
+        "rss_mb_start": {k: round(v) for k, v in start.items()}, "rss_mb_end": {k: round(v) for k, v in end.items()},
+        "fused_scans_per_s": round(len(in_span) / span, 2), "lidar_kept_per_s": round(5.0 * args.rate, 2),
+        "completion_dropped": d.get("depth_completion", {}).get("dropped", 0),
+        "completion_completed": d.get("depth_completion", {}).get("completed", 0),
+        "mapper_scans_dropped": d.get("occupancy_mapper", {}).get("scans_dropped", 0),
+        "mapper_scans_without_cameras": d.get("occupancy_mapper", {}).get("scans_without_cameras", 0),
+        "mapper_views_late": d.get("occupancy_mapper", {}).get("views_late", 0),
+        "mapper_views_fused": d.get("occupancy_mapper", {}).get("views_fused", 0),
+        "mapper_scans_fused": d.get("occupancy_mapper", {}).get("scans_fused", 0),
+    }
