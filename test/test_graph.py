@@ -201,7 +201,8 @@ def test_dcr_launch_runs_each_node_in_its_own_process_and_saves_the_offline_map(
     done = run_launch(bag.root, tmp_path, "--save-map", str(tmp_path / "graph"))
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     lines = done.stdout.splitlines()
-    assert any(line.startswith("[occupancy_mapper ] ") for line in lines)
+    assert all(any(line.startswith(f"[{name:<17}] ") for line in lines)
+               for name in ("bag_player", "lidar_camera_sync", "occupancy_mapper", "rrt_star_planner"))
     assert any(line.startswith("[bag_player       ] ") and "bag played" in line for line in lines)
     assert "depth_completion" not in done.stdout.splitlines()[0]  # raw16 needs no completion node
     build_map(bag.root, tmp_path / "offline", "raw16")

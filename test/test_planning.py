@@ -137,6 +137,11 @@ def test_invalid_start_and_goal_are_reported(room):
     assert moved.found and 0.2 <= moved.goal_moved_m <= 0.5
     assert space.is_valid(moved.goal)[0] and "goal moved" in moved.message
     np.testing.assert_allclose(moved.waypoints[-1], moved.goal, atol=0.5 * space.resolution)
+    start_in_wall = (3.0 - 0.2, 0.6, 1.0)
+    from_wall = plan(space, start_in_wall, GOAL, start_tolerance=0.6, seed=1, iterations=1500, time_budget=10)
+    assert from_wall.found and 0 < from_wall.start_moved_m <= 0.6 and "start moved" in from_wall.message
+    np.testing.assert_allclose(from_wall.waypoints[0], from_wall.start, atol=1e-9)
+    assert space.is_valid(from_wall.start)[0]
 
 
 def test_z_range_keeps_the_robot_in_a_height_band(room):

@@ -79,6 +79,16 @@ class OccupancyMap:
         self._root_codes = np.empty(0, np.int64)
         self._root_nodes = np.empty(0, np.int64)
 
+    def copy(self) -> "OccupancyMap":
+        """An independent copy, cheap next to a walk of the leaves: readers (publishing, saving) take
+        one under the integration lock and work on it while integration goes on."""
+        other = OccupancyMap(self.config)
+        other._arrays = [a.copy() for a in self._arrays]
+        other._counts = self._counts.copy()
+        other._root_codes = self._root_codes.copy()
+        other._root_nodes = self._root_nodes.copy()
+        return other
+
     def memory_bytes(self) -> int:
         """Bytes the live map occupies (nodes, blocks, cells and the root table)."""
         live = self._counts[:3] - self._counts[3:]

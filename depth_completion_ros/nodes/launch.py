@@ -168,7 +168,8 @@ def run_processes(nodes: list[str], ros_args: list[str], args) -> int:
         while True:
             time.sleep(0.2)
             ended = {n: p.poll() for n, p in procs.items() if p.poll() is not None}
-            died = [n for n, code in ended.items() if code != 0]
+            # Only the player ends by itself (with the bag); any other node that stops has died.
+            died = [n for n, code in ended.items() if code != 0 or n != "bag_player"]
             if died or ("bag_player" in ended and args.exit_on_bag_end):
                 break
     except KeyboardInterrupt:

@@ -5,7 +5,8 @@ Fuses every scan on `lidar_kept` (raw16 / raw64) and, for `input: completed`, th
 interpolated from the odometry and the static extrinsics. A scan and its views are fused together,
 in stamp order, on a worker thread (the map is not thread-safe, so one fuses at a time); after each
 the stamp goes out on `integrated`. Every `publish_period` seconds, if the map changed and someone
-listens, it publishes latched: `occupied_cells` (PointCloud2 of occupied voxel centres),
+listens, a publisher thread takes a copy of the map (the only moment it holds up fusion) and
+publishes latched: `occupied_cells` (PointCloud2 of occupied voxel centres),
 `occupied_cells_vis_array` (MarkerArray, one CUBE_LIST per octree depth), optionally
 `free_cells_vis_array`, and `map_voxels` (every known leaf, for planners). Services: `~/save_map`
 (map file and mesh into `map_dir`) and `~/reset`.
@@ -80,6 +81,7 @@ class OccupancyMapper(Node):
         self.version = 0
         self.published = {}  # topic -> map version it last carried (none until the first frame)
         self.running = True
+        self.stopping = threading.Event()
 
         self.integrated_publisher = self.create_publisher(Header, "integrated", 10)
         self.map_publishers = {name: self.create_publisher(kind, name, LATCHED_QOS) for name, kind in (
@@ -93,9 +95,10 @@ class OccupancyMapper(Node):
             self.create_subscription(CameraInfo, f"{ns}/camera_info", lambda m, ns=ns: self.on_info(ns, m), SENSOR_QOS)
         self.create_service(Trigger, "~/save_map", self.on_save)
         self.create_service(Empty, "~/reset", self.on_reset)
-        self.create_timer(p["publish_period"], self.publish_map)
         self.worker = threading.Thread(target=self.integrate_loop, name="occupancy_mapper", daemon=True)
+        self.publisher_thread = threading.Thread(target=self.publish_loop, name="map_publisher", daemon=True)
         self.worker.start()
+        self.publisher_thread.start()
         self.get_logger().info(f"mapping {p['input']} at {config.resolution} m, rho {config.rejection_ratio}, "
                                f"cameras {self.namespaces or 'none'}")
 
@@ -215,15 +218,26 @@ class OccupancyMapper(Node):
         self.diagnostics.latency(time.perf_counter() - t0)
         self.integrated_publisher.publish(make_header(self.p["map_frame"], frame.stamp_ns, self.types))
 
-    # ------------------------------------------------------------------ outputs (executor thread)
+    # ------------------------------------------------------------------ outputs (publisher thread)
+    def snapshot(self) -> tuple[int, OccupancyMap]:
+        with self.map_lock:
+            return self.version, self.pipeline.map.copy()
+
+    def publish_loop(self):
+        """Every publish_period (or right after the last publication, if that took longer)."""
+        next_s = time.monotonic() + self.p["publish_period"]
+        while not self.stopping.wait(max(0.0, next_s - time.monotonic())):
+            next_s = time.monotonic() + self.p["publish_period"]
+            self.publish_map()
+
     def publish_map(self):
         wanted = [name for name, pub in self.map_publishers.items()
                   if pub.get_subscription_count() > 0 and self.published.get(name, 0) != self.version]
         if not wanted:
             return
-        with self.map_lock:
-            version = self.version
-            centres, sizes, log_odds = self.pipeline.map.leaves()
+        t0 = time.perf_counter()
+        version, occupancy = self.snapshot()
+        centres, sizes, log_odds = occupancy.leaves()
         stamp = self.get_clock().now().nanoseconds
         frame, res = self.p["map_frame"], self.pipeline.map.config.resolution
         occupied = log_odds > 0
@@ -243,14 +257,15 @@ class OccupancyMapper(Node):
             self.map_publishers[name].publish(msg)
             self.published[name] = version
         self.diagnostics.count("maps_out")
+        self.diagnostics.counts["last_map_publish_ms"] = round(1e3 * (time.perf_counter() - t0))
 
     def on_save(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
         folder = Path(self.p["map_dir"])
         try:
             folder.mkdir(parents=True, exist_ok=True)
-            with self.map_lock:
-                self.pipeline.map.save(folder / "map.npz")
-                self.pipeline.map.write_mesh(folder / "mesh.ply")
+            _, occupancy = self.snapshot()
+            occupancy.save(folder / "map.npz")
+            occupancy.write_mesh(folder / "mesh.ply")
         except (OSError, ValueError) as exc:
             response.success, response.message = False, f"could not save the map into {folder}: {exc}"
             self.get_logger().error(response.message)
@@ -270,7 +285,9 @@ class OccupancyMapper(Node):
 
     def destroy_node(self):
         self.running = False
+        self.stopping.set()
         self.worker.join(timeout=10)
+        self.publisher_thread.join(timeout=30)
         return super().destroy_node()
 
 

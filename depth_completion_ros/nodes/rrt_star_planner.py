@@ -28,6 +28,8 @@ PARAMETERS = {  # name: (default, description)
     "time_budget": (5.0, "seconds of RRT* per request"),
     "iterations": (0, "stop RRT* after this many iterations if sooner (0: time only); reproducible for a seed"),
     "seed": (0, "OMPL random seed"),
+    "start_tolerance": (1.0, "metres the start may move to the nearest valid state: the robot's own pose lies in "
+                             "the lidar's blind zone, which the map never sees free"),
     "range": (0.0, "RRT* range in metres (0: 5 % of the space's extent)"),
     "planning_resolution": (0.0, "planning cell in metres, a multiple of the map's voxel (0: the voxel)"),
     "unknown_is_free": (False, "treat unknown space as free (for comparison only)"),
@@ -104,6 +106,7 @@ class RrtStarPlanner(Node):
         goal = pose_msg_to_matrix(request.goal)[:3, 3]
         result = plan(self.space, start, goal, time_budget=self.p["time_budget"], seed=self.p["seed"],
                       range_m=self.p["range"] or None, goal_tolerance=max(0.0, float(request.tolerance)),
+                      start_tolerance=self.p["start_tolerance"],
                       iterations=self.p["iterations"] or None)
         self.diagnostics.count(f"plans_{result.outcome}")
         if not result.found:
@@ -120,3 +123,7 @@ class RrtStarPlanner(Node):
 
 def main(args=None):
     spin(RrtStarPlanner, args)
+
+
+if __name__ == "__main__":
+    main()

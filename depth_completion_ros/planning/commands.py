@@ -39,6 +39,7 @@ def register(sub: argparse._SubParsersAction):
     p.add_argument("--runs", type=int, default=1, help="plans with seeds SEED..SEED+RUNS-1")
     p.add_argument("--range", type=float, help="RRT* range (longest edge), metres; default 5%% of the space")
     p.add_argument("--goal-tolerance", type=float, default=0.0, help="move an invalid goal up to this far")
+    p.add_argument("--start-tolerance", type=float, default=0.0, help="move an invalid start up to this far")
     p.add_argument("--z-band", type=_band, help="LOW,HIGH: the robot's centre stays within this band of heights "
                                                 "relative to the start (ground robots), e.g. -0.3,0.5")
     p.add_argument("--resolution", type=float, help="planning cell (a multiple of the map's voxel; default the voxel)")
@@ -79,7 +80,8 @@ def _plan(args) -> int:
     results = []
     for seed in range(args.seed, args.seed + args.runs):
         result = plan(space, start, goal, time_budget=args.time, seed=seed, range_m=args.range,
-                      goal_tolerance=args.goal_tolerance, iterations=args.iterations)
+                      goal_tolerance=args.goal_tolerance, start_tolerance=args.start_tolerance,
+                      iterations=args.iterations)
         result.checker_build_s = build_s
         print(f"seed {seed}: {result.outcome}: {result.message}")
         results.append(result)

@@ -27,7 +27,8 @@ class PlanResult:
     length_m: float = float("nan")
     planning_s: float = 0.0
     checker_build_s: float = 0.0
-    start: list = field(default_factory=list)
+    start: list = field(default_factory=list)  # the start planned from (moved within its tolerance if it had to be)
+    start_moved_m: float = 0.0
     goal: list = field(default_factory=list)  # the goal planned to (moved within the tolerance if it had to be)
     goal_moved_m: float = 0.0
     iterations: int = 0
@@ -68,14 +69,15 @@ def _seed_ompl(ou, seed: int):
 
 def plan(space, start, goal, robot_radius: float = 0.3, time_budget: float = 5.0, seed: int = 0,
          range_m: float | None = None, goal_tolerance: float = 0.0, z_band: tuple[float, float] | None = None,
-         iterations: int | None = None, **space_options) -> PlanResult:
+         iterations: int | None = None, start_tolerance: float = 0.0, **space_options) -> PlanResult:
     """Plan a collision-free path from `start` to `goal` (world xyz) with OMPL's RRT*.
 
     `space` is a SafeSpace or an OccupancyMap (then a SafeSpace is built for `robot_radius`, with
     `z_band` = (low, high) metres relative to the start's height and `space_options`). RRT* runs
     for `time_budget` seconds, or stops after `iterations` if that comes first: a run that ends by
     iterations is reproducible for its seed. `goal_tolerance` lets an invalid goal move to the
-    nearest valid state within that distance.
+    nearest valid state within that distance; `start_tolerance` does the same for the start (a robot
+    planning from its own pose stands in the lidar's blind zone, which the map cannot know is free).
     """
     start, goal = np.asarray(start, np.float64).reshape(3), np.asarray(goal, np.float64).reshape(3)
     if not (np.all(np.isfinite(start)) and np.all(np.isfinite(goal))):
@@ -90,26 +92,21 @@ def plan(space, start, goal, robot_radius: float = 0.3, time_budget: float = 5.0
         build_s = time.perf_counter() - t0
     result = PlanResult("no_path", "", start=start.tolist(), goal=goal.tolist(), checker_build_s=build_s, seed=seed)
     box = f"[{', '.join(f'{v:.2f}' for v in space.bounds[0])}] .. [{', '.join(f'{v:.2f}' for v in space.bounds[1])}]"
-    if not space.in_bounds(start)[0]:
-        result.outcome, result.message = "invalid_start", f"start {start.round(2).tolist()} lies outside the known space {box}"
-        return result
-    if not space.is_valid(start)[0]:
-        result.outcome = "invalid_start"
-        result.message = (f"start {start.round(2).tolist()} is within {space.robot_radius} m of occupied or unknown "
-                          "space")
-        return result
-    if not (space.in_bounds(goal)[0] and space.is_valid(goal)[0]):
-        moved = space.nearest_valid(goal, goal_tolerance) if goal_tolerance > 0 else None
+    for name, tolerance in (("start", start_tolerance), ("goal", goal_tolerance)):
+        point = start if name == "start" else goal
+        if space.in_bounds(point)[0] and space.is_valid(point)[0]:
+            continue
+        moved = space.nearest_valid(point, tolerance) if tolerance > 0 else None
         if moved is None:
-            where = "lies outside the known space " + box if not space.in_bounds(goal)[0] else \
+            where = "lies outside the known space " + box if not space.in_bounds(point)[0] else \
                 f"is within {space.robot_radius} m of occupied or unknown space"
-            result.outcome = "invalid_goal"
-            result.message = f"goal {goal.round(2).tolist()} {where}" + (
-                f", and no valid state lies within the tolerance of {goal_tolerance} m" if goal_tolerance > 0 else "")
+            result.outcome = f"invalid_{name}"
+            result.message = f"{name} {point.round(2).tolist()} {where}" + (
+                f", and no valid state lies within the tolerance of {tolerance} m" if tolerance > 0 else "")
             return result
-        result.goal_moved_m = float(np.linalg.norm(moved - goal))
-        goal = moved
-        result.goal = goal.tolist()
+        setattr(result, f"{name}_moved_m", float(np.linalg.norm(moved - point)))
+        setattr(result, name, moved.tolist())
+    start, goal = np.asarray(result.start), np.asarray(result.goal)
 
     ob, og, ou = _ompl()
     _seed_ompl(ou, seed)
@@ -172,6 +169,7 @@ def plan(space, start, goal, robot_radius: float = 0.3, time_budget: float = 5.0
     result.outcome, result.waypoints = "found", waypoints
     result.length_m = float(np.sum(np.linalg.norm(np.diff(waypoints, axis=0), axis=1)))
     result.message = f"found a {result.length_m:.2f} m path in {result.planning_s:.2f} s ({result.iterations} iterations)"
-    if result.goal_moved_m > 0:
-        result.message += f"; goal moved {result.goal_moved_m:.2f} m to the nearest valid state"
+    for name in ("start", "goal"):
+        if getattr(result, f"{name}_moved_m") > 0:
+            result.message += f"; {name} moved {getattr(result, f'{name}_moved_m'):.2f} m to the nearest valid state"
     return result
