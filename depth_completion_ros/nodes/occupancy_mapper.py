@@ -224,11 +224,13 @@ class OccupancyMapper(Node):
             return self.version, self.pipeline.map.copy()
 
     def publish_loop(self):
-        """Every publish_period (or right after the last publication, if that took longer)."""
-        next_s = time.monotonic() + self.p["publish_period"]
-        while not self.stopping.wait(max(0.0, next_s - time.monotonic())):
-            next_s = time.monotonic() + self.p["publish_period"]
+        """Every publish_period, but idle at least twice as long as the last publication took: a large
+        map then costs fusion at most a third of a core."""
+        wait_s = self.p["publish_period"]
+        while not self.stopping.wait(wait_s):
+            t0 = time.monotonic()
             self.publish_map()
+            wait_s = max(self.p["publish_period"] - (time.monotonic() - t0), 2.0 * (time.monotonic() - t0))
 
     def publish_map(self):
         wanted = [name for name, pub in self.map_publishers.items()

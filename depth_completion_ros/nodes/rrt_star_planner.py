@@ -1,7 +1,8 @@
 """rrt_star_planner: the RRT* planning service on the mapper's known free space.
 
-Subscribes to `map_voxels` (latched) and rebuilds the safe-space checker whenever a new map
-arrives, never per request; `odom` gives the robot's latest pose. Serves `plan_path`
+Subscribes to `map_voxels` (latched) and rebuilds the safe-space checker from the newest map when
+one arrives, never per request (and, on a busy machine, idles at least as long as the last rebuild
+took before the next, so that the mapper keeps its share of the CPU); `odom` gives the robot's latest pose. Serves `plan_path`
 (nav_msgs/srv/GetPlan: an empty start frame means the robot's latest pose, `tolerance` is the goal
 tolerance) and publishes each found path on `planned_path`. No path: an empty plan and one log
 line with the outcome.
@@ -51,6 +52,8 @@ class RrtStarPlanner(Node):
         self.types = RclpyTypes()
         self.diagnostics = Diagnostics(self)
         self.space: SafeSpace | None = None
+        self.newest_map: PointCloud2 | None = None
+        self.rebuild_timer = None
         self.map_stamp_ns: int | None = None
         self.robot_pose: np.ndarray | None = None
         self.path_publisher = self.create_publisher(Path, "planned_path", LATCHED_QOS)
@@ -61,6 +64,18 @@ class RrtStarPlanner(Node):
 
     def on_map(self, msg: PointCloud2):
         self.diagnostics.count("maps_in")
+        self.newest_map = msg
+        if self.rebuild_timer is None:
+            self.rebuild_timer = self.create_timer(0.0, self.rebuild)
+
+    def rebuild(self):
+        """Build the checker from the newest map; the next rebuild waits as long as this one took."""
+        self.rebuild_timer.cancel()
+        self.destroy_timer(self.rebuild_timer)
+        self.rebuild_timer = None
+        msg, self.newest_map = self.newest_map, None
+        if msg is None:
+            return
         t0 = time.perf_counter()
         try:
             centres, sizes, log_odds = cloud_to_leaves(msg)
@@ -74,8 +89,9 @@ class RrtStarPlanner(Node):
             return
         self.space, self.map_stamp_ns = space, stamp_to_ns(msg.header.stamp)
         self.diagnostics.latency(time.perf_counter() - t0)
-        self.get_logger().info(f"checker rebuilt from {len(sizes)} leaves in {time.perf_counter() - t0:.2f} s "
-                               f"({int(space.safe.sum())} safe cells)")
+        took = time.perf_counter() - t0
+        self.get_logger().info(f"checker rebuilt from {len(sizes)} leaves in {took:.2f} s ({int(space.safe.sum())} safe cells)")
+        self.rebuild_timer = self.create_timer(took, self.rebuild)
 
     def on_odom(self, msg: Odometry):
         try:
