@@ -72,7 +72,9 @@ def register(subparsers) -> None:
     p.add_argument("--plot", help="PNG: the middle frame (input, truth, depth, sigma, error) and the sparsification curves")
     p.add_argument("--device", default="auto", help="auto, cpu or cuda[:N] (networks only)")
     p.add_argument("--precision", default="auto", choices=("auto", "float32", "bfloat16"),
-                   help="network compute precision (default auto: bfloat16 on CPUs with AMX/AVX512-BF16)")
+                   help="network compute precision (default auto: measured, bfloat16 where the CPU has it natively)")
+    p.add_argument("--backend", default="auto", choices=("auto", "torch", "onnxruntime", "openvino"),
+                   help="network runtime (auto: the fastest measured here that matches torch)")
     p.set_defaults(func=run_eval_depth)
 
     p = subparsers.add_parser(
@@ -119,7 +121,7 @@ def run_eval_depth(args) -> int:
     from .metrics import DepthMetrics
 
     frames = KittiSample(args.kitti) if args.kitti else CompletionDataset(args.data, gt=args.gt)
-    completer = make_completer(args.model, args.device, args.precision)
+    completer = make_completer(args.model, args.device, args.precision, args.backend)
     n = len(frames) if args.max_frames is None else min(len(frames), args.max_frames)
     save_dir = Path(args.save_predictions) if args.save_predictions else None
     if save_dir:

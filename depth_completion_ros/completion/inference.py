@@ -15,6 +15,7 @@ from .checkpoint import load_network
 from .inputs import check_frame
 from .networks import CompletionNet
 from .prefill import RingPrior
+from .runtimes import BACKENDS, Candidate, RuntimeFactory, TorchLogits, candidates, choose
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
 BUNDLED_MODELS = {"default": "fastdepth_unc.pt", "kitti": "fastdepth_kitti.pt"}
@@ -66,49 +67,77 @@ def fold_batchnorm(model: nn.Module) -> nn.Module:
 
 
 class DepthCompleter:
-    """A network ready for inference: BatchNorm folded, channels-last, inference mode, and the
-    convolutions in `precision` (see resolve_precision; the prior and outputs stay float32).
+    """A network ready for inference: BatchNorm folded, inference mode, its convolutional part on a
+    deployment runtime (see runtimes.py).
 
     `model` is a bundled name, a checkpoint path or a CompletionNet instance (e.g. for benchmarks).
+    `backend` "auto" measures torch, ONNX Runtime and OpenVINO (those installed) on the first frame
+    of each size and keeps the fastest that matches torch float32 (a cached choice is reused);
+    "torch", "onnxruntime" or "openvino" force one. `precision` "auto" lets the choice include
+    bfloat16 where the CPU computes it natively; "float32" or "bfloat16" fix it. CUDA runs torch.
     """
 
-    def __init__(self, model: str | Path | CompletionNet = "default", device: str = "auto", precision: str = "auto"):
+    def __init__(self, model: str | Path | CompletionNet = "default", device: str = "auto", precision: str = "auto",
+                 backend: str = "auto"):
         if isinstance(model, CompletionNet):
             net, self.name = model, model.arch
         else:
             path = resolve_checkpoint(model)
             net, _ = load_network(path)
             self.name = str(model)
+        if backend not in ("auto", *BACKENDS):
+            raise ValueError(f"unknown backend {backend!r}; choose auto or one of {', '.join(BACKENDS)}")
         self.arch = net.arch
         self.device = select_device(device)
+        if self.device.type != "cpu" and backend not in ("auto", "torch"):
+            raise ValueError(f"backend {backend!r} runs on the CPU; device {self.device} runs torch")
         self.dtype = resolve_precision(precision, self.device)
         self.net = fold_batchnorm(net).to(self.device, memory_format=torch.channels_last)
+        self.backend, self.precision = backend, precision
+        self.runtimes: dict[tuple[int, int], tuple] = {}  # padded size -> (Candidate, runner)
+
+    def runtime(self, image: torch.Tensor, sparse: torch.Tensor):
+        """The logits runner for this frame's size, chosen (and logged) the first time the size comes."""
+        size = tuple(image.shape[-2:])
+        if size not in self.runtimes:
+            if self.device.type != "cpu" or self.backend == "torch" and self.precision != "auto":
+                self.runtimes[size] = (Candidate("torch", str(self.dtype).removeprefix("torch.")),
+                                       TorchLogits(self.net, self.device, self.dtype))
+            else:
+                pool = candidates(self.backend, self.precision)
+                candidate, runner, _ = choose(RuntimeFactory(self.net), pool, self.net.prepare, self.net.finish,
+                                              (image[:1], sparse[:1]))
+                self.runtimes[size] = (candidate, runner)
+        return self.runtimes[size]
 
     def complete(self, image: np.ndarray, sparse: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Dense depth and sigma (float32 H x W, metres) from a grey uint8 image and sparse depth."""
         return self.complete_batch([image], [sparse])[0]
 
     def complete_batch(self, images: list, sparses: list) -> list:
-        """[(depth, sigma)] for frames of one size in one forward pass (the cameras of one stamp)."""
+        """[(depth, sigma)] for frames of one size in one pass (the cameras of one stamp)."""
         frames = [check_frame(image, sparse) for image, sparse in zip(images, sparses)]
         if len({image.shape for image, _ in frames}) > 1:
             return [self.complete_batch([image], [sparse])[0] for image, sparse in frames]
-        autocast = torch.autocast(self.device.type, dtype=self.dtype, enabled=self.dtype != torch.float32)
-        with torch.inference_mode(), autocast:
+        with torch.inference_mode():
             # Copies, so read-only (e.g. from ROS message buffers) or flipped arrays are fine.
-            x = torch.tensor(np.stack([image for image, _ in frames]), device=self.device)[:, None].float()
+            x = torch.tensor(np.stack([image for image, _ in frames]), device=self.device)[:, None]
             d = torch.tensor(np.stack([sparse for _, sparse in frames]), device=self.device)[:, None]
-            depth, log_var = self.net(
-                x.contiguous(memory_format=torch.channels_last), d.contiguous(memory_format=torch.channels_last)
-            )
+            _, runner = self.runtime(x, d)
+            depth, log_var = self.net.finish(*runner(*self.net.prepare(x, d)), d)
             sigma = torch.exp(0.5 * log_var)
         depth, sigma = depth[:, 0].float().cpu().numpy(), sigma[:, 0].float().cpu().numpy()
         return list(zip(depth, sigma))
 
+    @property
+    def chosen(self) -> dict:
+        """{padded size: "backend/precision"} of the runtimes in use."""
+        return {f"{w}x{h}": candidate.name for (h, w), (candidate, _) in self.runtimes.items()}
 
-def make_completer(name: str, device: str = "auto", precision: str = "auto"):
+
+def make_completer(name: str, device: str = "auto", precision: str = "auto", backend: str = "auto"):
     """Anything with `.complete(image, sparse) -> (depth, sigma)` by name: "linear", "ipbasic",
     "prior" (the lidar ring prior the networks refine), a bundled network ("default", "kitti") or a
     checkpoint path."""
     baselines = {cls.name: cls for cls in (LinearInterpolation, IPBasic, RingPrior)}
-    return baselines[name]() if name in baselines else DepthCompleter(name, device, precision)
+    return baselines[name]() if name in baselines else DepthCompleter(name, device, precision, backend)

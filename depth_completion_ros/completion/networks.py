@@ -71,6 +71,11 @@ class CompletionNet(nn.Module):
 
     def forward(self, image: torch.Tensor, sparse: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """(depth in metres, log sigma^2) for a grey image (0..255) and sparse depth (m), B x 1 x H x W."""
+        return self.finish(*self.logits(*self.prepare(image, sparse)), sparse)
+
+    def prepare(self, image: torch.Tensor, sparse: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """The logits' inputs: normalised and padded to the stride (a deployment runtime runs `logits`
+        on them; this and `finish` stay in torch)."""
         if image.dim() != 4 or image.shape[1] != 1 or sparse.shape != image.shape:
             raise ValueError(
                 f"expected image and sparse of shape B x 1 x H x W, got {tuple(image.shape)} and {tuple(sparse.shape)}"
@@ -79,9 +84,14 @@ class CompletionNet(nn.Module):
         pad_h, pad_w = -h % self.stride, -w % self.stride
         image = F.pad(image.float() / 255.0, (0, pad_w, 0, pad_h), mode="replicate")
         depth = F.pad(sparse.float() / self.depth_scale, (0, pad_w, 0, pad_h))
+        return image, depth
+
+    def finish(self, depth_logit: torch.Tensor, log_var: torch.Tensor, sparse: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Depth (m) and log sigma^2 at the input size: the logits relative to the lidar ring prior."""
+        h, w = sparse.shape[-2:]
         # float() undoes a lower-precision autocast: the prior, exp() and the outputs stay float32.
-        depth_logit, log_var = (logit.float() for logit in self.logits(image, depth))
-        size = image.shape[-2:]
+        depth_logit, log_var = depth_logit.float(), log_var.float()
+        size = (h + -h % self.stride, w + -w % self.stride)
         if depth_logit.shape[-2:] != size:
             depth_logit = F.interpolate(depth_logit, size=size, mode="bilinear", align_corners=False)
             log_var = F.interpolate(log_var, size=size, mode="bilinear", align_corners=False)

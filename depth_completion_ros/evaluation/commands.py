@@ -18,6 +18,8 @@ def register(sub: argparse._SubParsersAction):
     p.add_argument("--rho", type=float, default=2.0, help="reject completed pixels with sigma > rho * sigma(d)")
     p.add_argument("--calibration", type=Path, help="calibration.yaml (default BAG/ground_truth)")
     p.add_argument("--until", type=float, help="integrate only the first UNTIL seconds of scans (the map so far)")
+    p.add_argument("--backend", default="auto", choices=("auto", "torch", "onnxruntime", "openvino"),
+                   help="network runtime (auto: the fastest measured here that matches torch)")
     p.add_argument("--out", type=Path, required=True)
     p.set_defaults(func=_map)
 
@@ -32,7 +34,7 @@ def _map(args) -> int:
     from .mapping_run import build_map
 
     summary = build_map(args.bag, args.out, args.input, args.cameras, args.model, args.rho, args.calibration,
-                        until_s=args.until)
+                        until_s=args.until, backend=args.backend)
     print(json.dumps({k: summary[k] for k in ("scans", "camera_frames", "free_volume_m3", "occupied_volume_m3", "memory_mb")}))
     print(f"wrote {args.out}/map.npz, mesh.ply, summary.json")
     return 0

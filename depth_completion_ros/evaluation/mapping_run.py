@@ -19,7 +19,7 @@ SCAN_RATE_HZ = 10.0  # the Ouster and Velodyne spin rate of NCD, KITTI and the s
 
 def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", model: str = "default",
               rho: float = 2.0, calibration: Path | None = None, map_config: MapConfig | None = None,
-              until_s: float | None = None) -> dict:
+              until_s: float | None = None, backend: str = "auto") -> dict:
     """Integrate every selected frame of `bag` (up to `until_s` seconds after its first scan) and write
     OUT/map.npz, OUT/mesh.ply and OUT/summary.json."""
     bag = Path(bag)
@@ -32,7 +32,7 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     if config.input == "completed":
         from ..completion.inference import make_completer
 
-        completer = make_completer(model)
+        completer = make_completer(model, backend=backend)
     occupancy = OccupancyMap(map_config or MapConfig(rejection_ratio=rho))
     pipeline = ReconstructionPipeline(occupancy, calib.lidar, config, completer)
     trajectory = read_odometry(bag, calib.odometry_topic)
@@ -70,7 +70,8 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     occupancy.write_mesh(out / "mesh.ply")
     summary = {
         "bag": str(bag), "input": input_kind, "cameras": [c.name for c in selected] if pipeline.uses_cameras else [],
-        "model": model if pipeline.uses_cameras else None, "rho": rho, "until_s": until_s, "scans": frames,
+        "model": model if pipeline.uses_cameras else None,
+        "runtime": getattr(completer, "chosen", None), "rho": rho, "until_s": until_s, "scans": frames,
         "camera_frames": timings["camera_frames"], "loop_s": loop_s,
         "mean_scan_s": float(np.mean(timings["scan_s"])),
         "mean_camera_s": float(np.mean(timings["camera_s"])) if timings["camera_s"] else None,

@@ -18,6 +18,7 @@ import time
 from pathlib import Path
 
 import rclpy
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import serialize_message
@@ -28,7 +29,7 @@ from std_msgs.msg import Header
 from ..bagio.poses import read_poses_csv
 from ..bagio.reader import open_bag
 from ..msgs import RclpyTypes, matrix_to_odometry, ns_to_stamp, stamp_to_ns
-from .common import RIG_PARAMETERS, Diagnostics, declare_parameters, use_graph_transport
+from .common import RIG_PARAMETERS, Diagnostics, declare_parameters, spin_forever, use_graph_transport
 
 PARAMETERS = {
     "bag": ("", "the bag: a ROS 2 bag directory, a .bag/.mcap/.db3 file, or a folder with one .bag"),
@@ -160,8 +161,9 @@ class BagPlayer(Node):
                     break
                 self.get_logger().info("bag ended: looping")
         except Exception as exc:  # a bag that breaks mid-way: say so, stop playing
-            self.failed = f"playback of {self.p['bag']} failed: {exc}"
-            self.get_logger().error(self.failed)
+            if rclpy.ok(context=self.context):  # (not just shutting down)
+                self.failed = f"playback of {self.p['bag']} failed: {exc}"
+                self.get_logger().error(self.failed)
         self.finished.set()
 
     def play_once(self):
@@ -202,10 +204,11 @@ def main(args=None):
         print(f"bag_player: error: {exc}")
         rclpy.try_shutdown()
         raise SystemExit(1) from None
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
     try:
-        while rclpy.ok() and not (node.p["exit_on_end"] and node.finished.is_set()):
-            rclpy.spin_once(node, timeout_sec=0.1)
-    except KeyboardInterrupt:
+        spin_forever(executor, node, until=lambda: node.p["exit_on_end"] and node.finished.is_set())
+    except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
         node.destroy_node()

@@ -10,7 +10,7 @@ import numpy as np
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from ..sensors.se3 import check_rigid
@@ -122,13 +122,28 @@ class Diagnostics:
         self._publisher.publish(msg)
 
 
+def spin_forever(executor, node, until=lambda: False):
+    """Spin until shutdown or `until()`; a message that fails to come in (rclpy raises from inside the
+    executor) is logged and counted, and the node goes on."""
+    while rclpy.ok(context=node.context) and not until():
+        try:
+            executor.spin_once(timeout_sec=0.1)
+        except (KeyboardInterrupt, ExternalShutdownException):
+            raise
+        except RuntimeError as exc:
+            getattr(node, "diagnostics", None) and node.diagnostics.count("executor_errors")
+            node.get_logger().error(f"a callback failed and was skipped: {exc}")
+
+
 def spin(node_class, args=None):
     """The main loop of a node's console script: init, spin until Ctrl-C or shutdown, clean up."""
     use_graph_transport()
     rclpy.init(args=args)
     node = node_class()
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
     try:
-        rclpy.spin(node)
+        spin_forever(executor, node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:

@@ -22,7 +22,8 @@ PARAMETERS = {
     "camera_namespaces": RIG_PARAMETERS["camera_namespaces"],
     "model": ("default", "bundled network (default, kitti), a checkpoint path, or a baseline (linear, ipbasic)"),
     "device": ("auto", "torch device for networks: auto | cpu | cuda"),
-    "precision": ("auto", "network precision: auto | float32 | bfloat16 | float16"),
+    "precision": ("auto", "network precision: auto | float32 | bfloat16"),
+    "backend": ("auto", "network runtime: auto (the fastest measured here that matches torch) | torch | onnxruntime | openvino"),
     "batch_wait": (0.5, "seconds to wait for the other cameras of a stamp before completing without them"),
 }
 PAIR_BUFFER = 10  # unmatched images or sparse depths kept per camera while their partner is on its way
@@ -34,7 +35,7 @@ class DepthCompletion(Node):
         self.p = declare_parameters(self, PARAMETERS)
         from ..completion.inference import make_completer  # torch loads here, not at import
 
-        self.completer = make_completer(self.p["model"], self.p["device"], self.p["precision"])
+        self.completer = make_completer(self.p["model"], self.p["device"], self.p["precision"], self.p["backend"])
         self.types = RclpyTypes()
         self.diagnostics = Diagnostics(self)
         self.namespaces = list(self.p["camera_namespaces"])
@@ -106,6 +107,8 @@ class DepthCompletion(Node):
             except (ValueError, RuntimeError) as exc:  # the network refusing a frame must not stop the node
                 self.diagnostics.malformed("frame", exc)
                 continue
+            if not self.context.ok():
+                return
             for (ns, (stamp, image_msg, *_)), (depth, sigma) in zip(batch, results):
                 frame = image_msg.header.frame_id
                 depth_pub, sigma_pub = self.publishers_[ns]

@@ -216,7 +216,8 @@ class OccupancyMapper(Node):
         self.diagnostics.count("views_fused", len(T_world_cams))
         self.diagnostics.count("scans_without_cameras", int(bool(self.namespaces) and not T_world_cams))
         self.diagnostics.latency(time.perf_counter() - t0)
-        self.integrated_publisher.publish(make_header(self.p["map_frame"], frame.stamp_ns, self.types))
+        if self.context.ok():
+            self.integrated_publisher.publish(make_header(self.p["map_frame"], frame.stamp_ns, self.types))
 
     # ------------------------------------------------------------------ outputs (publisher thread)
     def snapshot(self) -> tuple[int, OccupancyMap]:
@@ -244,6 +245,8 @@ class OccupancyMapper(Node):
         frame, res = self.p["map_frame"], self.pipeline.map.config.resolution
         occupied = log_odds > 0
         for name in wanted:
+            if not self.context.ok():
+                return
             if name == "map_voxels":
                 msg = leaves_to_cloud(centres, sizes, log_odds, frame, stamp, self.types)
             elif name == "occupied_cells":

@@ -1,0 +1,225 @@
+"""Deployment runtimes for the networks' convolutional part (`CompletionNet.logits`).
+
+PyTorch eager trains the networks; robots deploy them on a runtime: the logits are exported to ONNX
+once per model and input size and run by ONNX Runtime or OpenVINO (float32, or bfloat16 on CPUs
+with AMX / AVX512-BF16), while the cheap input normalisation, the lidar ring prior and the output
+transform stay in torch. `choose` measures the candidates on the first frame of a size, keeps the
+fastest whose output matches torch float32 within the accuracy check, and caches that choice (keyed
+by CPU, threads, size, model and runtime versions) with the exported and compiled models on disk.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import json
+import logging
+import os
+import platform
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+
+log = logging.getLogger("depth_completion_ros.completion")
+
+BACKENDS = ("torch", "onnxruntime", "openvino")
+# The accuracy check against torch float32 on the same frame (median relative difference).
+DEPTH_TOLERANCE = 0.005
+SIGMA_TOLERANCE = 0.02
+
+
+def cache_dir() -> Path:
+    """Where exported and compiled models and the measured choices live ($DCR_CACHE_DIR to move it)."""
+    return Path(os.environ.get("DCR_CACHE_DIR", Path.home() / ".cache" / "depth_completion_ros"))
+
+
+def available_backends() -> list[str]:
+    """The runtimes installed here (torch always is)."""
+    return ["torch"] + [name for name in BACKENDS[1:] if importlib.util.find_spec(name) is not None]
+
+
+def native_bfloat16() -> bool:
+    return bool(torch.cpu._is_amx_tile_supported() or torch.cpu._is_avx512_bf16_supported())
+
+
+def model_digest(net) -> str:
+    """A short hash of the network's architecture and weights: the key of its exported models."""
+    digest = hashlib.sha1(json.dumps([net.arch, net.config], sort_keys=True).encode())
+    for name, tensor in net.state_dict().items():
+        digest.update(name.encode())
+        digest.update(tensor.detach().cpu().contiguous().numpy().tobytes())
+    return digest.hexdigest()[:16]
+
+
+class _Logits(torch.nn.Module):
+    def __init__(self, net):
+        super().__init__()
+        self.net = net
+
+    def forward(self, image, depth):
+        return self.net.logits(image, depth)
+
+
+def export_onnx(net, path: Path, height: int, width: int) -> Path:
+    """The logits of `net` for 1 x 1 x height x width inputs (stride-padded) as an ONNX file, written atomically."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(f".tmp{os.getpid()}.onnx")
+    inputs = (torch.zeros(1, 1, height, width), torch.zeros(1, 1, height, width))
+    with torch.inference_mode(False), torch.no_grad():
+        torch.onnx.export(_Logits(net).eval(), inputs, tmp, opset_version=17, dynamo=False,
+                          input_names=["image", "depth"], output_names=["depth_logit", "log_var"])
+    tmp.replace(path)
+    return path
+
+
+class TorchLogits:
+    def __init__(self, net, device: torch.device, dtype: torch.dtype):
+        self.net, self.device, self.dtype = net, device, dtype
+
+    def __call__(self, image: torch.Tensor, depth: torch.Tensor):
+        autocast = torch.autocast(self.device.type, dtype=self.dtype, enabled=self.dtype != torch.float32)
+        with torch.inference_mode(), autocast:
+            return self.net.logits(image.contiguous(memory_format=torch.channels_last),
+                                   depth.contiguous(memory_format=torch.channels_last))
+
+
+class OnnxRuntimeLogits:
+    def __init__(self, onnx_path: Path, threads: int):
+        import onnxruntime
+
+        options = onnxruntime.SessionOptions()
+        options.intra_op_num_threads = threads
+        self.session = onnxruntime.InferenceSession(str(onnx_path), options, providers=["CPUExecutionProvider"])
+
+    def __call__(self, image: torch.Tensor, depth: torch.Tensor):
+        outputs = [self.session.run(None, {"image": i[None].numpy(), "depth": d[None].numpy()}) for i, d in zip(image, depth)]
+        return tuple(torch.from_numpy(np.concatenate([o[k] for o in outputs])) for k in range(2))
+
+
+class OpenVinoLogits:
+    def __init__(self, onnx_path: Path, precision: str, threads: int):
+        import openvino
+
+        core = openvino.Core()
+        core.set_property({"CACHE_DIR": str(cache_dir() / "openvino")})
+        config = {"INFERENCE_PRECISION_HINT": "bf16" if precision == "bfloat16" else "f32",
+                  "INFERENCE_NUM_THREADS": threads, "PERFORMANCE_HINT": "LATENCY"}
+        self.compiled = core.compile_model(str(onnx_path), "CPU", config)
+
+    def __call__(self, image: torch.Tensor, depth: torch.Tensor):
+        outputs = [self.compiled([i[None].numpy(), d[None].numpy()]) for i, d in zip(image, depth)]
+        return tuple(torch.from_numpy(np.concatenate([np.asarray(o[k]) for o in outputs])) for k in range(2))
+
+
+@dataclass(frozen=True)
+class Candidate:
+    backend: str
+    precision: str  # float32 | bfloat16
+
+    @property
+    def name(self) -> str:
+        return f"{self.backend}/{self.precision}"
+
+
+def candidates(backend: str = "auto", precision: str = "auto") -> list[Candidate]:
+    """What `choose` may pick from for a CPU, given the requested backend and precision."""
+    precisions = ["float32", "bfloat16"] if native_bfloat16() else ["float32"]
+    pool = [Candidate(b, p) for b in available_backends() for p in precisions if not (b == "onnxruntime" and p == "bfloat16")]
+    pool = [c for c in pool if (backend == "auto" or c.backend == backend) and (precision == "auto" or c.precision == precision)]
+    if not pool:
+        raise ValueError(f"no runtime for backend {backend!r} and precision {precision!r} here "
+                         f"(available: {', '.join(available_backends())})")
+    return pool
+
+
+class RuntimeFactory:
+    """Builds the logits runner of a candidate for one stride-padded size, exporting (and re-exporting
+    a corrupt cached file) as needed."""
+
+    def __init__(self, net, threads: int | None = None):
+        self.net = net
+        self.threads = threads or torch.get_num_threads()
+        self.digest = model_digest(net)
+
+    def onnx_path(self, height: int, width: int) -> Path:
+        return cache_dir() / "onnx" / f"{self.net.arch}_{self.digest}_{height}x{width}.onnx"
+
+    def build(self, candidate: Candidate, height: int, width: int):
+        if candidate.backend == "torch":
+            return TorchLogits(self.net, torch.device("cpu"), getattr(torch, candidate.precision))
+        path = self.onnx_path(height, width)
+        if not path.is_file():
+            export_onnx(self.net, path, height, width)
+        runner = OnnxRuntimeLogits if candidate.backend == "onnxruntime" else OpenVinoLogits
+        args = (self.threads,) if candidate.backend == "onnxruntime" else (candidate.precision, self.threads)
+        try:
+            return runner(path, *args)
+        except Exception as exc:  # a truncated or corrupt cached export: rebuild it, never trust it
+            log.warning("cached %s is unreadable (%s); exporting it again", path.name, exc)
+            export_onnx(self.net, path, height, width)
+            return runner(path, *args)
+
+
+def choice_key(digest: str, threads: int, height: int, width: int) -> str:
+    versions = {name: importlib.import_module(name).__version__ for name in available_backends()}
+    return json.dumps({"cpu": platform.processor() or platform.machine(), "cpu_model": _cpu_model(), "threads": threads,
+                       "size": [height, width], "model": digest, "versions": versions}, sort_keys=True)
+
+
+def _cpu_model() -> str:
+    try:
+        return next(line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name"))
+    except (OSError, StopIteration):
+        return platform.machine()
+
+
+def _median_relative(a: torch.Tensor, b: torch.Tensor) -> float:
+    return float(torch.median(torch.abs(a - b) / torch.abs(b).clamp(min=1e-6)))
+
+
+def choose(factory: RuntimeFactory, pool: list[Candidate], prepare, finish, frame, frames: int = 3):
+    """(candidate, runner, {name: Hz}) of the fastest candidate that passes the accuracy check on
+    `frame` (image, sparse tensors), measured here or read from the cache of earlier measurements."""
+    image, depth = prepare(*frame)
+    height, width = image.shape[-2:]
+    key = choice_key(factory.digest, factory.threads, height, width)
+    store = cache_dir() / "choices.json"
+    try:
+        known = json.loads(store.read_text()) if store.is_file() else {}
+    except (OSError, ValueError):
+        known = {}
+    names = {c.name: c for c in pool}
+    cached = known.get(key)
+    if cached and cached["choice"] in names:
+        candidate = names[cached["choice"]]
+        log.info("completion runtime for %dx%d: %s (measured before: %s)", width, height, candidate.name, cached["hz"])
+        return candidate, factory.build(candidate, height, width), cached["hz"]
+    reference = finish(*TorchLogits(factory.net, torch.device("cpu"), torch.float32)(image, depth), frame[1])
+    rates, runners = {}, {}
+    for candidate in pool:
+        try:
+            runner = factory.build(candidate, height, width)
+            out = finish(*runner(image, depth), frame[1])
+            accurate = (_median_relative(out[0], reference[0]) <= DEPTH_TOLERANCE
+                        and _median_relative(torch.exp(0.5 * out[1]), torch.exp(0.5 * reference[1])) <= SIGMA_TOLERANCE)
+            start = time.perf_counter()
+            for _ in range(frames):
+                finish(*runner(image, depth), frame[1])
+            rates[candidate.name] = round(frames / (time.perf_counter() - start), 2) if accurate else 0.0
+            runners[candidate.name] = runner
+        except Exception as exc:  # a runtime that cannot run this network here is not a candidate
+            log.warning("completion runtime %s failed: %s", candidate.name, exc)
+            rates[candidate.name] = 0.0
+    best = max(rates, key=rates.get)
+    if rates[best] == 0.0:
+        best = "torch/float32"
+        runners[best] = factory.build(names.get(best, Candidate("torch", "float32")), height, width)
+    known[key] = {"choice": best, "hz": rates}
+    store.parent.mkdir(parents=True, exist_ok=True)
+    store.write_text(json.dumps(known, indent=1))
+    log.info("completion runtime for %dx%d: %s (measured: %s)", width, height, best, rates)
+    return names.get(best, Candidate("torch", "float32")), runners[best], rates
