@@ -37,6 +37,12 @@ class SimulatedBag:
         return self.root / "ground_truth"
 
 
+@pytest.fixture(scope="session", autouse=True)
+def runtime_cache(tmp_path_factory):
+    """Exported and compiled networks and measured runtime choices of this test session, not the user's."""
+    os.environ["DCR_CACHE_DIR"] = str(tmp_path_factory.mktemp("dcr_cache"))
+
+
 @pytest.fixture(scope="session")
 def ros():
     """An rclpy context on a random ROS domain, seen only on this machine (the real DDS)."""

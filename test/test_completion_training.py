@@ -189,8 +189,11 @@ def test_commands_train_eval_and_bench(tiny, tmp_path, capsys):
     numbers = json.loads(bench.read_text())
     assert set(numbers) == {"fastdepth"}
     assert numbers["fastdepth"]["cpu_hz"] > 0 and numbers["fastdepth"]["peak_memory_mb"] > 0
-    assert numbers["fastdepth"]["cpu_hz_float32"] > 0 and numbers["fastdepth"]["cpu_precision"] in ("float32", "bfloat16")
-    assert "cuda_hz" in numbers["fastdepth"]
+    fastdepth = numbers["fastdepth"]
+    assert fastdepth["cpu_hz_torch_float32"] == fastdepth["backends"]["torch/float32"] > 0
+    assert fastdepth["cpu_precision"] in ("float32", "bfloat16") and fastdepth["cpu_backend"] in ("torch", "onnxruntime", "openvino")
+    assert set(fastdepth["backends"]) == set(fastdepth["network_hz"]) >= {"torch/float32", "onnxruntime/float32", "openvino/float32"}
+    assert f"{fastdepth['cpu_backend']}/{fastdepth['cpu_precision']}" in fastdepth["backends"] and "cuda_hz" in fastdepth
 
     assert dcr(["eval-depth", "--model", str(tmp_path / "absent.pt"), "--data", str(tiny), "--json", str(bench)]) == 2
 

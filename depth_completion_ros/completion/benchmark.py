@@ -2,9 +2,10 @@
 
 Each network is measured in a fresh process, so its peak resident memory is its own and not
 what an earlier network left in the allocator. Timing covers the whole `DepthCompleter.complete`
-call (array conversion, transfers, network) on random weights, which run as fast as trained ones.
-The CPU rate is measured at the precision a node gets by default ("auto") and, as the peer in the
-same run, in float32.
+call (array conversion, the lidar prior, the network, sigma) on random weights, which run as fast
+as trained ones, at the runtime a node gets by default ("auto", measured) and at every runtime and
+precision installed here, with torch float32 as the peer in the same run; the network alone is
+timed too.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
+import torch
 
 
 def _status_kb(field: str) -> int:
@@ -35,13 +37,29 @@ def _time_frames(completer, image, sparse, warmup: int, repeats: int) -> float:
     return 1.0 / float(np.median(times))
 
 
-def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats: int = 5) -> dict:
-    """{cpu_hz, cpu_precision, cpu_hz_float32, cuda_hz, peak_memory_mb (CPU resident),
-    cuda_peak_memory_mb} for one network."""
-    import torch
+def _time_network(completer, image, sparse, warmup: int, repeats: int) -> float:
+    """Hz of the convolutional part alone, on the runtime the completer chose."""
+    x = torch.tensor(image)[None, None]
+    d = torch.tensor(sparse)[None, None]
+    _, runner = completer.runtime(x, d)
+    inputs = completer.net.prepare(x, d)
+    for _ in range(warmup):
+        runner(*inputs)
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        runner(*inputs)
+        times.append(time.perf_counter() - start)
+    return 1.0 / float(np.median(times))
 
+
+def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats: int = 5) -> dict:
+    """For one network: the whole completion step (prior, network, sigma) at the runtime "auto" picks
+    (cpu_hz, cpu_backend, cpu_precision) and at every runtime and precision here (backends), the
+    network alone (network_hz), the peer torch float32, peak resident memory, and CUDA."""
     from .inference import DepthCompleter
     from .networks import build_network
+    from .runtimes import candidates
 
     rng = np.random.default_rng(0)
     image = rng.integers(0, 256, (height, width), dtype=np.uint8)
@@ -51,12 +69,17 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
     with open("/proc/self/clear_refs", "w") as f:
         f.write("5")  # resets the peak resident size (VmHWM) to the current one
     net = build_network(arch)
-    cpu = DepthCompleter(net, device="cpu")
-    result = {"size": f"{width}x{height}", "cpu_hz": _time_frames(cpu, image, sparse, warmup, repeats),
-              "cpu_precision": str(cpu.dtype).removeprefix("torch.")}
-    result["peak_memory_mb"] = (_status_kb("VmHWM") - rss_before) / 1024.0
-    float32 = DepthCompleter(net, device="cpu", precision="float32")
-    result["cpu_hz_float32"] = _time_frames(float32, image, sparse, warmup, repeats)
+    auto = DepthCompleter(net, device="cpu")
+    auto.complete(image, sparse)
+    backend, precision = next(iter(auto.chosen.values())).split("/")
+    result = {"size": f"{width}x{height}", "cpu_hz": _time_frames(auto, image, sparse, warmup, repeats),
+              "cpu_backend": backend, "cpu_precision": precision,
+              "peak_memory_mb": (_status_kb("VmHWM") - rss_before) / 1024.0, "backends": {}, "network_hz": {}}
+    for candidate in candidates():
+        fixed = DepthCompleter(net, device="cpu", backend=candidate.backend, precision=candidate.precision)
+        result["backends"][candidate.name] = _time_frames(fixed, image, sparse, warmup, repeats)
+        result["network_hz"][candidate.name] = _time_network(fixed, image, sparse, warmup, repeats)
+    result["cpu_hz_torch_float32"] = result["backends"]["torch/float32"]
     result["cuda_hz"] = result["cuda_peak_memory_mb"] = None
     if torch.cuda.is_available():
         torch.cuda.reset_peak_memory_stats()

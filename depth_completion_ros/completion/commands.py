@@ -155,8 +155,9 @@ def run_eval_depth(args) -> int:
     return 0
 
 
-# The CPU targets at 848x480 on 2 cores (the paper's mobile GPU: 9.7, 8.3 and 1.4 Hz).
-CPU_TARGET_HZ_848x480 = {"fastdepth": 5.0, "s2d": 1.5, "us2d": 1.0}
+# CPU targets at 848x480 on 2 cores for the whole step (three cameras at the lidar's 5 Hz for FastDepth*;
+# the paper's mobile GPU: 9.7, 8.3 and 1.4 Hz).
+CPU_TARGET_HZ_848x480 = {"fastdepth": 15.0, "s2d": 5.0, "us2d": 2.5}
 
 
 def run_bench_net(args) -> int:
@@ -169,13 +170,15 @@ def run_bench_net(args) -> int:
     width, height = args.size
     results = benchmark_networks(archs, width, height, repeats=args.repeats)
     targets = CPU_TARGET_HZ_848x480 if (width, height) == (848, 480) else {}
-    print(f"{'network':<10} {'CPU Hz':>8} {'precision':>9} {'float32':>8} {'ratio':>6} {'target':>7} "
-          f"{'CUDA Hz':>8} {'peak MB':>8}  ({width}x{height}, with uncertainty decoder, {torch.get_num_threads()} threads)")
+    print(f"whole completion step at {width}x{height} with the uncertainty decoder, {torch.get_num_threads()} threads "
+          "(Hz; network alone in brackets)")
     for arch, r in results.items():
-        cuda = "-" if r["cuda_hz"] is None else f"{r['cuda_hz']:.1f}"
-        target = f"{targets[arch]:.1f}" if arch in targets else "-"
-        print(f"{arch:<10} {r['cpu_hz']:>8.2f} {r['cpu_precision']:>9} {r['cpu_hz_float32']:>8.2f} "
-              f"{r['cpu_hz'] / r['cpu_hz_float32']:>5.2f}x {target:>7} {cuda:>8} {r['peak_memory_mb']:>8.0f}")
+        target = f", target {targets[arch]:.1f}" if arch in targets else ""
+        cuda = "" if r["cuda_hz"] is None else f", CUDA {r['cuda_hz']:.1f}"
+        print(f"{arch}: auto -> {r['cpu_backend']}/{r['cpu_precision']} {r['cpu_hz']:.2f} Hz = "
+              f"{r['cpu_hz'] / r['cpu_hz_torch_float32']:.2f}x torch/float32{target}{cuda}, peak {r['peak_memory_mb']:.0f} MB")
+        for name, hz in r["backends"].items():
+            print(f"    {name:<22} {hz:7.2f}  ({r['network_hz'][name]:.2f})  {hz / r['cpu_hz_torch_float32']:5.2f}x")
     if args.json:
         write_json(args.json, results)
     return 0

@@ -17,6 +17,7 @@ import logging
 import os
 import platform
 import time
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -69,7 +70,8 @@ def export_onnx(net, path: Path, height: int, width: int) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(f".tmp{os.getpid()}.onnx")
     inputs = (torch.zeros(1, 1, height, width), torch.zeros(1, 1, height, width))
-    with torch.inference_mode(False), torch.no_grad():
+    with torch.inference_mode(False), torch.no_grad(), warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)  # the TorchScript exporter: no onnxscript needed
         torch.onnx.export(_Logits(net).eval(), inputs, tmp, opset_version=17, dynamo=False,
                           input_names=["image", "depth"], output_names=["depth_logit", "log_var"])
     tmp.replace(path)
@@ -182,8 +184,9 @@ def _median_relative(a: torch.Tensor, b: torch.Tensor) -> float:
 
 
 def choose(factory: RuntimeFactory, pool: list[Candidate], prepare, finish, frame, frames: int = 3):
-    """(candidate, runner, {name: Hz}) of the fastest candidate that passes the accuracy check on
-    `frame` (image, sparse tensors), measured here or read from the cache of earlier measurements."""
+    """(candidate, runner, {name: Hz}) of the fastest candidate in `pool` that passes the accuracy check
+    on `frame` (image, sparse tensors). Rates measured before on this machine, for this size and
+    model, come from the cache; only the candidates never measured are run (0 Hz: failed the check)."""
     image, depth = prepare(*frame)
     height, width = image.shape[-2:]
     key = choice_key(factory.digest, factory.threads, height, width)
@@ -192,15 +195,12 @@ def choose(factory: RuntimeFactory, pool: list[Candidate], prepare, finish, fram
         known = json.loads(store.read_text()) if store.is_file() else {}
     except (OSError, ValueError):
         known = {}
-    names = {c.name: c for c in pool}
-    cached = known.get(key)
-    if cached and cached["choice"] in names:
-        candidate = names[cached["choice"]]
-        log.info("completion runtime for %dx%d: %s (measured before: %s)", width, height, candidate.name, cached["hz"])
-        return candidate, factory.build(candidate, height, width), cached["hz"]
-    reference = finish(*TorchLogits(factory.net, torch.device("cpu"), torch.float32)(image, depth), frame[1])
-    rates, runners = {}, {}
-    for candidate in pool:
+    rates = dict(known.get(key, {}))
+    missing = [c for c in pool if c.name not in rates]
+    runners = {}
+    if missing:
+        reference = finish(*TorchLogits(factory.net, torch.device("cpu"), torch.float32)(image, depth), frame[1])
+    for candidate in missing:
         try:
             runner = factory.build(candidate, height, width)
             out = finish(*runner(image, depth), frame[1])
@@ -214,12 +214,15 @@ def choose(factory: RuntimeFactory, pool: list[Candidate], prepare, finish, fram
         except Exception as exc:  # a runtime that cannot run this network here is not a candidate
             log.warning("completion runtime %s failed: %s", candidate.name, exc)
             rates[candidate.name] = 0.0
-    best = max(rates, key=rates.get)
-    if rates[best] == 0.0:
-        best = "torch/float32"
-        runners[best] = factory.build(names.get(best, Candidate("torch", "float32")), height, width)
-    known[key] = {"choice": best, "hz": rates}
-    store.parent.mkdir(parents=True, exist_ok=True)
-    store.write_text(json.dumps(known, indent=1))
-    log.info("completion runtime for %dx%d: %s (measured: %s)", width, height, best, rates)
-    return names.get(best, Candidate("torch", "float32")), runners[best], rates
+    if missing:
+        known[key] = rates
+        store.parent.mkdir(parents=True, exist_ok=True)
+        tmp = store.with_suffix(f".tmp{os.getpid()}")
+        tmp.write_text(json.dumps(known, indent=1))
+        tmp.replace(store)
+    best = max(pool, key=lambda c: rates[c.name])
+    if rates[best.name] == 0.0:
+        best = Candidate("torch", "float32")
+    log.info("completion runtime for %dx%d: %s (%s: %s)", width, height, best.name,
+             "measured" if missing else "measured before", {c.name: rates.get(c.name) for c in pool})
+    return best, runners.get(best.name) or factory.build(best, height, width), rates

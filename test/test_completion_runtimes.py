@@ -1,0 +1,94 @@
+"""Deployment runtimes: ONNX export parity, the measured choice, its cache and its fallbacks."""
+
+import logging
+
+import numpy as np
+import pytest
+import torch
+
+from depth_completion_ros.completion import runtimes
+from depth_completion_ros.completion.inference import DepthCompleter
+from depth_completion_ros.completion.networks import ARCHS, build_network
+
+pytestmark = pytest.mark.usefixtures("torch_one_thread")
+
+
+def structured_frame(h=37, w=53):
+    """A grey ramp with a bright box, and a 16-beam-like sparse depth of a tilted plane 2-9 m away."""
+    v, u = np.mgrid[:h, :w]
+    image = (40 + 3 * u + 2 * v).clip(0, 255).astype(np.uint8)
+    image[h // 4: h // 2, w // 3: w // 2] = 230
+    sparse = np.zeros((h, w), np.float32)
+    sparse[::3, :] = (2.0 + 7.0 * u[::3] / w + 1.5 * v[::3] / h).astype(np.float32)
+    return image, sparse
+
+
+def trained_like(arch):
+    """A network whose heads are not zero (build_network zeroes the depth head), in eval mode."""
+    torch.manual_seed(0)
+    net = build_network(arch)
+    for head in (net.depth_decoder.head, ):
+        torch.nn.init.normal_(head.weight, std=0.01)
+    return net.eval()
+
+
+@pytest.mark.parametrize("arch", ARCHS)
+def test_exported_logits_match_torch_at_an_odd_size(arch, tmp_path, monkeypatch):
+    monkeypatch.setenv("DCR_CACHE_DIR", str(tmp_path))
+    net = trained_like(arch)
+    image, sparse = structured_frame()
+    depth0, sigma0 = DepthCompleter(net, device="cpu", precision="float32", backend="torch").complete(image, sparse)
+    assert np.ptp(depth0) > 1.0  # a frame with structure, not a constant
+    for backend in ("onnxruntime", "openvino"):
+        depth, sigma = DepthCompleter(net, device="cpu", precision="float32", backend=backend).complete(image, sparse)
+        assert np.median(np.abs(depth - depth0) / depth0) < 0.005, backend
+        assert np.median(np.abs(sigma - sigma0) / sigma0) < 0.02, backend
+    assert len(list((tmp_path / "onnx").glob(f"{arch}_*_64x64.onnx"))) == 1
+
+
+def test_auto_picks_a_measured_runtime_logs_it_once_and_reuses_the_cached_choice(tmp_path, monkeypatch, caplog):
+    monkeypatch.setenv("DCR_CACHE_DIR", str(tmp_path))
+    net = trained_like("fastdepth")
+    image, sparse = structured_frame()
+    with caplog.at_level(logging.INFO, logger="depth_completion_ros.completion"):
+        completer = DepthCompleter(net, device="cpu")
+        completer.complete(image, sparse)
+        completer.complete(image, sparse)
+    choices = [r for r in caplog.records if "completion runtime for" in r.getMessage()]
+    assert len(choices) == 1 and "measured:" in choices[0].getMessage()
+    picked = completer.chosen["53x37"]
+    assert picked.split("/")[0] in runtimes.available_backends()
+    caplog.clear()
+    with caplog.at_level(logging.INFO, logger="depth_completion_ros.completion"):
+        again = DepthCompleter(net, device="cpu")
+        again.complete(image, sparse)
+    assert again.chosen["53x37"] == picked and "measured before" in caplog.records[-1].getMessage()
+
+
+def test_auto_with_only_torch_installed_falls_back_to_it(tmp_path, monkeypatch):
+    monkeypatch.setenv("DCR_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(runtimes, "available_backends", lambda: ["torch"])
+    completer = DepthCompleter(trained_like("fastdepth"), device="cpu", precision="float32")
+    completer.complete(*structured_frame())
+    assert completer.chosen == {"53x37": "torch/float32"}
+    with pytest.raises(ValueError, match="no runtime for backend 'openvino'"):
+        runtimes.candidates("openvino")
+
+
+def test_a_corrupt_cached_export_is_rebuilt_not_trusted(tmp_path, monkeypatch, caplog):
+    monkeypatch.setenv("DCR_CACHE_DIR", str(tmp_path))
+    net = trained_like("fastdepth")
+    image, sparse = structured_frame()
+    expected = DepthCompleter(net, device="cpu", precision="float32", backend="onnxruntime").complete(image, sparse)
+    (cached,) = (tmp_path / "onnx").glob("*.onnx")
+    cached.write_bytes(b"not an onnx model")
+    with caplog.at_level(logging.WARNING, logger="depth_completion_ros.completion"):
+        depth, sigma = DepthCompleter(net, device="cpu", precision="float32", backend="onnxruntime").complete(image, sparse)
+    assert any("unreadable" in r.getMessage() for r in caplog.records)
+    np.testing.assert_allclose(depth, expected[0], rtol=1e-6)
+    assert cached.stat().st_size > 1000
+
+
+def test_a_bad_backend_is_refused():
+    with pytest.raises(ValueError, match="unknown backend"):
+        DepthCompleter(trained_like("fastdepth"), device="cpu", backend="tensorflow")
