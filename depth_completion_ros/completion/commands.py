@@ -137,7 +137,7 @@ def run_eval_depth(args) -> int:
         if save_dir:
             np.savez_compressed(save_dir / f"{i:06d}.npz", depth=depth, sigma=sigma, gt=gt, sparse=sparse)
     result = {"model": args.model, "data": args.kitti or args.data, "gt": "kitti_48_rings" if args.kitti else args.gt,
-              **metrics.result()}
+              "runtime": getattr(completer, "chosen", None), **metrics.result()}
     widths = [max(len(title), 7) for _, title, _ in METRIC_COLUMNS]
     titles = " ".join(f"{title:>{w}}" for (_, title, _), w in zip(METRIC_COLUMNS, widths))
     print(f"{'model':<16} {'frames':>6} {titles}  sky>50m")
