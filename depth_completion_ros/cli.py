@@ -4,29 +4,19 @@ from __future__ import annotations
 
 import argparse
 import importlib
-import json
 import os
 import sys
-from pathlib import Path
 
 # Modules that define `register(subparsers)`; heavy imports (torch, numba) stay inside handlers.
 COMMAND_MODULES = (
     "depth_completion_ros.sim.commands",
     "depth_completion_ros.completion.commands",
-    "depth_completion_ros.mapping.commands",
+    "depth_completion_ros.evaluation.bench_map",
     "depth_completion_ros.evaluation.commands",
     "depth_completion_ros.planning.commands",
     "depth_completion_ros.nodes.launch",
     "depth_completion_ros.nodes.benchmark",
 )
-
-
-def write_json(path, data) -> Path:
-    """A command's results as indented JSON (creating the folder), for people and tools alike."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(data, indent=2) + "\n")
-    return path
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from depth_completion_ros.completion.baselines import IPBasic, LinearInterpolation
-from depth_completion_ros.completion.sigma import linear_sigma
+from depth_completion_ros.sensors.sigma import linear_sigma
 
 
 def ring_pattern(h, w, spacing, depth_fn):

@@ -8,7 +8,7 @@ import torch
 
 from depth_completion_ros.completion.losses import l1_loss, l2_loss, log_l1_loss, rel_loss, uncertainty_loss
 from depth_completion_ros.completion.metrics import DepthMetrics, ause, sparsification_curves
-from depth_completion_ros.completion.sigma import linear_sigma
+from depth_completion_ros.sensors.sigma import linear_sigma
 
 # Four scored pixels plus one without ground truth (0) and one NaN: only the first four count.
 PRED = [2.0, 4.0, 10.8, 20.0, 7.0, 3.0]

@@ -88,7 +88,7 @@ def test_contact_sheet_draws_the_bag_read_back(simulated_bags, tmp_path):
     from matplotlib.image import imread
 
     from depth_completion_ros.evaluation.contact_sheet import write_contact_sheet
-    from depth_completion_ros.sim.calibration import load_calibration
+    from depth_completion_ros.sensors.calibration import load_calibration
 
     bag = simulated_bags["sqlite3"]
     png = write_contact_sheet(bag.bag, load_calibration(bag.ground_truth), tmp_path / "sheet.png", frames=2)

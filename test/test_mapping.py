@@ -411,7 +411,7 @@ class _RoomRaycaster:
 
 
 def test_ground_truth_from_dense_360_scans():
-    from depth_completion_ros.mapping.ground_truth import ground_truth_map
+    from depth_completion_ros.evaluation.ground_truth import ground_truth_map
 
     gt = ground_truth_map(_RoomRaycaster(), [[0.2, 0.1, 1.5], [-2.5, 3.0, 1.0], [6.0, -3.0, 2.0]], rings=180,
                           columns=360)

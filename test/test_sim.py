@@ -18,7 +18,7 @@ from scipy.spatial import cKDTree
 from depth_completion_ros.cli import main as dcr
 from depth_completion_ros.msgs import camera_info_to_camera, cloud_to_array, pose_msg_to_matrix, stamp_to_ns
 from depth_completion_ros.sensors import OS1_64, PoseTrajectory, beam_mask, invert, project_to_depth
-from depth_completion_ros.sim.calibration import load_calibration
+from depth_completion_ros.sensors.calibration import load_calibration
 from depth_completion_ros.sim.render import SKY_DEPTH, Raycaster, render_range_image
 from depth_completion_ros.sim.rigs import get_rig
 from depth_completion_ros.sim.sequence import START_NS, Sequence

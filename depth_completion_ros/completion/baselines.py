@@ -12,7 +12,7 @@ from scipy import ndimage
 from scipy.interpolate import LinearNDInterpolator
 
 from .inputs import ImageByImage, check_frame
-from .sigma import linear_sigma
+from ..sensors.sigma import linear_sigma
 
 
 def fill_nearest(depth: np.ndarray, filled: np.ndarray) -> np.ndarray:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ..cli import write_json
+from ..results import write_json
 
 
 def _pair(text: str, order: str) -> tuple[int, int]:

@@ -16,7 +16,7 @@ import torch
 import torch.nn.functional as F
 
 from .inputs import ImageByImage, check_frame
-from .sigma import linear_sigma
+from ..sensors.sigma import linear_sigma
 
 _FAR = 1.0e4  # metres; inverted depth (FAR - d) makes max-pooling pick the nearest return
 

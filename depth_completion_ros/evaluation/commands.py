@@ -6,7 +6,7 @@ import argparse
 import json
 from pathlib import Path
 
-from ..cli import write_json
+from ..results import write_json
 
 
 def register(sub: argparse._SubParsersAction):

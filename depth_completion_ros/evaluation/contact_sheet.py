@@ -13,7 +13,7 @@ from ..msgs import cloud_to_array, image_to_array, pose_msg_to_matrix, stamp_to_
 from ..plotting import plt, save_figure
 from ..sensors.lidar import beam_mask, range_image_from_organised
 from ..sensors.projection import project_to_depth
-from ..sim.calibration import Calibration
+from ..sensors.calibration import Calibration
 
 
 def _overlay(ax, image, depth, title):

@@ -15,7 +15,7 @@ from scipy.spatial import cKDTree
 
 from ..bagio.poses import read_poses_csv
 from ..mapping import OccupancyMap
-from ..mapping.ground_truth import ground_truth_map
+from .ground_truth import ground_truth_map
 from ..mapping.mesh import occupancy_mesh
 from ..mapping.octree import finest_voxels
 from ..sim.render import Raycaster

@@ -9,10 +9,10 @@ import numpy as np
 from tqdm import tqdm
 
 from ..bagio.frames import read_odometry, scan_frames
-from ..cli import write_json
+from ..results import write_json
 from ..mapping import MapConfig, OccupancyMap
 from ..pipeline import LIDAR_RATE_HZ, PipelineConfig, ReconstructionPipeline
-from ..sim.calibration import load_calibration
+from ..sensors.calibration import load_calibration
 
 SCAN_RATE_HZ = 10.0  # the Ouster and Velodyne spin rate of NCD, KITTI and the simulator
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, fields
 
-from ..completion.sigma import K_SIGMA, SIGMA_MAX, SIGMA_MIN
+from ..sensors.sigma import K_SIGMA, SIGMA_MAX, SIGMA_MIN
 
 
 @dataclass(frozen=True)

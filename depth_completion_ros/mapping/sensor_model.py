@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from ..completion import sigma as sigma_model
+from ..sensors import sigma as sigma_model
 from .config import MapConfig
 
 

@@ -96,7 +96,7 @@ def launch(args, pacing: str, extra: list[str]) -> subprocess.Popen:
 
 
 def run(args) -> int:
-    from ..cli import write_json
+    from ..results import write_json
     from .common import use_graph_transport
 
     use_graph_transport()

@@ -14,7 +14,7 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from ..sensors.se3 import check_rigid
-from ..sim.calibration import load_calibration
+from ..sensors.calibration import load_calibration
 
 # Sensor inputs keep the last few messages; a bag player in lockstep sends bursts of a few per topic.
 SENSOR_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)

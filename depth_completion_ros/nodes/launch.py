@@ -105,7 +105,7 @@ def calibration_overrides(calibration: Path, params: dict) -> list[str]:
     of the config's cameras the bag has (the ncd rig has only the front one)."""
     if not calibration.is_file() or params.get("calibration_file") or params.get("camera_extrinsics"):
         return []
-    from ..sim.calibration import load_calibration
+    from ..sensors.calibration import load_calibration
 
     present = {c.image_topic.rsplit("/", 1)[0] for c in load_calibration(calibration).cameras}
     wanted = params.get("camera_namespaces", [])

@@ -1,8 +1,8 @@
 """rrt_star_planner: the RRT* planning service on the mapper's known free space.
 
 Subscribes to `map_voxels` (latched) and rebuilds the safe-space checker from the newest map when
-one arrives, never per request (and, on a busy machine, idles at least as long as the last rebuild
-took before the next, so that the mapper keeps its share of the CPU); `odom` gives the robot's latest pose. Serves `plan_path`
+one arrives, never per request (and idles at least twice as long as the last rebuild took before
+the next, so that on a small computer mapping keeps two thirds of a core); `odom` gives the robot's latest pose. Serves `plan_path`
 (nav_msgs/srv/GetPlan: an empty start frame means the robot's latest pose, `tolerance` is the goal
 tolerance) and publishes each found path on `planned_path`. No path: an empty plan and one log
 line with the outcome.
@@ -69,7 +69,7 @@ class RrtStarPlanner(Node):
             self.rebuild_timer = self.create_timer(0.0, self.rebuild)
 
     def rebuild(self):
-        """Build the checker from the newest map; the next rebuild waits as long as this one took."""
+        """Build the checker from the newest map; the next rebuild waits twice as long as this one took."""
         self.rebuild_timer.cancel()
         self.destroy_timer(self.rebuild_timer)
         self.rebuild_timer = None
@@ -91,7 +91,7 @@ class RrtStarPlanner(Node):
         self.diagnostics.latency(time.perf_counter() - t0)
         took = time.perf_counter() - t0
         self.get_logger().info(f"checker rebuilt from {len(sizes)} leaves in {took:.2f} s ({int(space.safe.sum())} safe cells)")
-        self.rebuild_timer = self.create_timer(took, self.rebuild)
+        self.rebuild_timer = self.create_timer(2.0 * took, self.rebuild)
 
     def on_odom(self, msg: Odometry):
         try:

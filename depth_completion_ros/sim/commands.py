@@ -50,7 +50,7 @@ def register(sub: argparse._SubParsersAction):
 
 def _simulate(args) -> int:
     from ..evaluation.contact_sheet import write_contact_sheet
-    from .calibration import load_calibration
+    from ..sensors.calibration import load_calibration
     from .rigs import get_rig
     from .simulate import simulate
 

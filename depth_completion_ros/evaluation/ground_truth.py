@@ -13,8 +13,8 @@ from tqdm import tqdm
 from ..sensors.lidar import SphericalLidar
 from ..sensors.se3 import make_pose
 from ..sim.render import render_range_image
-from .config import MapConfig
-from .octree import OccupancyMap
+from ..mapping.config import MapConfig
+from ..mapping.octree import OccupancyMap
 
 
 def dense_lidar(rings: int = 720, columns: int = 1440, max_range: float = 50.0) -> SphericalLidar:

@@ -6,7 +6,7 @@ import argparse
 import time
 from pathlib import Path
 
-from ..cli import write_json
+from ..results import write_json
 
 
 def register(subparsers):
@@ -33,9 +33,9 @@ def _bench_map(args: argparse.Namespace) -> int:
     from ..sim.render import render_range_image
     from ..sim.rigs import get_rig
     from ..sim.sequence import Sequence
-    from .config import MapConfig
-    from .octree import OccupancyMap
-    from .sensor_model import linear_sigma
+    from ..mapping.config import MapConfig
+    from ..mapping.octree import OccupancyMap
+    from ..mapping.sensor_model import linear_sigma
 
     if args.scans < 1 or not 1 <= args.octomap_scans <= args.scans:
         raise ValueError("need --scans >= 1 and 1 <= --octomap-scans <= --scans")
