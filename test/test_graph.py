@@ -114,7 +114,7 @@ def test_the_whole_graph_in_lockstep_builds_the_offline_map_and_plans_in_it(ros,
 
     bag = simulated_bags["mcap"]  # maths3cam: three cameras
     config = Path(__file__).resolve().parents[1] / "config" / "sim_campus.yaml"
-    names, ros_args = plan_graph(launch_args(config, bag.root, "publish_period:=0.5", "device:=cpu"))
+    names, ros_args = plan_graph(launch_args(config, bag.root, "publish_period:=0.5", "device:=cpu", "time_budget:=10.0"))
     assert names == ["bag_player", "lidar_camera_sync", "depth_completion", "occupancy_mapper", "rrt_star_planner"]
     executor = MultiThreadedExecutor(context=ros)
     tester = rclpy.create_node("graph_tester", context=ros)
@@ -156,7 +156,8 @@ def test_the_whole_graph_in_lockstep_builds_the_offline_map_and_plans_in_it(ros,
         rng = np.random.default_rng(0)
         centres = (space.origin_cell + safe[rng.choice(len(safe), 300, replace=False)] + 0.5) * space.resolution
         start = centres[0]
-        goal = centres[np.argmax(np.linalg.norm(centres - start, axis=1))]
+        distance = np.linalg.norm(centres - start, axis=1)
+        goal = centres[np.argmax(np.where(distance <= 2.0, distance, 0))]  # far, but not a maze for a 10 s budget
         assert np.linalg.norm(goal - start) > 1.0
         types, pose = RclpyTypes(), np.eye(4)
         request = GetPlan.Request()

@@ -4,7 +4,8 @@ Lockstep: the offline pipeline's frame rate, then the graph's (`dcr launch`, eve
 process), their ratio, and the share of the graph's time spent outside the core (conversion,
 transport, waiting), from the busy time the nodes report on /diagnostics. Realtime: the graph
 replays the bag in a loop at `--rate` for `--minutes`, sampling every node's resident memory, and
-reports it at the start and the end with the drops and the mapper's fused-scan rate.
+reports it from the end of the first pass (when the map holds the whole bag) to the end, with the
+drops and the mapper's fused-scan rate over that window.
 """
 
 from __future__ import annotations
@@ -89,6 +90,13 @@ def child_rss_mb(pid: int) -> dict[str, float]:
     return out
 
 
+def bag_seconds(bag: Path) -> float:
+    from ..bagio.reader import open_bag
+
+    with open_bag(bag) as reader:
+        return reader.duration * 1e-9
+
+
 def launch(args, pacing: str, extra: list[str]) -> subprocess.Popen:
     command = [sys.executable, "-m", "depth_completion_ros.cli", "launch", str(args.config), "--bag", str(args.bag),
                "--pacing", pacing, "-p", f"input:={args.input}", *(arg for item in args.param for arg in ("-p", item)), *extra]
@@ -143,6 +151,7 @@ def lockstep(args) -> dict:
 
 def realtime(args) -> dict:
     watcher = GraphWatcher()
+    launched = time.monotonic()
     proc = launch(args, "realtime", ["-p", f"rate:={args.rate}", "-p", "loop:=true"])
     samples = []
     deadline = time.monotonic() + args.minutes * 60
@@ -154,14 +163,18 @@ def realtime(args) -> dict:
         os.killpg(proc.pid, signal.SIGINT)
         proc.wait(timeout=60)
         watcher.close()
-    if len(samples) < 4:
-        raise ValueError("the graph stopped before the measurement was done")
-    start, end = samples[2][1], samples[-1][1]  # after the first 15 s of start-up
-    span = samples[-1][0] - samples[2][0]
-    in_span = [t for t in watcher.integrated if samples[2][0] <= t <= samples[-1][0]]
+    # Memory from the end of the first pass through the bag (the map then holds the whole bag) to the end.
+    first_pass_s = bag_seconds(args.bag) / args.rate + 15.0
+    steady = [sample for sample in samples if sample[0] - launched >= first_pass_s]
+    if len(steady) < 4:
+        raise ValueError(f"the graph stopped before the measurement was done (run longer than {first_pass_s:.0f} s)")
+    (t_start, start), (t_end, end) = steady[0], steady[-1]
+    span = t_end - t_start
+    in_span = [t for t in watcher.integrated if t_start <= t <= t_end]
     d = watcher.diagnostics
     return {
         "bag": str(args.bag), "input": args.input, "rate": args.rate, "minutes": args.minutes,
+        "memory_window_s": [round(t_start - launched), round(t_end - launched)],
         "rss_mb_start": {k: round(v) for k, v in start.items()}, "rss_mb_end": {k: round(v) for k, v in end.items()},
         "fused_scans_per_s": round(len(in_span) / span, 2), "lidar_kept_per_s": round(5.0 * args.rate, 2),
         "completion_dropped": d.get("depth_completion", {}).get("dropped", 0),

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import threading
 from collections import Counter
 from pathlib import Path
 
@@ -48,6 +49,14 @@ def use_graph_transport():
     """Point Fast DDS at the package's large-data profile (see fastdds.xml) unless one is set; call it
     before the rclpy context is initialised."""
     os.environ.setdefault("FASTRTPS_DEFAULT_PROFILES_FILE", str(FASTDDS_PROFILE))
+
+
+def run_in_background():
+    """Lower the calling thread's CPU priority (nice +10, Linux): map publication and checker rebuilds
+    yield to the sensor pipeline on a small computer, and take idle cores freely."""
+    if hasattr(os, "setpriority"):
+        tid = threading.get_native_id()
+        os.setpriority(os.PRIO_PROCESS, tid, min(19, os.getpriority(os.PRIO_PROCESS, tid) + 10))
 
 
 def declare_parameters(node, parameters: dict) -> dict:

@@ -38,7 +38,7 @@ from ..pipeline import PipelineConfig, ReconstructionPipeline
 from ..sensors.lidar import LIDARS
 from ..sensors.se3 import PoseBuffer
 from .common import (LATCHED_QOS, POSE_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics,
-                     declare_parameters, spin)
+                     declare_parameters, run_in_background, spin)
 
 PARAMETERS = {
     **RIG_PARAMETERS,
@@ -226,7 +226,8 @@ class OccupancyMapper(Node):
 
     def publish_loop(self):
         """Every publish_period, but idle at least twice as long as the last publication took: a large
-        map then costs fusion at most a third of a core."""
+        map then costs fusion at most a third of a core, at a lower priority than fusion."""
+        run_in_background()
         wait_s = self.p["publish_period"]
         while not self.stopping.wait(wait_s):
             t0 = time.monotonic()

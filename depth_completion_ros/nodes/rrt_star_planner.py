@@ -1,8 +1,8 @@
 """rrt_star_planner: the RRT* planning service on the mapper's known free space.
 
 Subscribes to `map_voxels` (latched) and rebuilds the safe-space checker from the newest map when
-one arrives, never per request (and idles at least twice as long as the last rebuild took before
-the next, so that on a small computer mapping keeps two thirds of a core); `odom` gives the robot's latest pose. Serves `plan_path`
+one arrives, never per request, on a background thread at low priority that idles twice as long as
+the last rebuild took (requests are served meanwhile with the checker before); `odom` gives the robot's latest pose. Serves `plan_path`
 (nav_msgs/srv/GetPlan: an empty start frame means the robot's latest pose, `tolerance` is the goal
 tolerance) and publishes each found path on `planned_path`. No path: an empty plan and one log
 line with the outcome.
@@ -10,18 +10,18 @@ line with the outcome.
 
 from __future__ import annotations
 
+import threading
 import time
 
 import numpy as np
 from nav_msgs.msg import Odometry, Path
 from nav_msgs.srv import GetPlan
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from sensor_msgs.msg import PointCloud2
 
 from ..msgs import RclpyTypes, cloud_to_leaves, matrix_to_pose_stamped, pose_msg_to_matrix, stamp_to_ns
 from ..planning import SafeSpace, plan
-from .common import LATCHED_QOS, SENSOR_QOS, Diagnostics, spin
+from .common import LATCHED_QOS, SENSOR_QOS, Diagnostics, declare_parameters, run_in_background, spin
 
 PARAMETERS = {  # name: (default, description)
     "frame_id": ("map", "frame of the map, the requests and the paths"),
@@ -43,9 +43,7 @@ PARAMETERS = {  # name: (default, description)
 class RrtStarPlanner(Node):
     def __init__(self, **node_options):
         super().__init__("rrt_star_planner", **node_options)
-        for name, (default, description) in PARAMETERS.items():
-            self.declare_parameter(name, default, ParameterDescriptor(description=description))
-        self.p = {name: self.get_parameter(name).value for name in PARAMETERS}
+        self.p = declare_parameters(self, PARAMETERS)
         if not self.p["robot_radius"] >= 0 or not self.p["time_budget"] > 0:
             raise ValueError(f"robot_radius must be >= 0 and time_budget > 0, got {self.p['robot_radius']}, "
                              f"{self.p['time_budget']}")
@@ -53,7 +51,10 @@ class RrtStarPlanner(Node):
         self.diagnostics = Diagnostics(self)
         self.space: SafeSpace | None = None
         self.newest_map: PointCloud2 | None = None
-        self.rebuild_timer = None
+        self.map_arrived = threading.Condition()
+        self.stopping = threading.Event()
+        self.rebuilder = threading.Thread(target=self.rebuild_loop, name="checker_rebuild", daemon=True)
+        self.rebuilder.start()
         self.map_stamp_ns: int | None = None
         self.robot_pose: np.ndarray | None = None
         self.path_publisher = self.create_publisher(Path, "planned_path", LATCHED_QOS)
@@ -64,34 +65,43 @@ class RrtStarPlanner(Node):
 
     def on_map(self, msg: PointCloud2):
         self.diagnostics.count("maps_in")
-        self.newest_map = msg
-        if self.rebuild_timer is None:
-            self.rebuild_timer = self.create_timer(0.0, self.rebuild)
+        with self.map_arrived:
+            self.newest_map = msg
+            self.map_arrived.notify()
 
-    def rebuild(self):
+    def rebuild_loop(self):
         """Build the checker from the newest map; the next rebuild waits twice as long as this one took."""
-        self.rebuild_timer.cancel()
-        self.destroy_timer(self.rebuild_timer)
-        self.rebuild_timer = None
-        msg, self.newest_map = self.newest_map, None
-        if msg is None:
-            return
-        t0 = time.perf_counter()
-        try:
-            centres, sizes, log_odds = cloud_to_leaves(msg)
-            z_range = (self.p["z_min"], self.p["z_max"]) if self.p["use_z_band"] else None
-            resolution = self.p["planning_resolution"] or None
-            space = SafeSpace(centres, sizes, log_odds, float(sizes.min()),  # the finest leaf is the voxel
-                              self.p["robot_radius"], resolution=resolution,
-                              unknown_is_free=self.p["unknown_is_free"], z_range=z_range)
-        except ValueError as exc:
-            self.diagnostics.malformed("map_voxels", exc)
-            return
-        self.space, self.map_stamp_ns = space, stamp_to_ns(msg.header.stamp)
-        self.diagnostics.latency(time.perf_counter() - t0)
-        took = time.perf_counter() - t0
-        self.get_logger().info(f"checker rebuilt from {len(sizes)} leaves in {took:.2f} s ({int(space.safe.sum())} safe cells)")
-        self.rebuild_timer = self.create_timer(2.0 * took, self.rebuild)
+        run_in_background()
+        while True:
+            with self.map_arrived:
+                self.map_arrived.wait_for(lambda: self.newest_map is not None or self.stopping.is_set())
+                if self.stopping.is_set():
+                    return
+                msg, self.newest_map = self.newest_map, None
+            t0 = time.perf_counter()
+            try:
+                centres, sizes, log_odds = cloud_to_leaves(msg)
+                z_range = (self.p["z_min"], self.p["z_max"]) if self.p["use_z_band"] else None
+                resolution = self.p["planning_resolution"] or None
+                space = SafeSpace(centres, sizes, log_odds, float(sizes.min()),  # the finest leaf is the voxel
+                                  self.p["robot_radius"], resolution=resolution,
+                                  unknown_is_free=self.p["unknown_is_free"], z_range=z_range)
+            except ValueError as exc:
+                self.diagnostics.malformed("map_voxels", exc)
+                continue
+            self.space, self.map_stamp_ns = space, stamp_to_ns(msg.header.stamp)
+            took = time.perf_counter() - t0
+            self.diagnostics.latency(took)
+            self.get_logger().info(f"checker rebuilt from {len(sizes)} leaves in {took:.2f} s ({int(space.safe.sum())} safe cells)")
+            if self.stopping.wait(2.0 * took):
+                return
+
+    def destroy_node(self):
+        self.stopping.set()
+        with self.map_arrived:
+            self.map_arrived.notify()
+        self.rebuilder.join(timeout=60)
+        return super().destroy_node()
 
     def on_odom(self, msg: Odometry):
         try:
