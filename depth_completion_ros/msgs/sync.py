@@ -62,6 +62,28 @@ class ApproximateTimeSynchronizer:
         return False
 
 
+class ExactPairs:
+    """Two halves of one frame that arrive on two topics with the same stamp (image and sparse depth,
+    depth and sigma): `add` returns the pair (first, second) once both halves of a stamp are in.
+    Each side keeps at most `max_unpaired` halves waiting; the oldest beyond that are dropped."""
+
+    def __init__(self, max_unpaired: int = 10):
+        self.waiting = ({}, {})
+        self.max_unpaired = max_unpaired
+        self.dropped = 0
+
+    def add(self, which: int, stamp_ns: int, half):
+        mine, other = self.waiting[which], self.waiting[1 - which]
+        if stamp_ns in other:
+            partner = other.pop(stamp_ns)
+            return (half, partner) if which == 0 else (partner, half)
+        mine[stamp_ns] = half
+        while len(mine) > self.max_unpaired:
+            del mine[min(mine)]
+            self.dropped += 1
+        return None
+
+
 @dataclass
 class PendingScan:
     stamp_ns: int

@@ -28,9 +28,17 @@ class RclpyTypes(MessageTypes):
     def __init__(self):
         self._sequence_typecodes: dict[type, dict[str, str]] = {}
 
-    def new(self, msgtype: str, **fields):
+    @staticmethod
+    def message_class(msgtype: str):
+        """The generated class of `msgtype` (e.g. 'sensor_msgs/msg/Image'); ValueError if not installed."""
         package, kind, name = msgtype.split("/")
-        cls = getattr(importlib.import_module(f"{package}.{kind}"), name)
+        try:
+            return getattr(importlib.import_module(f"{package}.{kind}"), name)
+        except (ImportError, AttributeError) as exc:
+            raise ValueError(f"no ROS 2 message type {msgtype} is installed ({exc})") from exc
+
+    def new(self, msgtype: str, **fields):
+        cls = self.message_class(msgtype)
         typecodes = self._typecodes(cls)
         for key, value in fields.items():
             # Generated setters accept numpy only for fixed-size arrays; sequences want array.array

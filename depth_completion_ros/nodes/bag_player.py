@@ -12,7 +12,6 @@ start), `loop` replays it, `remap` renames topics ("from:=to").
 from __future__ import annotations
 
 import heapq
-import importlib
 import threading
 import time
 from pathlib import Path
@@ -52,14 +51,6 @@ PLAYER_QOS = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST, reliability=
 ROS2_TYPES = get_typestore(Stores.ROS2_JAZZY)
 
 
-def message_class(msgtype: str):
-    package, kind, name = msgtype.split("/")
-    try:
-        return getattr(importlib.import_module(f"{package}.{kind}"), name)
-    except (ImportError, AttributeError) as exc:
-        raise ValueError(f"no ROS 2 message type {msgtype} is installed ({exc})") from exc
-
-
 def parse_remaps(remaps: list[str] | None) -> dict[str, str]:
     rules = {}
     for rule in remaps or []:
@@ -89,7 +80,7 @@ class BagPlayer(Node):
         self.diagnostics = Diagnostics(self)
         self.publishers_ = {}
         for topic, msgtype in dict(self.connections).items():
-            self.publishers_[topic] = self.create_publisher(message_class(msgtype), self.remaps.get(topic, topic), PLAYER_QOS)
+            self.publishers_[topic] = self.create_publisher(RclpyTypes.message_class(msgtype), self.remaps.get(topic, topic), PLAYER_QOS)
         if self.poses is not None:
             from nav_msgs.msg import Odometry
 

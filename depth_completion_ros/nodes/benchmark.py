@@ -20,7 +20,8 @@ import threading
 import time
 from pathlib import Path
 
-NODE_NAMES = ("bag_player", "lidar_camera_sync", "depth_completion", "occupancy_mapper", "rrt_star_planner")
+from .launch import NODES
+
 
 
 def register(sub):
@@ -82,7 +83,7 @@ def child_rss_mb(pid: int) -> dict[str, float]:
         for child in (task / "children").read_text().split():
             try:
                 cmdline = Path(f"/proc/{child}/cmdline").read_bytes().decode().split("\0")
-                name = next(n for n in NODE_NAMES if any(part.endswith(f"nodes.{n}") for part in cmdline))
+                name = next(n for n in NODES if any(part.endswith(f"nodes.{n}") for part in cmdline))
                 status = Path(f"/proc/{child}/status").read_text()
             except (OSError, StopIteration):
                 continue

@@ -16,6 +16,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import Image
 
 from ..msgs import RclpyTypes, array_to_image, image_to_array, stamp_to_ns
+from ..msgs.sync import ExactPairs
 from .common import RIG_PARAMETERS, SENSOR_QOS, Diagnostics, declare_parameters, spin
 
 PARAMETERS = {
@@ -39,7 +40,7 @@ class DepthCompletion(Node):
         self.types = RclpyTypes()
         self.diagnostics = Diagnostics(self)
         self.namespaces = list(self.p["camera_namespaces"])
-        self.halves = {ns: ({}, {}) for ns in self.namespaces}  # images, sparse depths by stamp
+        self.pairs = {ns: ExactPairs(PAIR_BUFFER) for ns in self.namespaces}  # image_sync + sparse_depth
         self.newest = {}  # ns -> (stamp, image msg, sparse array, arrived_s): the next pair to complete
         self.condition = threading.Condition()
         self.running = True
@@ -63,16 +64,13 @@ class DepthCompletion(Node):
             self.diagnostics.malformed(("image_sync", "sparse_depth")[which], exc)
             return
         self.diagnostics.count("messages_in")
-        mine, other = self.halves[ns][which], self.halves[ns][1 - which]
-        if stamp not in other:
-            mine[stamp] = (msg, array)
-            while len(mine) > PAIR_BUFFER:
-                del mine[min(mine)]
-                self.diagnostics.count("dropped_unpaired")
+        pairs, dropped = self.pairs[ns], self.pairs[ns].dropped
+        pair = pairs.add(which, stamp, (msg, array))
+        if pairs.dropped > dropped:
+            self.diagnostics.count("dropped_unpaired", pairs.dropped - dropped)
+        if pair is None:
             return
-        partner = other.pop(stamp)
-        image_msg, image = (msg, array) if which == 0 else partner
-        sparse = array if which == 1 else partner[1]
+        (image_msg, image), (_, sparse) = pair
         if image.shape != sparse.shape:
             self.diagnostics.malformed("size", f"{ns}: image {image.shape} and sparse depth {sparse.shape} differ")
             return

@@ -57,25 +57,26 @@ def plan_graph(args) -> tuple[list[str], list[str]]:
     if not config.is_file():
         raise FileNotFoundError(f"no parameter file at {config}")
     params = shared_parameters(config)
-    overrides = []
+    overrides = {}
     for item in args.param:
         if ":=" not in item:
             raise ValueError(f"-p {item!r} must read NAME:=VALUE")
         name, value = item.split(":=", 1)
-        params[name] = yaml.safe_load(value)
-        overrides.append(item)
+        params[name] = overrides[name] = yaml.safe_load(value)
     nodes = [n for n in NODES if (n != "bag_player" or args.bag) and (n != "depth_completion" or params.get("input", "completed") == "completed")]
     if args.bag:
-        overrides += [f"bag:={args.bag.resolve()}", f"exit_on_end:={'true' if args.exit_on_bag_end else 'false'}"]
-        overrides += [f"pacing:={args.pacing}"] if args.pacing else []
+        overrides.update(bag=str(args.bag.resolve()), exit_on_end=bool(args.exit_on_bag_end))
+        if args.pacing:
+            overrides["pacing"] = args.pacing
         if (args.pacing or params.get("pacing")) == "lockstep":  # every frame waits for its cameras, however slow
-            overrides.append(f"camera_timeout:={params.get('lockstep_timeout', 60.0)}")
-        overrides += [f"rate:={args.rate}"] if args.rate else []
-        overrides += calibration_overrides(args.bag.resolve() / "ground_truth" / "calibration.yaml", params)
+            overrides["camera_timeout"] = params.get("lockstep_timeout", 60.0)
+        if args.rate:
+            overrides["rate"] = args.rate
+        overrides.update(calibration_overrides(args.bag.resolve() / "ground_truth" / "calibration.yaml", params))
         if "depth_completion" in nodes:  # wait for the network to load before playing
-            overrides.append(f"wait_for_topics:=[{', '.join(ns + '/image_sync' for ns in params.get('camera_namespaces', []))}]")
+            overrides["wait_for_topics"] = [ns + "/image_sync" for ns in params.get("camera_namespaces", [])]
     if args.save_map:
-        overrides.append(f"map_dir:={args.save_map.resolve()}")
+        overrides["map_dir"] = str(args.save_map.resolve())
     return nodes, ["--ros-args", "--params-file", str(config), "--params-file", str(override_file(nodes, overrides))]
 
 
@@ -86,13 +87,9 @@ class _NoAliases(yaml.SafeDumper):
         return True
 
 
-def override_file(nodes: list[str], overrides: list[str]) -> Path:
+def override_file(nodes: list[str], values: dict) -> Path:
     """The overrides as a second parameter file with a section per node: a node's own section in the
     config would win over `-p` (which applies to all nodes), but not over a later file's section."""
-    values = {}
-    for item in overrides:
-        name, value = item.split(":=", 1)
-        values[name] = yaml.safe_load(value)
     fd, path = tempfile.mkstemp(prefix="dcr_launch_", suffix=".yaml")
     atexit.register(os.unlink, path)
     with os.fdopen(fd, "w") as f:
@@ -100,20 +97,20 @@ def override_file(nodes: list[str], overrides: list[str]) -> Path:
     return Path(path)
 
 
-def calibration_overrides(calibration: Path, params: dict) -> list[str]:
+def calibration_overrides(calibration: Path, params: dict) -> dict:
     """A simulated bag's calibration.yaml gives the extrinsics the config leaves out, and says which
     of the config's cameras the bag has (the ncd rig has only the front one)."""
     if not calibration.is_file() or params.get("calibration_file") or params.get("camera_extrinsics"):
-        return []
+        return {}
     from ..sensors.calibration import load_calibration
 
     present = {c.image_topic.rsplit("/", 1)[0] for c in load_calibration(calibration).cameras}
     wanted = params.get("camera_namespaces", [])
     kept = [ns for ns in wanted if ns in present]
-    overrides = [f"calibration_file:={calibration}"]
+    overrides = {"calibration_file": str(calibration)}
     if kept != wanted:
         print(f"dcr launch: the bag has cameras {kept} of the config's {wanted}", flush=True)
-        overrides.append(f"camera_namespaces:=[{', '.join(kept)}]")
+        overrides["camera_namespaces"] = kept
     return overrides
 
 

@@ -33,7 +33,7 @@ from ..mapping.octree import finest_voxels
 from ..msgs import (XYZ_DTYPE, RclpyTypes, array_to_cloud, camera_info_to_camera, image_to_array, leaves_to_cloud,
                     make_header, pose_msg_to_matrix, stamp_to_ns)
 from ..msgs.markers import leaves_to_markers
-from ..msgs.sync import ScanAssembler
+from ..msgs.sync import ExactPairs, ScanAssembler
 from ..pipeline import PipelineConfig, ReconstructionPipeline
 from ..sensors.lidar import LIDARS
 from ..sensors.se3 import PoseBuffer
@@ -76,7 +76,7 @@ class OccupancyMapper(Node):
         self.poses = PoseBuffer()
         self.assembler = ScanAssembler(self.namespaces, p["sync_slop"], p["camera_timeout"])
         self.cameras = {}
-        self.halves = {ns: ({}, {}) for ns in self.namespaces}
+        self.pairs = {ns: ExactPairs() for ns in self.namespaces}  # depth + depth_uncertainty
         self.last_scan_ns: int | None = None
         self.version = 0
         self.published = {}  # topic -> map version it last carried (none until the first frame)
@@ -154,13 +154,10 @@ class OccupancyMapper(Node):
         except ValueError as exc:
             self.diagnostics.malformed(("depth", "depth_uncertainty")[which], exc)
             return
-        mine, other = self.halves[ns][which], self.halves[ns][1 - which]
-        if stamp not in other:
-            mine[stamp] = array
-            while len(mine) > 10:
-                del mine[min(mine)]
+        pair = self.pairs[ns].add(which, stamp, array)
+        if pair is None:
             return
-        depth, sigma = (array, other.pop(stamp)) if which == 0 else (other.pop(stamp), array)
+        depth, sigma = pair
         with self.lock:
             camera = self.cameras.get(ns)
             if camera is None or camera.shape != depth.shape or sigma.shape != depth.shape:
