@@ -10,6 +10,7 @@ from scipy.spatial.transform import Rotation
 
 from depth_completion_ros.mapping import MapConfig, OccupancyMap, inverse_sensor_model
 from depth_completion_ros.mapping.kernels import CELL_STEPS, decode_mean, encode_mean
+from depth_completion_ros.mapping.mesh import occupancy_mesh
 from depth_completion_ros.sensors import OS1_64, PinholeCamera, beam_mask, invert, make_pose, transform_points
 
 RES = 0.065
@@ -196,8 +197,13 @@ def test_octree_matches_dense_reference(room_maps):
     assert agree >= 0.99, agree
     assert np.sum(grid.state == 1) > 10_000  # walls, floor, ceiling and the box are there
     value = occ_map.log_odds(grid.centres)
+    reference = grid.mean * grid.weight
     both = (grid.weight > 0) & np.isfinite(value)
-    np.testing.assert_allclose(np.median(np.abs(value[both] - grid.mean[both] * grid.weight[both])), 0, atol=1e-4)
+    assert np.median(np.abs(value[both] - reference[both])) < 1e-3  # a fixed-point step
+    # Settled free blocks are summarised by their least free cell, never more free than the evidence
+    # (up to the coarser cells the octree keeps far from the sensor).
+    free = both & (grid.state == -1)
+    assert np.mean(value[free] >= reference[free] - 1e-3) > 0.9
 
     free_ref = np.sum(grid.state == -1) * RES ** 3
     assert occ_map.free_volume() == pytest.approx(free_ref, rel=0.02)
@@ -387,22 +393,47 @@ def test_weight_cap_bounds_confidence():
     assert value.min() == pytest.approx(20 * L_MIN, rel=1e-5)
 
 
-def test_mesh_wraps_occupied_space_and_round_trips_as_ply(tmp_path, room_maps):
+def box_surface_distance(points, lo, hi):
+    """Exact distance from points to the surface of an axis-aligned box (inside or out)."""
+    q = np.maximum(lo - points, points - hi)
+    return np.abs(np.linalg.norm(np.maximum(q, 0), axis=1) + np.minimum(q.max(axis=1), 0))
+
+
+def test_mesh_holds_only_observed_surfaces_and_round_trips_as_ply(tmp_path, room_maps):
     import trimesh
-    from scipy.spatial import cKDTree
 
     occ_map = room_maps[0]
     mesh = occ_map.write_mesh(tmp_path / "room.ply")
     assert len(mesh.faces) > 10_000
-    occupied = occ_map.occupied_voxels()
-    distance, _ = cKDTree(occupied).query(mesh.vertices)
-    assert distance.max() <= RES + 1e-6  # every vertex sits on an edge from an occupied voxel centre
+    samples, _ = trimesh.sample.sample_surface(mesh, 100_000, seed=0)
+    # Nothing behind the walls or inside the box: their far sides were never observed free.
+    assert np.all(np.all((samples > ROOM[0] - RES) & (samples < ROOM[1] + RES), axis=1))
+    assert not np.any(np.all((samples > OBSTACLE[0] + RES) & (samples < OBSTACLE[1] - RES), axis=1))
+    distance = np.minimum(box_surface_distance(samples, *ROOM), box_surface_distance(samples, *OBSTACLE))
+    assert distance.mean() < RES / 2  # exact depth: only the voxel sampling errs
     on_far_wall = np.abs(mesh.vertices[:, 0] - ROOM[1][0]) < RES
     assert on_far_wall.sum() > 1000
     back = trimesh.load(tmp_path / "room.ply")
     assert back.vertices.shape == mesh.vertices.shape and back.faces.shape == mesh.faces.shape
     with pytest.raises(ValueError, match=".ply"):
         occ_map.write_mesh(tmp_path / "room.obj")
+
+
+def test_a_wall_seen_from_one_side_is_one_sheet_at_the_wall():
+    import trimesh
+
+    wall_x, noise = 5.0, 0.02
+    rng = np.random.default_rng(4)
+    occ_map = OccupancyMap()
+    for k in range(5):
+        T = camera_pose(0, [0.0, 0.1 * k, 1.5])
+        rays = CAMERA.pixel_rays().reshape(-1, 3) @ T[:3, :3].T
+        depth = ((wall_x - T[0, 3]) / rays[:, 0]).reshape(CAMERA.shape)  # z-depth of the plane x = wall_x
+        occ_map.integrate_depth((depth + noise * rng.standard_normal(depth.shape)).astype(np.float32), None,
+                                CAMERA, T)
+    samples, _ = trimesh.sample.sample_surface(occupancy_mesh(occ_map), 50_000, seed=0)
+    assert samples[:, 0].max() < wall_x + RES  # no back face where the occupied band ends, tau behind
+    assert np.mean(np.abs(samples[:, 0] - wall_x)) < RES / 2 + noise
 
 
 class _RoomRaycaster:

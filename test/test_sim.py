@@ -187,6 +187,26 @@ def test_survey_cloud_lies_on_the_world_mesh_at_2cm_spacing(simulated_bags):
     assert cKDTree(positions).query(points)[0].max() <= sim.survey_radius + 1e-3
 
 
+def test_survey_covers_every_surface_a_station_sees_near_or_far():
+    """Like NCD's survey: what a scan from a survey station hits within the radius is in the survey,
+    also far surfaces hidden from the stations nearest to them."""
+    from depth_completion_ros.sim.simulate import FAR_STATION_STRIDE, survey_cloud, survey_stations
+
+    radius = 30.0
+    seq = Sequence(get_rig("maths3cam"), 11, 8.0)
+    stamps = seq.stamps(5.0)
+    survey = cKDTree(survey_cloud(seq, stamps, radius))
+    directions = OS1_64.ray_directions().reshape(-1, 3)
+    gaps = []
+    for station in survey_stations(seq.trajectory.at(stamps)[:, :3, 3])[::FAR_STATION_STRIDE]:
+        hit = seq.raycaster.distances(station, directions)
+        inside = np.isfinite(hit) & (hit < radius - 0.5)
+        gaps.append(survey.query(station + directions[inside] * hit[inside, None])[0])
+    gaps = np.concatenate(gaps)
+    assert len(gaps) > 100_000
+    assert np.mean(gaps > 0.05) < 2e-4, np.mean(gaps > 0.05)
+
+
 def test_calibration_yaml_describes_the_rig(simulated_bags):
     sim = simulated_bags["mcap"]
     calibration = load_calibration(sim.ground_truth)

@@ -23,8 +23,8 @@ Integration is projective, in two phases as in supereight2: carve() walks the tr
 against a min/max pyramid of the image, frees whole nodes that lie in front of every surface
 they project onto, splits the rest and lists the blocks near surfaces; update_blocks() then
 applies the inverse sensor model to every cell of those blocks and can run on several threads
-(each block is touched by one job only); release_uniform_blocks() turns blocks that no ray
-changed back into leaves.
+(each block is touched by one job only); release_blocks() turns blocks that no ray
+changed, or left settled free, back into leaves.
 """
 
 from __future__ import annotations
@@ -39,6 +39,7 @@ from .sensor_model import inverse_sensor_model
 ROOT_SCALE = 10  # a root cube is 2^10 voxels a side (66.6 m at 0.065 m); roots tile the world
 BLOCK_SCALE = 3  # 8^3 voxel blocks
 CELL_STEPS = 1 << 12  # fixed-point steps of a cell mean per |l_min|
+SETTLED_FREE = 4  # a free block is summarised once its least free cell holds 4 free samples' worth (4 l_min)
 PINHOLE = 0
 SPHERICAL = 1
 _HALF_DIAGONAL = math.sqrt(3.0) / 2.0
@@ -562,14 +563,18 @@ def _update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mea
 
 
 @njit(cache=True, nogil=True)
-def release_uniform_blocks(jobs, job_node, node_child, node_mean, node_weight, block_offset, block_scale, cell_mean,
-                           cell_weight, counts, first_block, first_cell, l_min):
-    """Phase 3: turn this frame's blocks whose cells all hold one value back into leaves (lossless).
+def release_blocks(jobs, job_node, node_child, node_mean, node_weight, block_offset, block_scale, cell_mean,
+                   cell_weight, counts, first_block, first_cell, l_min):
+    """Phase 3: turn this frame's blocks back into leaves where the cells no longer need storing.
 
-    The conservative node test lists some blocks in which no cell centre sees a ray in front of
-    its surface; they are still all unknown, or all the value of the leaf they were split from.
-    Blocks and cells allocated in this frame (ids >= first_block, offsets >= first_cell, in job
-    order) are packed down over the gaps, so they leave no garbage.
+    A block whose cells all hold one value becomes a leaf of that value (lossless): the
+    conservative node test lists some blocks in which no cell centre sees a ray in front of its
+    surface, and they stay all unknown or all the value of the leaf they were split from. A
+    block whose cells are all settled free (at most SETTLED_FREE * l_min) becomes one leaf
+    holding the least free of them, the conservative summary _free_subtree keeps too; the
+    threshold keeps cells in the ramp in front of a surface, which a few rays can still flip. Blocks and cells allocated in this frame (ids >=
+    first_block, offsets >= first_cell, in job order) are packed down over the gaps, so they leave
+    no garbage.
     """
     write_block = first_block
     write_cell = first_cell
@@ -579,14 +584,21 @@ def release_uniform_blocks(jobs, job_node, node_child, node_mean, node_weight, b
         off = block_offset[b]
         ncell = (8 >> block_scale[b]) ** 3
         uniform = True
-        for i in range(off + 1, off + ncell):
+        all_free = True
+        least = off
+        for i in range(off, off + ncell):
             if cell_weight[i] != cell_weight[off] or cell_mean[i] != cell_mean[off]:
                 uniform = False
-                break
-        if uniform:
+            if cell_mean[i] * np.int64(cell_weight[i]) > -SETTLED_FREE * CELL_STEPS:
+                all_free = False
+                if not uniform:
+                    break
+            elif cell_mean[i] * np.int64(cell_weight[i]) > cell_mean[least] * np.int64(cell_weight[least]):
+                least = i
+        if uniform or all_free:
             node_child[n] = -1
-            node_mean[n] = decode_mean(cell_mean[off], l_min)
-            node_weight[n] = cell_weight[off]
+            node_mean[n] = decode_mean(cell_mean[least], l_min)
+            node_weight[n] = cell_weight[least]
             if b < first_block:
                 counts[4] += 1
             if off < first_cell:

@@ -175,7 +175,7 @@ class OccupancyMap:
                                                             fp, bp, offsets, l_min, cap)
         self._arrays = arrays
         self._update_blocks(jobs, job_corner, sensor + (l_min, cap))
-        kernels.release_uniform_blocks(jobs, job_node, *self._arrays, self._counts, first_block, first_cell, l_min)
+        kernels.release_blocks(jobs, job_node, *self._arrays, self._counts, first_block, first_cell, l_min)
         self._compact_if_wasteful()
 
     def _update_blocks(self, jobs: np.ndarray, job_corner: np.ndarray, args: tuple):
@@ -231,18 +231,30 @@ class OccupancyMap:
         self._root_nodes = np.arange(len(self._root_codes), dtype=np.int64)
 
     # ---------------------------------------------------------------- queries
-    def log_odds(self, points: np.ndarray) -> np.ndarray:
-        """Fused log-odds (float32) at N x 3 world points; NaN where never observed."""
+    def _lookup(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         pts = _points(points)
         vox = np.floor(pts / self.config.resolution).astype(np.int64)
         codes = _encode_roots(vox >> kernels.ROOT_SCALE)
         idx = np.minimum(np.searchsorted(self._root_codes, codes), max(len(self._root_codes) - 1, 0))
         found = (self._root_codes[idx] == codes) if len(self._root_codes) else np.zeros(len(codes), bool)
         point_root = np.where(found, self._root_nodes[idx] if len(self._root_nodes) else -1, -1)
-        mean, weight = kernels.lookup(*self._arrays, point_root, vox, self.config.l_min)
+        return kernels.lookup(*self._arrays, point_root, vox, self.config.l_min)
+
+    def log_odds(self, points: np.ndarray) -> np.ndarray:
+        """Fused log-odds (float32) at N x 3 world points; NaN where never observed."""
+        mean, weight = self._lookup(points)
         value = (mean * weight).astype(np.float32)
         value[weight == 0] = np.nan
         return value
+
+    def mean_log_odds(self, points: np.ndarray) -> np.ndarray:
+        """Log-odds per observation (the fused value over its weight) at N x 3 world points; NaN
+        where never observed. It stays on the sensor model's scale however often a voxel was
+        seen, so its zero crossing between neighbours is where the surface is."""
+        mean, weight = self._lookup(points)
+        mean = mean.astype(np.float32)
+        mean[weight == 0] = np.nan
+        return mean
 
     def classify(self, points: np.ndarray) -> np.ndarray:
         """int8 state of N x 3 world points: free -1, unknown 0, occupied 1."""

@@ -21,6 +21,7 @@ from .trajectory import make_trajectory
 
 ODOM_HZ = 50.0
 SURVEY_DENSITY = 2500.0  # points per m^2: 2 cm mean spacing, like the Leica survey of NCD
+FAR_STATION_STRIDE = 2  # samples its nearest stations miss are traced from every second station
 SURVEY_RADIUS = 50.0  # survey what the map can see: surfaces within max range of the trajectory
 ODOM_TOPIC = "/ground_truth/odom"
 QUERY_HORIZON_S = 600.0  # planning queries come from this much of the route, whatever the bag's length
@@ -92,17 +93,48 @@ def simulate(out: Path, rig: Rig, seed: int, duration: float, fmt: str, style: s
     return bag_dir
 
 
-def survey_cloud(seq: Sequence, stamps_ns: np.ndarray, radius: float = SURVEY_RADIUS, chunk: int = 4_000_000) -> np.ndarray:
-    """Dense points (>= 2500 per m^2) on the surfaces seen from the trajectory within `radius`.
+def _visible(seq: Sequence, stations: np.ndarray, pts: np.ndarray, normals: np.ndarray, radius: float,
+             nearest: int, chunk: int = 20_000_000) -> np.ndarray:
+    """Whether a ray from one of the `nearest` stations (tried nearest first) of each point reaches
+    it, from no further than `radius`; faces turned away from a station are not traced from it."""
+    nearest = min(nearest, len(stations))
+    seen = np.zeros(len(pts), dtype=bool)
+    tree = cKDTree(stations)
+    step = max(1, chunk // nearest)
+    for start in range(0, len(pts), step):
+        part = slice(start, start + step)
+        _, order = tree.query(pts[part], k=nearest)
+        order = order.reshape(-1, nearest)
+        p, n, part_seen = pts[part], normals[part], seen[part]
+        for rank in range(nearest):
+            todo = np.flatnonzero(~part_seen)
+            origin = stations[order[todo, rank]]
+            ray = p[todo] - origin
+            dist = np.linalg.norm(ray, axis=1)
+            facing = (dist <= radius) & (np.einsum("ij,ij->i", ray, n[todo]) < 0)
+            todo, origin, ray, dist = todo[facing], origin[facing], ray[facing], dist[facing]
+            if len(todo):
+                part_seen[todo] = seq.raycaster.distances(origin, ray / dist[:, None]) >= dist - 0.01
+        seen[part] = part_seen
+    return seen
 
-    Like a terrestrial laser survey: surfaces are sampled uniformly, then a sample is kept only if a
-    ray from one of its three nearest survey stations (every metre along the path) reaches it.
+
+def survey_stations(positions: np.ndarray, spacing: float = 1.0) -> np.ndarray:
+    """Positions along the path (N x 3) every `spacing` metres travelled, the first one included."""
+    along = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(positions, axis=0), axis=1))])
+    return positions[np.unique(np.searchsorted(along, np.arange(0.0, along[-1] + 1e-9, spacing)))]
+
+
+def survey_cloud(seq: Sequence, stamps_ns: np.ndarray, radius: float = SURVEY_RADIUS, chunk: int = 4_000_000) -> np.ndarray:
+    """Dense points (>= 2500 per m^2) on every surface seen from the trajectory within `radius`.
+
+    Like a terrestrial laser survey: surfaces are sampled uniformly, then a sample is kept if a ray
+    from a survey station on the path reaches it: first its three nearest stations (every metre),
+    then, for the rest, every station two metres apart, so facades seen only from afar are there.
+    Faces turned away from a station are not traced from it.
     """
     mesh = seq.world.mesh
-    positions = seq.trajectory.at(stamps_ns)[:, :3, 3]
-    steps = np.linalg.norm(np.diff(positions, axis=0), axis=1)
-    along = np.concatenate([[0.0], np.cumsum(steps)])
-    stations = positions[np.unique(np.searchsorted(along, np.arange(0.0, along[-1] + 1e-9, 1.0)))]
+    stations = survey_stations(seq.trajectory.at(stamps_ns)[:, :3, 3])
     tree = cKDTree(stations)
     tri = mesh.triangles
     near = np.min([tree.query(tri[:, k])[0] for k in range(3)], axis=0) <= radius
@@ -117,15 +149,11 @@ def survey_cloud(seq: Sequence, stamps_ns: np.ndarray, radius: float = SURVEY_RA
         r1[flip], r2[flip] = 1 - r1[flip], 1 - r2[flip]
         a, b, c = tri[f, 0], tri[f, 1], tri[f, 2]
         pts = a + r1[:, None] * (b - a) + r2[:, None] * (c - a)
-        seen = np.zeros(len(pts), dtype=bool)
-        _, nearest = tree.query(pts, k=min(3, len(stations)))
-        for station in np.atleast_2d(nearest.T):
-            todo = ~seen
-            origin = stations[station[todo]]
-            ray = pts[todo] - origin
-            dist = np.linalg.norm(ray, axis=1)
-            hit = seq.raycaster.distances(origin, ray / dist[:, None])
-            seen[todo] = (dist <= radius) & (hit >= dist - 0.01)
+        normals = mesh.face_normals[f]
+        seen = _visible(seq, stations, pts, normals, radius, nearest=3)
+        rest = np.flatnonzero(~seen)
+        far_stations = stations[::FAR_STATION_STRIDE]
+        seen[rest] = _visible(seq, far_stations, pts[rest], normals[rest], radius, nearest=len(far_stations))
         kept.append(pts[seen].astype(np.float32))
     return np.concatenate(kept) if kept else np.zeros((0, 3), np.float32)
 
