@@ -82,15 +82,28 @@ runs/kitti_depth.pt: $(DATASETS)
 runs/kitti_unc.pt: runs/kitti_depth.pt
 	$(TRAIN) --stage unc --init $< $(KITTI) --gt dense --epochs 4 --lr 1e-3 --lr-step 3 --out $@
 
-models: runs/default_unc.pt runs/kitti_unc.pt
+# The paper's real-data uncertainty stage ("vKITTI rel + NCD unc"): the depth from simulation frozen,
+# sigma trained on real KITTI frames 0-19 of ../shared against their accumulated lidar, the epoch
+# chosen on frames 20-29; frames 30-39 are the test nothing was trained or chosen on.
+KITTI_REAL := ../shared/kitti_raw_sample
+data/kitti_real_train/manifest.json data/kitti_real_val/manifest.json data/kitti_real_test/manifest.json: data/kitti_real_%/manifest.json: | $(STAMP)
+	$(DCR) dataset-kitti --raw $(KITTI_REAL) --frames $(KITTI_REAL_FRAMES_$*) --out data/kitti_real_$*
+KITTI_REAL_FRAMES_train := 0-19
+KITTI_REAL_FRAMES_val := 20-29
+KITTI_REAL_FRAMES_test := 30-39
+runs/kitti_real_unc.pt: runs/kitti_unc.pt data/kitti_real_train/manifest.json data/kitti_real_val/manifest.json
+	$(TRAIN) --stage unc --init $< --data data/kitti_real_train --val data/kitti_real_val --gt accumulated --batch-size 2 --crop 375x512 --epochs 8 --lr 1e-3 --lr-step 6 --out $@
+
+models: runs/default_unc.pt runs/kitti_real_unc.pt
 	cp runs/default_unc.pt depth_completion_ros/models/fastdepth_unc.pt
-	cp runs/kitti_unc.pt depth_completion_ros/models/fastdepth_kitti.pt
+	cp runs/kitti_real_unc.pt depth_completion_ros/models/fastdepth_kitti.pt
 
 paper-schemes: runs/street_rel_campus_unc.pt runs/campus_rel_campus_unc.pt
 
-evaluate-models: $(DATASETS)
+evaluate-models: $(DATASETS) data/kitti_real_test/manifest.json
 	for m in default linear ipbasic prior runs/street_rel_campus_unc.pt runs/campus_rel_campus_unc.pt; do \
 	  case $$m in runs/*) test -e $$m || continue;; esac; \
 	  $(DCR) eval-depth --model $$m --data data/campus_test --json runs/test_$$(basename $$m .pt).json --plot runs/test_$$(basename $$m .pt).png; done
-	for m in kitti linear ipbasic prior; do \
-	  $(DCR) eval-depth --model $$m --kitti ../shared/kitti_raw_sample --json runs/kitti_real_$$m.json --plot runs/kitti_real_$$m.png; done
+	for m in kitti runs/kitti_unc.pt linear ipbasic prior; do \
+	  case $$m in runs/*) test -e $$m || continue;; esac; \
+	  $(DCR) eval-depth --model $$m --data data/kitti_real_test --gt depth64 --json runs/kitti_real_test_$$(basename $$m .pt).json --plot runs/kitti_real_test_$$(basename $$m .pt).png; done

@@ -10,6 +10,7 @@ import sys
 # Modules that define `register(subparsers)`; heavy imports (torch, numba) stay inside handlers.
 COMMAND_MODULES = (
     "depth_completion_ros.sim.commands",
+    "depth_completion_ros.bagio.commands",
     "depth_completion_ros.completion.commands",
     "depth_completion_ros.evaluation.bench_map",
     "depth_completion_ros.evaluation.commands",

@@ -7,7 +7,7 @@ import pytest
 import torch
 
 from depth_completion_ros.completion.losses import l1_loss, l2_loss, log_l1_loss, rel_loss, uncertainty_loss
-from depth_completion_ros.completion.metrics import DepthMetrics, ause, sparsification_curves
+from depth_completion_ros.completion.metrics import DepthMetrics, ause, reliability_curve, sparsification_curves
 from depth_completion_ros.sensors.sigma import linear_sigma
 
 # Four scored pixels plus one without ground truth (0) and one NaN: only the first four count.
@@ -76,6 +76,9 @@ def test_metrics_by_hand():
     assert r["delta_1_25"] == pytest.approx(50.0)
     expected_unc = 1 + (0.25 + math.log(4)) + (2.56 + math.log(0.25)) + math.log(0.01)
     assert r["l_unc"] == pytest.approx(expected_unc / 4)
+    # |error| / sigma = 1, 0.5, 1.6, 0: three within 1 sigma (the boundary counts), all within 2.
+    assert r["within_1sigma"] == pytest.approx(75.0)
+    assert r["within_2sigma"] == pytest.approx(100.0) and r["within_3sigma"] == pytest.approx(100.0)
 
 
 def test_accumulator_totals_are_exact_over_frames():
@@ -131,3 +134,22 @@ def test_linear_sigma_clamps():
     assert linear_sigma(np.ones((2, 3))).dtype == np.float32
     with pytest.raises(ValueError, match="sigma_min"):
         linear_sigma(1.0, sigma_min=0.3, sigma_max=0.2)
+
+
+def test_a_gaussian_with_known_sigma_is_calibrated_and_a_doubled_sigma_is_not():
+    rng = np.random.default_rng(0)
+    gt = rng.uniform(2.0, 30.0, (4, 250, 200))
+    sigma = rng.uniform(0.05, 1.0, gt.shape)
+    pred = gt + sigma * rng.standard_normal(gt.shape)
+    m = DepthMetrics()
+    for frame in range(len(gt)):
+        m.add(np.maximum(pred[frame], 0.01), sigma[frame], gt[frame])
+    r = m.result()
+    assert r["within_1sigma"] == pytest.approx(68.27, abs=0.5)
+    assert r["within_2sigma"] == pytest.approx(95.45, abs=0.3)
+    assert r["within_3sigma"] == pytest.approx(99.73, abs=0.1)
+    curve = m.reliability()
+    np.testing.assert_allclose(curve["observed"], curve["expected"], atol=0.01)
+    too_large = reliability_curve(pred - gt, 2 * sigma, levels=[0.6827])
+    # A sigma twice too large holds 95.45 % of the errors inside its 68.27 % interval.
+    assert too_large["observed"][0] == pytest.approx(0.9545, abs=0.005)

@@ -175,7 +175,7 @@ def test_commands_train_eval_and_bench(tiny, tmp_path, capsys):
         assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         result = json.loads(metrics.read_text())
         for key in ("rmse", "mae", "rel", "imae", "delta_1_05", "delta_1_10", "delta_1_25", "l_unc", "ause",
-                    "n_frames", "n_pixels", "sky_far_fraction"):
+                    "within_1sigma", "within_2sigma", "within_3sigma", "n_frames", "n_pixels", "sky_far_fraction"):
             assert key in result, key
         assert result["n_frames"] == 4 and result["n_pixels"] > 0 and result["n_sky_pixels"] > 0
         saved = np.load(preds / "000000.npz")

@@ -95,3 +95,47 @@ def test_contact_sheet_draws_the_bag_read_back(simulated_bags, tmp_path):
     pixels = imread(png)
     assert pixels.shape[0] > 500 and pixels.shape[1] > 1000, "two frames' rows plus the top view"
     assert pixels[..., :3].std() > 0.05, "the sheet shows images, not a blank canvas"
+
+
+def _wall_map(distance: float) -> OccupancyMap:
+    """A 40x30 camera at the origin looking along +z at a wall `distance` away."""
+    from depth_completion_ros.sensors import PinholeCamera
+
+    camera = PinholeCamera.from_intrinsics(40, 30, 30.0, 30.0, 19.5, 14.5)
+    occ_map = OccupancyMap()
+    occ_map.integrate_depth(np.full(camera.shape, distance, np.float32), None, camera, np.eye(4))
+    return occ_map, camera
+
+
+def test_reference_scoring_counts_every_class_voxel_by_voxel(tmp_path):
+    from depth_completion_ros.evaluation.map_metrics import compare_to_reference, in_camera_views
+
+    ours, camera = _wall_map(3.0)
+    reference, _ = _wall_map(2.0)  # the reference sees a nearer wall: our free space beyond it is wrong
+    res = ours.config.resolution
+    # Brute force: every voxel centre of a box around both frusta, classified in both maps.
+    axes = [np.arange(np.floor(lo / res), np.ceil(hi / res)) for lo, hi in ((-3.0, 3.0), (-2.5, 2.5), (-0.5, 3.5))]
+    centres = (np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3) + 0.5) * res
+    ours_free = ours.classify(centres) < 0
+    theirs = reference.classify(centres)
+    expected = np.array([np.sum(ours_free & (theirs < 0)), np.sum(ours_free & (theirs > 0)),
+                         np.sum(ours_free & (theirs == 0))]) * res ** 3
+    assert np.all(expected > 0)  # every class occurs: confirmed, contradicted (the near wall), unseen
+    scores = compare_to_reference(ours, reference)
+    np.testing.assert_allclose([scores["free_confirmed_m3"], scores["free_contradicted_m3"], scores["free_unseen_m3"]],
+                               expected, rtol=1e-9)
+    assert scores["free_m3"] == pytest.approx(ours.free_volume())
+    assert scores["free_contradicted_pct"] == pytest.approx(100 * expected[1] / expected.sum())
+    # Only inside the camera's view up to 2.5 m.
+    narrow = in_camera_views(camera, [np.eye(4)], 2.5)  # nearer than 2.5 m
+    inside = narrow(centres)
+    scores = compare_to_reference(ours, reference, inside=narrow)
+    assert scores["free_m3"] == pytest.approx(np.sum(ours_free & inside) * res ** 3)
+    assert scores["free_m3"] < expected.sum()
+
+    ours.save(tmp_path / "ours.npz")
+    reference.save(tmp_path / "reference.npz")
+    out = tmp_path / "scores.json"
+    assert main(["eval-map", "--map", str(tmp_path / "ours.npz"), "--reference", str(tmp_path / "reference.npz"),
+                 "--json", str(out)]) == 0
+    assert json.loads(out.read_text())["free_contradicted_m3"] == pytest.approx(expected[1])

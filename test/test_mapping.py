@@ -466,3 +466,30 @@ def test_bench_map_command_writes_the_comparison(tmp_path):
                 "depth_image_s", "memory_mb", "octomap_memory_mb", "free_volume_ratio"):
         assert np.isfinite(result[key]) and result[key] > 0, key
     assert result["scan64_speedup"] > 1 and result["memory_mb"] < result["octomap_memory_mb"]
+
+
+def test_merged_free_leaves_keep_every_voxel_state_in_fewer_leaves(room_maps):
+    from depth_completion_ros.mapping.octree import merge_free_leaves
+
+    # By hand: eight free siblings become their parent with the least free value; a cube with one
+    # occupied child stays as it is.
+    corners = np.stack(np.meshgrid(*[np.arange(2)] * 3, indexing="ij"), -1).reshape(-1, 3)
+    centres = np.concatenate([(corners + 0.5) * RES, (corners + [2, 0, 0] + 0.5) * RES])
+    values = np.concatenate([-np.arange(1.0, 9.0), [-1.0] * 7 + [2.0]]).astype(np.float32)
+    merged = merge_free_leaves(centres, np.full(16, RES), values, RES)
+    assert len(merged[1]) == 1 + 8
+    big = merged[1] == 2 * RES
+    np.testing.assert_allclose(merged[0][big], [[RES, RES, RES]])
+    assert merged[2][big][0] == -1.0
+
+    occ_map = room_maps[0]
+    centres, sizes, log_odds = occ_map.leaves()
+    merged_centres, merged_sizes, merged_values = occ_map.leaves(merge_free=True)
+    assert len(merged_sizes) < 0.7 * len(sizes)
+    for sign in (-1, 1):
+        assert np.sum(merged_sizes[np.sign(merged_values) == sign] ** 3) == pytest.approx(
+            np.sum(sizes[np.sign(log_odds) == sign] ** 3), rel=1e-9)
+    rng = np.random.default_rng(1)
+    pick = rng.choice(len(merged_sizes), 20_000, replace=False)
+    points = merged_centres[pick] + (rng.random((20_000, 3)) - 0.5) * 0.999 * merged_sizes[pick, None]
+    np.testing.assert_array_equal(occ_map.classify(points), np.sign(merged_values[pick]).astype(np.int8))

@@ -351,13 +351,14 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
         assert counts["views_fused"] == (1 if input_kind == "completed" else 0)
         np.testing.assert_array_equal(node.pipeline.map.occupied_voxels(), core.map.occupied_voxels())
 
-        # The latched topics: occupied voxel centres, every known leaf, one CUBE_LIST per depth.
+        # The latched topics: occupied voxel centres, every known leaf (free cubes merged), one CUBE_LIST per depth.
         spin_until(executor, lambda: all(len(o) for o in outs.values()))
         cells = cloud_to_array(outs["occupied_cells"][-1])
         assert voxel_set(np.stack([cells[k] for k in "xyz"], 1)) == voxel_set(core.map.occupied_voxels())
         centres, sizes, log_odds = cloud_to_leaves(outs["map_voxels"][-1])
-        expected = core.map.leaves()
+        expected = core.map.leaves(merge_free=True)
         np.testing.assert_allclose(centres, expected[0], atol=1e-5)
+        np.testing.assert_allclose(sizes, expected[1], rtol=1e-6)
         np.testing.assert_array_equal(log_odds, expected[2])
         markers = outs["occupied_cells_vis_array"][-1].markers
         assert [m.id for m in markers] == list(range(11)) and {m.ns for m in markers} == {"map"}

@@ -69,7 +69,8 @@ def register(subparsers) -> None:
     p.add_argument("--json", required=True, help="metrics output file")
     p.add_argument("--save-predictions", help="directory for per-frame npz (depth, sigma, gt, sparse)")
     p.add_argument("--max-frames", type=int, help="score only the first N frames")
-    p.add_argument("--plot", help="PNG: the middle frame (input, truth, depth, sigma, error) and the sparsification curves")
+    p.add_argument("--plot", help="PNG: the middle frame (input, truth, depth, sigma, error), the sparsification "
+                                  "curves and the sigma reliability curve")
     p.add_argument("--device", default="auto", help="auto, cpu or cuda[:N] (networks only)")
     p.add_argument("--precision", default="auto", choices=("auto", "float32", "bfloat16"),
                    help="network compute precision (default auto: measured, bfloat16 where the CPU has it natively)")
@@ -108,6 +109,7 @@ METRIC_COLUMNS = (
     ("rmse", "RMSE m", "{:.3f}"), ("mae", "MAE m", "{:.3f}"), ("rel", "REL %", "{:.2f}"),
     ("imae", "iMAE 1/km", "{:.2f}"), ("delta_1_05", "d<1.05", "{:.1f}"), ("delta_1_10", "d<1.10", "{:.1f}"),
     ("delta_1_25", "d<1.25", "{:.1f}"), ("l_unc", "L_unc", "{:.3f}"), ("ause", "AUSE", "{:.3f}"),
+    ("within_1sigma", "<1sig %", "{:.1f}"), ("within_2sigma", "<2sig %", "{:.1f}"), ("within_3sigma", "<3sig %", "{:.1f}"),
 )
 
 
@@ -151,7 +153,8 @@ def run_eval_depth(args) -> int:
 
         title = (f"{args.model} on {args.kitti or args.data}: REL {result['rel']:.2f} %, "
                  f"delta<1.05 {result['delta_1_05']:.1f} %, AUSE {result['ause']:.3f}")
-        print(f"figure: {write_evaluation_figure(Path(args.plot), title, *shown, metrics.curves())}")
+        figure = write_evaluation_figure(Path(args.plot), title, *shown, metrics.curves(), metrics.reliability())
+        print(f"figure: {figure}")
     return 0
 
 

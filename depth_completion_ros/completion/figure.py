@@ -21,14 +21,16 @@ def _panel(fig, ax, data, title, cmap, vmin, vmax, unit):
     ax.axis("off")
 
 
-def write_evaluation_figure(path: Path, title: str, image, sparse, depth, sigma, gt, curves: dict) -> Path:
-    """PNG with the frame's panels and the dataset's sparsification curves (from DepthMetrics.curves)."""
+def write_evaluation_figure(path: Path, title: str, image, sparse, depth, sigma, gt, curves: dict,
+                            reliability: dict) -> Path:
+    """PNG with the frame's panels, the dataset's sparsification curves (DepthMetrics.curves) and its
+    sigma reliability curve (DepthMetrics.reliability)."""
     with np.errstate(invalid="ignore"):
         scored = np.isfinite(gt) & (gt > 0) & (gt <= MAX_DEPTH)
     error = np.where(scored, np.abs(depth - np.nan_to_num(gt)), np.nan)
     error_max = float(np.nanpercentile(error, 99)) if scored.any() else 0.0
     error_max = error_max if error_max > 0 else 1.0
-    fig, axes = plt.subplots(2, 3, figsize=(16, 6.5))
+    fig, axes = plt.subplots(2, 4, figsize=(21, 6.5))
     ax = axes[0, 0]
     ax.imshow(image, cmap="gray", vmin=0, vmax=255)
     v, u = np.nonzero(sparse)
@@ -48,5 +50,22 @@ def write_evaluation_figure(path: Path, title: str, image, sparse, depth, sigma,
     ax.set_title("sparsification (all frames)", fontsize=9)
     ax.set_xlim(0, 1)
     ax.set_ylim(0, max(1.05, float(np.max(curves["by_sigma"])) * 1.05))
+    ax.legend(fontsize=8)
+    ax = axes[1, 3]
+    ax.plot([0, 1], [0, 1], "k:", label="calibrated")
+    ax.plot(reliability["expected"], reliability["observed"], "o-", label="predicted sigma")
+    ax.set_xlabel("Gaussian interval probability")
+    ax.set_ylabel("share of pixels with |error| inside it")
+    ax.set_title("sigma calibration (all frames): above the diagonal = sigma too large", fontsize=9)
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1)
+    ax.legend(fontsize=8)
+    ax = axes[0, 3]
+    ratio = error[scored] / sigma[scored]
+    ax.hist(np.clip(ratio, 0, 5), bins=50, range=(0, 5), density=True, alpha=0.7, label="this frame")
+    grid = np.linspace(0, 5, 200)
+    ax.plot(grid, np.sqrt(2 / np.pi) * np.exp(-grid ** 2 / 2), "k:", label="|N(0, 1)|")
+    ax.set_xlabel("|error| / sigma (clipped at 5)")
+    ax.set_title("normalised error", fontsize=9)
     ax.legend(fontsize=8)
     return save_figure(fig, path, title, fontsize=11)

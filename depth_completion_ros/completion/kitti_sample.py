@@ -7,57 +7,74 @@ lidar), the ground truth is the projection of the remaining rings. Frames have t
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
-import cv2
 import numpy as np
-import yaml
 
-from ..sensors import PinholeCamera, beam_mask, check_rigid, project_to_depth, rings_from_scan_order
+from ..bagio.kitti import KittiDrive
+from ..sensors import beam_mask, project_to_depth, rings_from_scan_order
 
 KEEP_EVERY = 4
+ACCUMULATED_HALF_WINDOW = 5  # 11 scans, as the simulated datasets accumulate
+KITTI_DATASET_KEYS = ("image", "sparse16", "depth64", "accumulated")
 
 
-class KittiSample:
-    def __init__(self, root):
-        self.root = Path(root)
-        calib_path = self.root / "calib.yaml"
-        if not calib_path.is_file():
-            raise FileNotFoundError(f"{calib_path} not found: not a KITTI sample directory")
-        calib = yaml.safe_load(calib_path.read_text())
-        try:
-            width, height = calib["image_size"]
-            P = np.asarray(calib["P_rect_02"], dtype=float).reshape(3, 4)
-            R_rect = np.eye(4)
-            R_rect[:3, :3] = np.asarray(calib["R_rect_00"], dtype=float).reshape(3, 3)
-            T_cam0_velo = np.asarray(calib["T_cam0_velo"], dtype=float).reshape(4, 4)
-        except (KeyError, ValueError, TypeError) as exc:
-            raise ValueError(
-                f"{calib_path}: needs image_size, P_rect_02 (3x4), R_rect_00 (3x3), T_cam0_velo (4x4): {exc}"
-            ) from exc
-        # P_rect_02 maps rectified cam-0 coordinates to image_02 pixels (its 4th column is the
-        # stereo offset), so the extrinsic is rectification after the velodyne-to-cam-0 transform.
-        self.camera = PinholeCamera(int(width), int(height), P[:, :3], P=P, frame_id="camera_02")
-        self.T_cam_lidar = check_rigid(R_rect @ T_cam0_velo, "R_rect_00 @ T_cam0_velo")
-        self.images = sorted((self.root / "image_02").glob("*.png"))
-        self.scans = sorted((self.root / "velodyne_points").glob("*.bin"))
-        if not self.images or [p.stem for p in self.images] != [p.stem for p in self.scans]:
-            raise ValueError(f"{self.root}: image_02/*.png and velodyne_points/*.bin must list the same frames")
-
-    def __len__(self) -> int:
-        return len(self.images)
-
-    def scan(self, i: int) -> np.ndarray:
-        """N x 4 float32 (x, y, z, reflectance) in the velodyne frame, stored ring by ring."""
-        return np.fromfile(self.scans[i], dtype=np.float32).reshape(-1, 4)
+class KittiSample(KittiDrive):
+    """The drive's frames for completion: every 4th ring in, the other 48 held out."""
 
     def frame(self, i: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(grey image uint8, 16-beam sparse depth, held-out 48-beam depth), float32 metres."""
-        image = cv2.imread(str(self.images[i]), cv2.IMREAD_GRAYSCALE)
-        if image is None or image.shape != self.camera.shape:
-            raise ValueError(f"{self.images[i]}: cannot read a {self.camera.width}x{self.camera.height} image")
+        image = self.grey_image(i)
         points = self.scan(i)[:, :3]
         kept = beam_mask(rings_from_scan_order(points), KEEP_EVERY)
         sparse = project_to_depth(points[kept], self.T_cam_lidar, self.camera)
         held_out = project_to_depth(points[~kept], self.T_cam_lidar, self.camera)
         return image, sparse, held_out
+
+
+def export_kitti_dataset(raw: Path, out: Path, frames: range, poses_csv: Path, window: int = ACCUMULATED_HALF_WINDOW) -> Path:
+    """A `dcr dataset` directory of real frames for training and choosing on: image, sparse16 (every
+    4th ring), depth64 (the other 48 rings of the frame: held-out real returns, never the input) and
+    accumulated (those plus every ring of the scans within `window` frames, moved with the poses,
+    as NCD's and KITTI's own depth benchmarks accumulate). Only frames inside `frames` are
+    accumulated, so a split's targets hold no return of another split's scans."""
+    from ..bagio.kitti import read_frame_poses
+    from ..sensors import invert, transform_points
+
+    sample = KittiSample(raw)
+    frames = range(frames.start, min(frames.stop, len(sample)))
+    if len(frames) == 0:
+        raise ValueError(f"no frames of {raw} in the range asked for (it has {len(sample)})")
+    out = Path(out)
+    if (out / "manifest.json").exists():
+        raise ValueError(f"{out} already holds a dataset; remove it or choose another --out")
+    poses = read_frame_poses(poses_csv, len(sample))
+    shard = out / "shard_000"
+    shard.mkdir(parents=True, exist_ok=True)
+    shape = (len(frames), *sample.camera.shape)
+    arrays = {key: np.lib.format.open_memmap(shard / f"{key}.npy", "w+", np.uint8 if key == "image" else np.float32,
+                                             shape) for key in KITTI_DATASET_KEYS}
+    for row, i in enumerate(frames):
+        image, sparse, held_out = sample.frame(i)
+        T_cam_world = sample.T_cam_lidar @ invert(poses[i])
+        points = []
+        for j in range(max(frames.start, i - window), min(frames.stop, i + window + 1)):
+            scan = sample.scan(j)[:, :3]
+            if j == i:
+                scan = scan[~beam_mask(rings_from_scan_order(scan), KEEP_EVERY)]
+            points.append(transform_points(poses[j], scan))
+        arrays["image"][row], arrays["sparse16"][row], arrays["depth64"][row] = image, sparse, held_out
+        arrays["accumulated"][row] = project_to_depth(np.vstack(points), T_cam_world, sample.camera)
+    for a in arrays.values():
+        a.flush()
+    manifest = {
+        "version": 1, "rig": "kitti", "source": f"real KITTI raw {Path(raw).resolve()}", "frames": [frames.start, frames.stop - 1],
+        "camera": {"width": sample.camera.width, "height": sample.camera.height, "K": sample.camera.K.ravel().tolist()},
+        "keys": list(KITTI_DATASET_KEYS), "sparse_beams": "every 4th of 64 rings",
+        "depth64": "the 48 rings not in the input (held-out real returns)",
+        "accumulated_scans": f"this frame's held-out rings and all rings of frames within {window}, inside the range",
+        "shards": [{"dir": shard.name, "count": len(frames)}],
+    }
+    (out / "manifest.json").write_text(json.dumps(manifest, indent=2))
+    return out

@@ -3,7 +3,9 @@
 Scored pixels: ground truth finite, > 0 and within `max_depth` (80 m). Sky (ground truth >= 255 m,
 the simulator writes 256 m) is scored on its own: the fraction of sky pixels predicted beyond
 50 m. AUSE (Ilg et al. 2018) is computed over the pooled pixels of all frames, subsampled per
-frame so memory stays bounded.
+frame so memory stays bounded. Calibration of sigma: the share of pixels whose error lies within
+1, 2 and 3 sigma (a calibrated Gaussian gives 68.3 / 95.4 / 99.7 %), and the reliability curve
+behind it (observed against expected share for every central Gaussian interval).
 """
 
 from __future__ import annotations
@@ -14,6 +16,21 @@ MAX_DEPTH = 80.0
 SKY_DEPTH = 255.0
 SKY_FAR = 50.0
 DELTAS = {"delta_1_05": 1.05, "delta_1_10": 1.10, "delta_1_25": 1.25}
+WITHIN_SIGMAS = {"within_1sigma": 1.0, "within_2sigma": 2.0, "within_3sigma": 3.0}
+
+
+def reliability_curve(error: np.ndarray, sigma: np.ndarray, levels: np.ndarray | None = None) -> dict[str, np.ndarray]:
+    """{expected, observed}: for each confidence level p, the share of pixels whose |error| lies within
+    the central Gaussian interval of probability p (z_p sigma); a calibrated sigma lies on the diagonal."""
+    from scipy.stats import norm
+
+    expected = np.linspace(0.05, 0.95, 19) if levels is None else np.asarray(levels, dtype=np.float64)
+    ratio = np.abs(np.asarray(error, dtype=np.float64).ravel()) / np.asarray(sigma, dtype=np.float64).ravel()
+    if ratio.size == 0:
+        raise ValueError("the reliability curve needs at least one pixel")
+    z = norm.ppf(0.5 + expected / 2.0)
+    observed = np.searchsorted(np.sort(ratio), z, side="right") / ratio.size
+    return {"expected": expected, "observed": observed}
 
 
 def sparsification_curve(error: np.ndarray, order_key: np.ndarray, fractions: np.ndarray) -> np.ndarray:
@@ -59,7 +76,7 @@ class DepthMetrics:
         self.max_depth = float(max_depth)
         self.ause_pixels_per_frame = int(ause_pixels_per_frame)
         self._rng = np.random.default_rng(seed)
-        self._sums = dict.fromkeys(("abs", "sq", "rel", "inv", "unc", *DELTAS), 0.0)
+        self._sums = dict.fromkeys(("abs", "sq", "rel", "inv", "unc", *DELTAS, *WITHIN_SIGMAS), 0.0)
         self.n_frames = self.n_pixels = self.n_sky = self.n_sky_far = 0
         self._errors: list[np.ndarray] = []
         self._sigmas: list[np.ndarray] = []
@@ -87,6 +104,8 @@ class DepthMetrics:
         self._sums["unc"] += (e**2 / s**2 + np.log(s**2)).sum()
         for key, t in DELTAS.items():
             self._sums[key] += np.count_nonzero(ratio < t)
+        for key, k in WITHIN_SIGMAS.items():
+            self._sums[key] += np.count_nonzero(np.abs(e) <= k * s)
         self.n_frames += 1
         self.n_pixels += int(scored.sum())
         self.n_sky += int(sky.sum())
@@ -103,12 +122,19 @@ class DepthMetrics:
             raise ValueError("no frame added")
         return sparsification_curves(np.concatenate(self._errors), np.concatenate(self._sigmas))
 
+    def reliability(self) -> dict[str, np.ndarray]:
+        """Reliability curve of the pooled pixels (see reliability_curve)."""
+        if not self._errors:
+            raise ValueError("no frame added")
+        return reliability_curve(np.concatenate(self._errors), np.concatenate(self._sigmas))
+
     def result(self) -> dict:
         n = self.n_pixels
         out = {"n_frames": self.n_frames, "n_pixels": n, "n_sky_pixels": self.n_sky,
                "sky_far_fraction": self.n_sky_far / self.n_sky if self.n_sky else None}
         if n == 0:  # None rather than NaN keeps the JSON valid
-            out.update(dict.fromkeys(("rmse", "mae", "rel", "imae", "l_unc", "ause", "ause_random", *DELTAS), None))
+            out.update(dict.fromkeys(("rmse", "mae", "rel", "imae", "l_unc", "ause", "ause_random", *DELTAS,
+                                      *WITHIN_SIGMAS), None))
             return out
         sums = self._sums
         errors, sigmas = np.concatenate(self._errors), np.concatenate(self._sigmas)
@@ -122,5 +148,5 @@ class DepthMetrics:
             # The same sigmas shuffled over the pixels: what an uninformative sigma scores.
             ause_random=ause(errors, self._rng.permutation(sigmas)),
         )
-        out.update({key: float(100.0 * sums[key] / n) for key in DELTAS})
+        out.update({key: float(100.0 * sums[key] / n) for key in (*DELTAS, *WITHIN_SIGMAS)})
         return out

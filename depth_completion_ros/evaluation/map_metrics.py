@@ -3,6 +3,8 @@
 Ground truth is the occupancy a perfect dense 360-degree sensor would map from the same sensor
 positions within the same range (mapping.ground_truth), at the same resolution as the map scored,
 so multi-resolution leaves are compared voxel by voxel at the finest resolution (exact volumes).
+Real data has no survey: there a map is scored against a reference map of the same drive (the
+64-beam map), optionally inside a region such as the cameras' field of view.
 """
 
 from __future__ import annotations
@@ -69,3 +71,55 @@ def evaluate_map(occ_map: OccupancyMap, gt_dir: Path, progress: bool = True) -> 
         "gt_free_m3": gt.free_volume(),
         "map_memory_mb": occ_map.memory_bytes() / 2**20,
     }
+
+
+def compare_to_reference(occ_map: OccupancyMap, reference: OccupancyMap, inside=None) -> dict:
+    """Free space of `occ_map` scored voxel by voxel against a reference map of the same place.
+
+    Each finest voxel the map calls free is confirmed (the reference calls it free), contradicted
+    (the reference calls it occupied: certainly wrong) or unseen (the reference never observed it),
+    reported apart in m^3. `inside(points) -> bool mask` restricts the count to a region.
+    """
+    if occ_map.config.resolution != reference.config.resolution:
+        raise ValueError(f"map resolution {occ_map.config.resolution} differs from the reference's "
+                         f"{reference.config.resolution}")
+    res = occ_map.config.resolution
+    centres, sizes, log_odds = occ_map.leaves()
+    free = log_odds < 0
+    counts = np.zeros(3, np.int64)  # confirmed, contradicted, unseen
+    for chunk in finest_voxels(centres[free], sizes[free], res):
+        if inside is not None:
+            chunk = chunk[inside(chunk)]
+        state = reference.classify(chunk)
+        counts += [np.count_nonzero(state < 0), np.count_nonzero(state > 0), np.count_nonzero(state == 0)]
+    confirmed, contradicted, unseen = counts * res ** 3
+    total = confirmed + contradicted + unseen
+    return {
+        "free_m3": total,
+        "free_confirmed_m3": confirmed,
+        "free_contradicted_m3": contradicted,
+        "free_unseen_m3": unseen,
+        "free_contradicted_pct": 100.0 * contradicted / total if total else 0.0,
+        "free_unseen_pct": 100.0 * unseen / total if total else 0.0,
+    }
+
+
+def in_camera_views(camera, T_world_cams, max_depth: float):
+    """inside() for compare_to_reference: points in front of a camera at any of the given poses
+    (4x4 world <- optical frame), projecting into its image within `max_depth`."""
+    from ..sensors.se3 import invert
+
+    T_cam_worlds = [invert(T) for T in T_world_cams]
+
+    def inside(points: np.ndarray) -> np.ndarray:
+        seen = np.zeros(len(points), bool)
+        for T in T_cam_worlds:
+            p = points @ T[:3, :3].T + T[:3, 3]
+            z = p[:, 2]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                u = camera.P[0, 0] * p[:, 0] / z + camera.P[0, 2]
+                v = camera.P[1, 1] * p[:, 1] / z + camera.P[1, 2]
+            seen |= (z > 0) & (z <= max_depth) & (u >= -0.5) & (u < camera.width - 0.5) & (v >= -0.5) & (v < camera.height - 0.5)
+        return seen
+
+    return inside

@@ -9,6 +9,7 @@ import numpy as np
 from tqdm import tqdm
 
 from ..bagio.frames import read_odometry, scan_frames
+from ..bagio.poses import read_poses_csv
 from ..results import write_json
 from ..mapping import MapConfig, OccupancyMap
 from ..pipeline import LIDAR_RATE_HZ, PipelineConfig, ReconstructionPipeline
@@ -19,9 +20,10 @@ SCAN_RATE_HZ = 10.0  # the Ouster and Velodyne spin rate of NCD, KITTI and the s
 
 def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", model: str = "default",
               rho: float = 2.0, calibration: Path | None = None, map_config: MapConfig | None = None,
-              until_s: float | None = None, backend: str = "auto") -> dict:
+              until_s: float | None = None, backend: str = "auto", poses: Path | None = None) -> dict:
     """Integrate every selected frame of `bag` (up to `until_s` seconds after its first scan) and write
-    OUT/map.npz, OUT/mesh.ply and OUT/summary.json."""
+    OUT/map.npz, OUT/mesh.ply and OUT/summary.json. Lidar poses come from the bag's odometry topic,
+    or from `poses`, an NCD registered_poses.csv (the real Newer College bags carry no odometry)."""
     bag = Path(bag)
     calib = load_calibration(calibration or bag / "ground_truth")
     selected = calib.cameras if cameras == "all" else [c for c in calib.cameras if c.name == cameras]
@@ -35,7 +37,7 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
         completer = make_completer(model, backend=backend)
     occupancy = OccupancyMap(map_config or MapConfig(rejection_ratio=rho))
     pipeline = ReconstructionPipeline(occupancy, calib.lidar, config, completer)
-    trajectory = read_odometry(bag, calib.odometry_topic)
+    trajectory = read_poses_csv(poses) if poses else read_odometry(bag, calib.odometry_topic)
     camera_topics = {c.name: (c.image_topic, c.info_topic) for c in selected} if pipeline.uses_cameras else {}
     extrinsics = {c.name: c.T_lidar_cam for c in selected}
     every = max(1, round(SCAN_RATE_HZ / LIDAR_RATE_HZ))
@@ -69,7 +71,7 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     occupancy.save(out / "map.npz")
     occupancy.write_mesh(out / "mesh.ply")
     summary = {
-        "bag": str(bag), "input": input_kind, "cameras": [c.name for c in selected] if pipeline.uses_cameras else [],
+        "bag": str(bag), "poses": str(poses) if poses else calib.odometry_topic, "input": input_kind, "cameras": [c.name for c in selected] if pipeline.uses_cameras else [],
         "model": model if pipeline.uses_cameras else None,
         "runtime": getattr(completer, "chosen", None), "rho": rho, "until_s": until_s, "scans": frames,
         "camera_frames": timings["camera_frames"], "loop_s": loop_s,

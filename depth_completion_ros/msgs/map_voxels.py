@@ -1,7 +1,8 @@
 """The mapper's `map_voxels` cloud: every observed leaf of the octree, for planners.
 
 One point per leaf: its centre, edge length and fused log-odds (free < 0 < occupied), so a
-subscriber rebuilds the known space exactly, at every resolution the octree stored it.
+subscriber rebuilds the known space exactly. The mapper sends OccupancyMap.leaves(merge_free=True):
+cubes whose leaves are all free come as one leaf, with the state of every voxel unchanged.
 """
 
 from __future__ import annotations

@@ -4,8 +4,9 @@ Messages go out as serialized CDR (ROS 1 messages converted by rosbags), never d
 `/clock` at each message's log time. An NCD `registered_poses.csv` can be given: its poses go out
 as Odometry on `odometry_topic`, merged in time. `pacing: realtime` keeps the log's timing (scaled
 by `rate`); `lockstep` waits, before each scan the graph integrates (every `every_nth_scan`-th of
-`lidar_topic`), for the mapper's `integrated` stamp of the previous one, so every frame is
-processed and the map is deterministic. `start` / `duration` cut the bag (seconds from its
+`lidar_topic`), until the mapper has integrated all but the last `lockstep_window - 1` of the
+ones before it, so every frame is processed and the map is deterministic; a window of 2 lets the
+completion of one scan overlap the mapping of the one before. `start` / `duration` cut the bag (seconds from its
 start), `loop` replays it, `remap` renames topics ("from:=to").
 """
 
@@ -13,6 +14,7 @@ from __future__ import annotations
 
 import heapq
 import threading
+from collections import deque
 import time
 from pathlib import Path
 
@@ -39,6 +41,7 @@ PARAMETERS = {
     "remap": (None, "topic renames, a list of '/from:=/to'"),
     "pacing": ("realtime", "realtime | lockstep (wait for the mapper after every integrated scan)"),
     "lockstep_timeout": (60.0, "seconds lockstep waits for the mapper before going on (and warning)"),
+    "lockstep_window": (2, "integrated scans lockstep lets be in flight (1: wait for each before the next)"),
     "poses_csv": ("", "an NCD registered_poses.csv to publish as Odometry on odometry_topic"),
     "lidar_frame": ("os1_lidar", "child frame of the Odometry from poses_csv"),
     "exit_on_end": (True, "stop the node when the bag has played"),
@@ -67,8 +70,8 @@ class BagPlayer(Node):
         self.p = p = declare_parameters(self, PARAMETERS)
         if p["pacing"] not in ("realtime", "lockstep"):
             raise ValueError(f"pacing must be realtime or lockstep, got {p['pacing']!r}")
-        if not p["rate"] > 0 or p["start"] < 0 or p["duration"] < 0 or p["every_nth_scan"] < 1:
-            raise ValueError("rate must be positive, start and duration >= 0, every_nth_scan >= 1")
+        if not p["rate"] > 0 or p["start"] < 0 or p["duration"] < 0 or p["every_nth_scan"] < 1 or p["lockstep_window"] < 1:
+            raise ValueError("rate must be positive, start and duration >= 0, every_nth_scan and lockstep_window >= 1")
         if not p["bag"]:
             raise ValueError("parameter 'bag' is not set")
         self.remaps = parse_remaps(p["remap"])
@@ -159,7 +162,7 @@ class BagPlayer(Node):
 
     def play_once(self):
         lockstep = self.p["pacing"] == "lockstep"
-        scans, previous_kept, wall0, log0 = 0, None, None, None
+        scans, in_flight, wall0, log0 = 0, deque(), None, None
         with self.ack:
             self.acked_ns = -1
         with open_bag(Path(self.p["bag"])) as reader:
@@ -167,10 +170,10 @@ class BagPlayer(Node):
                 if not rclpy.ok(context=self.context):
                     return
                 if topic == self.p["lidar_topic"]:
-                    if scans % self.p["every_nth_scan"] == 0:
-                        if lockstep and previous_kept is not None:
-                            self.wait_for_mapper(previous_kept)
-                        previous_kept = t_ns
+                    if scans % self.p["every_nth_scan"] == 0 and lockstep:
+                        if len(in_flight) >= self.p["lockstep_window"]:
+                            self.wait_for_mapper(in_flight.popleft())
+                        in_flight.append(t_ns)
                     scans += 1
                 if not lockstep:
                     wall0, log0 = (time.monotonic(), t_ns) if wall0 is None else (wall0, log0)
@@ -180,8 +183,8 @@ class BagPlayer(Node):
                 self.clock_publisher.publish(Clock(clock=ns_to_stamp(t_ns, self.types)))
                 (self.odometry_publisher if topic is None else self.publishers_[topic]).publish(cdr)
                 self.diagnostics.count("messages_out")
-        if lockstep and previous_kept is not None:
-            self.wait_for_mapper(previous_kept)
+        if in_flight:
+            self.wait_for_mapper(in_flight[-1])
         self.get_logger().info(f"bag played: {self.diagnostics.counts['messages_out']} messages")
 
 

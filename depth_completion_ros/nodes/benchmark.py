@@ -138,15 +138,22 @@ def lockstep(args) -> dict:
     graph_s = stamps[-1] - stamps[0]
     graph_fps = (len(stamps) - 1) / graph_s
     busy = {name: values.get("busy_s", 0.0) for name, values in watcher.diagnostics.items()}
-    core_s = sum(busy.get(n, 0.0) for n in ("lidar_camera_sync", "depth_completion", "occupancy_mapper"))
+    cpu = {name: values.get("cpu_s", 0.0) for name, values in watcher.diagnostics.items()}
+    core_nodes = ("lidar_camera_sync", "depth_completion", "occupancy_mapper")
+    core_s = sum(busy.get(n, 0.0) for n in core_nodes)
+    core_cpu_s = sum(cpu.get(n, 0.0) for n in core_nodes)
     return {
         "bag": str(args.bag), "input": args.input, "offline_frames": offline["scans"],
         "offline_frames_per_s": round(offline_fps, 3), "graph_frames": len(stamps),
         "graph_frames_per_s": round(graph_fps, 3), "graph_over_offline": round(graph_fps / offline_fps, 3),
         "graph_wall_s (first to last frame)": round(graph_s, 1), "graph_start_to_exit_s": round(time.monotonic() - started, 1),
         "core_busy_s (sync+completion+mapper)": round(core_s, 1),
-        "share_outside_core": round(max(0.0, 1.0 - core_s * (len(stamps) - 1) / len(stamps) / graph_s), 3),
+        "core_nodes_cpu_s": round(core_cpu_s, 1),
+        # CPU the three core nodes spent outside their core calls (conversion, transport, executors,
+        # map publication); the busy time is wall time inside the calls, so waits for a core count in it.
+        "share_outside_core": round(max(0.0, 1.0 - core_s / core_cpu_s), 3) if core_cpu_s else None,
         "busy_s_per_node": {k: round(v, 1) for k, v in busy.items()},
+        "cpu_s_per_node": {k: round(v, 1) for k, v in cpu.items()},
     }
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import threading
+import time
 from collections import Counter
 from pathlib import Path
 
@@ -117,7 +118,7 @@ class Diagnostics:
             self.node.get_logger().warning(f"rejected {kind}: {error} (further ones are only counted in /diagnostics)")
 
     def publish(self):
-        values = dict(self.counts, busy_s=self.busy_s)
+        values = dict(self.counts, busy_s=self.busy_s, cpu_s=time.process_time())  # cpu_s: the whole process
         if self.latencies:
             values["latency_mean_ms"] = 1e3 * sum(self.latencies) / len(self.latencies)
             values["latency_max_ms"] = 1e3 * max(self.latencies)

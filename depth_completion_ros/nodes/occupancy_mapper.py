@@ -8,7 +8,7 @@ the stamp goes out on `integrated`. Every `publish_period` seconds, if the map c
 listens, a publisher thread takes a copy of the map (the only moment it holds up fusion) and
 publishes latched: `occupied_cells` (PointCloud2 of occupied voxel centres),
 `occupied_cells_vis_array` (MarkerArray, one CUBE_LIST per octree depth), optionally
-`free_cells_vis_array`, and `map_voxels` (every known leaf, for planners). Services: `~/save_map`
+`free_cells_vis_array`, and `map_voxels` (every known leaf, all-free cubes merged, for planners). Services: `~/save_map`
 (map file and mesh into `map_dir`) and `~/reset`.
 """
 
@@ -238,7 +238,7 @@ class OccupancyMapper(Node):
             return
         t0 = time.perf_counter()
         version, occupancy = self.snapshot()
-        centres, sizes, log_odds = occupancy.leaves()
+        centres, sizes, log_odds = occupancy.leaves(merge_free=True)
         stamp = self.get_clock().now().nanoseconds
         frame, res = self.p["map_frame"], self.pipeline.map.config.resolution
         occupied = log_odds > 0

@@ -197,7 +197,7 @@ class SafeSpace:
 
     @classmethod
     def from_map(cls, occ_map, robot_radius: float, **options) -> "SafeSpace":
-        centres, sizes, log_odds = occ_map.leaves()
+        centres, sizes, log_odds = occ_map.leaves(merge_free=True)
         return cls(centres, sizes, log_odds, occ_map.config.resolution, robot_radius, **options)
 
     # ----------------------------------------------------------------- queries

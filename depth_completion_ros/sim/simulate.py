@@ -138,7 +138,11 @@ def survey_cloud(seq: Sequence, stamps_ns: np.ndarray, radius: float = SURVEY_RA
     tree = cKDTree(stations)
     tri = mesh.triangles
     near = np.min([tree.query(tri[:, k])[0] for k in range(3)], axis=0) <= radius
-    faces = np.flatnonzero(near)
+    # A (planar) face turned away from every station is seen by none: not worth sampling.
+    facing = np.zeros(len(tri), dtype=bool)
+    for station in stations:
+        facing |= np.einsum("ij,ij->i", mesh.face_normals, station - tri[:, 0]) > 0
+    faces = np.flatnonzero(near & facing)
     rng = np.random.default_rng(seq.seed + 303)
     face_of = np.repeat(faces, rng.poisson(mesh.area_faces[faces] * SURVEY_DENSITY))
     kept = []
