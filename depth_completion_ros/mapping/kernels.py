@@ -143,11 +143,14 @@ def _azimuth_turns(x, y):
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _project(kind, sp, sin_edges, x, y, z):
-    """Pixel index (-1 outside the image) and measurement (depth z or range) of a sensor-frame point.
+def _project(kind, sp, sin_edges, row_rays, x, y, z):
+    """Pixel index (-1 outside the image or in a row that casts no ray) and measurement (depth z or
+    range) of a sensor-frame point.
 
     sp = [width, height, pixel angle, fx, fy, cx, cy] for a pinhole (pixel centres at integer
     coordinates) or [width, height, pixel angle, top, bottom elevation] for a spherical lidar.
+    row_rays[r] is 0 for a row without a ray (a dropped lidar ring): its points stop before the
+    azimuth, which is most of the work for a 16-beam scan stored as 64 rings.
     """
     width = np.int64(sp[0])
     height = np.int64(sp[1])
@@ -156,7 +159,7 @@ def _project(kind, sp, sin_edges, x, y, z):
             return -1, z
         col = np.int64(math.floor(sp[3] * x / z + sp[5] + 0.5))
         row = np.int64(math.floor(sp[4] * y / z + sp[6] + 0.5))
-        if col < 0 or col >= width or row < 0 or row >= height:
+        if col < 0 or col >= width or row < 0 or row >= height or row_rays[row] == 0:
             return -1, z
         return row * width + col, z
     m = math.sqrt(x * x + y * y + z * z)
@@ -165,10 +168,13 @@ def _project(kind, sp, sin_edges, x, y, z):
     s = z / m
     if s > sin_edges[0] or s < sin_edges[height]:
         return -1, m
+    ring = _ring_of(sin_edges, s)
+    if row_rays[ring] == 0:
+        return -1, m
     col = np.int64(_azimuth_turns(x, y) * width)
     if col >= width:
         col -= width
-    return _ring_of(sin_edges, s) * width + col, m
+    return ring * width + col, m
 
 
 @njit(cache=True, nogil=True)
@@ -517,21 +523,21 @@ def carve(node_child, node_mean, node_weight, block_offset, block_scale, cell_me
 
 @njit(cache=True, nogil=True)
 def update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean, cell_weight,
-                  kind, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap):
+                  kind, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap, row_rays):
     """Phase 2: the inverse sensor model at the centre of every cell of blocks jobs[lo:hi]."""
     # Each call below inlines the loop with a constant sensor kind, so the per-cell projection
     # carries no branch on it (about 25% faster).
     if kind == SPHERICAL:
         _update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean, cell_weight,
-                       SPHERICAL, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap)
+                       SPHERICAL, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap, row_rays)
     else:
         _update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean, cell_weight,
-                       PINHOLE, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap)
+                       PINHOLE, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap, row_rays)
 
 
 @njit(cache=True, nogil=True, inline="always")
 def _update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean, cell_weight,
-                   kind, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap):
+                   kind, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap, row_rays):
     R = T_sw[:3, :3]
     t = T_sw[:3, 3]
     for j in range(lo, hi):
@@ -552,7 +558,7 @@ def _update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mea
                     x = px + step * (R[0, 0] * ii + R[0, 1] * jj + R[0, 2] * kk)
                     y = py + step * (R[1, 0] * ii + R[1, 1] * jj + R[1, 2] * kk)
                     z = pz + step * (R[2, 0] * ii + R[2, 1] * jj + R[2, 2] * kk)
-                    pix, m = _project(kind, sp, sin_edges, x, y, z)
+                    pix, m = _project(kind, sp, sin_edges, row_rays, x, y, z)
                     if pix >= 0:
                         delta = m - meas[pix]
                         thickness = tau[pix]

@@ -212,7 +212,8 @@ class OccupancyMap:
         *arrays, jobs, job_node, job_corner = kernels.carve(*self._arrays, self._counts, roots, corners, *sensor,
                                                             fp, bp, offsets, l_min, cap)
         self._arrays = arrays
-        self._update_blocks(jobs, job_corner, sensor + (l_min, cap))
+        row_rays = valid.reshape(height, width).any(axis=1).astype(np.uint8)
+        self._update_blocks(jobs, job_corner, sensor + (l_min, cap, row_rays))
         kernels.release_blocks(jobs, job_node, *self._arrays, self._counts, first_block, first_cell, l_min)
         self._compact_if_wasteful()
 
