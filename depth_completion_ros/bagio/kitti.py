@@ -14,12 +14,14 @@ from tqdm import tqdm
 from ..msgs import array_to_cloud, array_to_image, camera_to_camera_info, matrix_to_odometry
 from ..sensors import PinholeCamera, check_rigid, invert, rings_from_scan_order
 from ..sensors.lidar import HDL_64E
+from ..sensors.calibration import CalibratedCamera, Calibration, write_calibration
 from ..sensors.se3 import pose_from_xyz_quat
 from .poses import read_poses_csv, write_poses_csv
 from .writer import BagWriter
 
 LIDAR_TOPIC = "/kitti/velo/pointcloud"  # the simulated kitti rig's topics (sim/rigs.py)
-CAMERA_NS = "/kitti/camera_color_left"
+IMAGE_TOPIC = "/kitti/camera_color_left/image_rect_raw"
+INFO_TOPIC = "/kitti/camera_color_left/camera_info"
 ODOMETRY_TOPIC = "/ground_truth/odom"
 CAMERA_FRAME = "camera_color_left"
 SCAN_RATE_HZ = 10.0
@@ -126,26 +128,15 @@ def import_kitti(raw: Path, out: Path, poses_csv: Path, fmt: str = "mcap", frame
             points["ring"] = rings_from_scan_order(scan[:, :3])
             bag.write(LIDAR_TOPIC, "sensor_msgs/msg/PointCloud2",
                       array_to_cloud(points, HDL_64E.frame_id, int(stamp), types), int(stamp))
-            bag.write(f"{CAMERA_NS}/image_rect_raw", "sensor_msgs/msg/Image",
+            bag.write(IMAGE_TOPIC, "sensor_msgs/msg/Image",
                       array_to_image(drive.grey_image(i), "mono8", CAMERA_FRAME, int(stamp), types), int(stamp))
-            bag.write(f"{CAMERA_NS}/camera_info", "sensor_msgs/msg/CameraInfo",
+            bag.write(INFO_TOPIC, "sensor_msgs/msg/CameraInfo",
                       camera_to_camera_info(drive.camera, int(stamp), types), int(stamp))
             bag.write(ODOMETRY_TOPIC, "nav_msgs/msg/Odometry",
                       matrix_to_odometry(poses[i], "map", HDL_64E.frame_id, int(stamp), types), int(stamp))
     write_poses_csv(gt / "registered_poses.csv", stamps, poses[frames.start:frames.stop])
-    camera = drive.camera
-    calibration = {
-        "rig": "kitti", "source": f"KITTI raw drive {drive.root.resolve()}, poses {Path(poses_csv).resolve()}",
-        "lidar": {"model": HDL_64E.name, "frame_id": HDL_64E.frame_id, "topic": LIDAR_TOPIC,
-                  "rings": HDL_64E.rings, "columns": HDL_64E.columns},
-        "odometry_topic": ODOMETRY_TOPIC,
-        "cameras": {"front": {
-            "frame_id": CAMERA_FRAME, "image_topic": f"{CAMERA_NS}/image_rect_raw",
-            "info_topic": f"{CAMERA_NS}/camera_info", "width": camera.width, "height": camera.height,
-            "K": camera.K.ravel().tolist(), "D": camera.D.tolist(), "P": camera.P.ravel().tolist(),
-            "T_lidar_cam": invert(drive.T_cam_lidar).ravel().tolist(),
-        }},
-    }
-    with open(gt / "calibration.yaml", "w") as f:
-        yaml.safe_dump(calibration, f, sort_keys=False)
+    camera = CalibratedCamera("front", IMAGE_TOPIC, INFO_TOPIC, drive.camera,
+                              invert(drive.T_cam_lidar))
+    write_calibration(gt / "calibration.yaml", Calibration("kitti", HDL_64E, LIDAR_TOPIC, ODOMETRY_TOPIC, [camera]),
+                      source=f"KITTI raw drive {drive.root.resolve()}, poses {Path(poses_csv).resolve()}")
     return bag_dir

@@ -55,15 +55,18 @@ def export_kitti_dataset(raw: Path, out: Path, frames: range, poses_csv: Path, w
     shape = (len(frames), *sample.camera.shape)
     arrays = {key: np.lib.format.open_memmap(shard / f"{key}.npy", "w+", np.uint8 if key == "image" else np.float32,
                                              shape) for key in KITTI_DATASET_KEYS}
+    world: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # frame -> (its points in the world, kept rings); read once
     for row, i in enumerate(frames):
+        neighbours = range(max(frames.start, i - window), min(frames.stop, i + window + 1))
+        for j in [j for j in world if j not in neighbours]:
+            del world[j]
+        for j in neighbours:
+            if j not in world:
+                points = sample.scan(j)[:, :3]
+                world[j] = transform_points(poses[j], points), beam_mask(rings_from_scan_order(points), KEEP_EVERY)
         image, sparse, held_out = sample.frame(i)
         T_cam_world = sample.T_cam_lidar @ invert(poses[i])
-        points = []
-        for j in range(max(frames.start, i - window), min(frames.stop, i + window + 1)):
-            scan = sample.scan(j)[:, :3]
-            if j == i:
-                scan = scan[~beam_mask(rings_from_scan_order(scan), KEEP_EVERY)]
-            points.append(transform_points(poses[j], scan))
+        points = [world[j][0][~world[j][1]] if j == i else world[j][0] for j in neighbours]
         arrays["image"][row], arrays["sparse16"][row], arrays["depth64"][row] = image, sparse, held_out
         arrays["accumulated"][row] = project_to_depth(np.vstack(points), T_cam_world, sample.camera)
     for a in arrays.values():

@@ -114,12 +114,10 @@ def in_camera_views(camera, T_world_cams, max_depth: float):
     def inside(points: np.ndarray) -> np.ndarray:
         seen = np.zeros(len(points), bool)
         for T in T_cam_worlds:
-            p = points @ T[:3, :3].T + T[:3, 3]
-            z = p[:, 2]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                u = camera.P[0, 0] * p[:, 0] / z + camera.P[0, 2]
-                v = camera.P[1, 1] * p[:, 1] / z + camera.P[1, 2]
-            seen |= (z > 0) & (z <= max_depth) & (u >= -0.5) & (u < camera.width - 0.5) & (v >= -0.5) & (v < camera.height - 0.5)
+            uv, z = camera.project(points @ T[:3, :3].T + T[:3, 3])
+            with np.errstate(invalid="ignore"):
+                seen |= ((z > 0) & (z <= max_depth) & (uv[:, 0] >= -0.5) & (uv[:, 0] < camera.width - 0.5)
+                         & (uv[:, 1] >= -0.5) & (uv[:, 1] < camera.height - 0.5))
         return seen
 
     return inside

@@ -81,7 +81,7 @@ def merge_free_leaves(centres: np.ndarray, sizes: np.ndarray, log_odds: np.ndarr
             continue
         parent = _encode_roots(corner[here] >> (level + 1))
         order = np.argsort(parent, kind="stable")
-        groups, first, count = np.unique(parent[order], return_index=True, return_counts=True)
+        _, first, count = np.unique(parent[order], return_index=True, return_counts=True)
         whole = np.repeat(count == 8, count)  # all eight children present, all free
         idx = np.flatnonzero(here)[order]
         emit(idx[~whole])

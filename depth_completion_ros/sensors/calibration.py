@@ -1,4 +1,4 @@
-"""Read the calibration.yaml that `dcr simulate` writes beside its ground truth."""
+"""The calibration.yaml beside a bag's ground truth (`dcr simulate`, `dcr import-kitti`): read and write."""
 
 from __future__ import annotations
 
@@ -49,3 +49,27 @@ def load_calibration(path: Path) -> Calibration:
         return Calibration(data["rig"], LIDARS[data["lidar"]["model"]], data["lidar"]["topic"], data["odometry_topic"], cams)
     except (KeyError, TypeError, ValueError) as exc:
         raise ValueError(f"{path}: malformed calibration ({exc})") from exc
+
+
+def write_calibration(path: Path, calibration: Calibration, **extra) -> Path:
+    """Write what load_calibration reads back, then any `extra` top-level entries (seed, dense depth...)."""
+    lidar = calibration.lidar
+    data = {
+        "rig": calibration.rig,
+        "lidar": {"model": lidar.name, "frame_id": lidar.frame_id, "topic": calibration.lidar_topic,
+                  "rings": lidar.rings, "columns": lidar.columns},
+        "odometry_topic": calibration.odometry_topic,
+        "cameras": {
+            c.name: {
+                "frame_id": c.camera.frame_id, "image_topic": c.image_topic, "info_topic": c.info_topic,
+                "width": c.camera.width, "height": c.camera.height,
+                "K": c.camera.K.ravel().tolist(), "D": c.camera.D.tolist(), "P": c.camera.P.ravel().tolist(),
+                "T_lidar_cam": np.asarray(c.T_lidar_cam).ravel().tolist(),
+            }
+            for c in calibration.cameras
+        },
+        **extra,
+    }
+    with open(path, "w") as f:
+        yaml.safe_dump(data, f, sort_keys=False)
+    return Path(path)

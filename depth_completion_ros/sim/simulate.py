@@ -6,7 +6,6 @@ from pathlib import Path
 
 import numpy as np
 import trimesh
-import yaml
 from numpy.lib.format import open_memmap
 from scipy.spatial import cKDTree
 from tqdm import tqdm
@@ -14,6 +13,7 @@ from tqdm import tqdm
 from ..bagio.poses import write_poses_csv
 from ..bagio.writer import BagWriter
 from ..msgs import OUSTER_POINT_DTYPE, array_to_cloud, array_to_image, camera_to_camera_info, matrix_to_odometry
+from ..sensors.calibration import CalibratedCamera, Calibration, write_calibration
 from .planning_queries import campus_queries, write_queries
 from .rigs import Rig
 from .sequence import CAMERA_HZ, CAMERA_OFFSET_NS, LIDAR_HZ, START_NS, Sequence
@@ -167,27 +167,11 @@ def write_ground_truth(gt: Path, seq: Sequence, lidar_stamps: np.ndarray, survey
     write_poses_csv(gt / "registered_poses.csv", lidar_stamps, seq.trajectory.at(lidar_stamps))
     seq.world.mesh.export(gt / "world.ply")
     trimesh.PointCloud(survey_cloud(seq, lidar_stamps, survey_radius)).export(gt / "survey_cloud.ply")
-    calibration = {
-        "rig": rig.name,
-        "seed": seq.seed,
-        "world_style": seq.style,
-        "lidar": {"model": rig.lidar.name, "frame_id": rig.lidar.frame_id, "topic": rig.lidar_topic,
-                  "rings": rig.lidar.rings, "columns": rig.lidar.columns},
-        "odometry_topic": ODOM_TOPIC,
-        "cameras": {
-            m.name: {
-                "frame_id": m.camera.frame_id, "image_topic": m.image_topic, "info_topic": m.info_topic,
-                "width": m.camera.width, "height": m.camera.height,
-                "K": m.camera.K.ravel().tolist(), "D": m.camera.D.tolist(), "P": m.camera.P.ravel().tolist(),
-                "T_lidar_cam": m.T_lidar_cam.ravel().tolist(),
-            }
-            for m in rig.cameras
-        },
-        "dense_depth": {"sky_m": 256.0, "files": {m.name: f"depth/{m.name}.npy" for m in rig.cameras},
-                        "stamps": "depth/stamps_ns.npy"},
-    }
-    with open(gt / "calibration.yaml", "w") as f:
-        yaml.safe_dump(calibration, f, sort_keys=False)
+    cameras = [CalibratedCamera(m.name, m.image_topic, m.info_topic, m.camera, m.T_lidar_cam) for m in rig.cameras]
+    write_calibration(gt / "calibration.yaml", Calibration(rig.name, rig.lidar, rig.lidar_topic, ODOM_TOPIC, cameras),
+                      seed=seq.seed, world_style=seq.style,
+                      dense_depth={"sky_m": 256.0, "files": {m.name: f"depth/{m.name}.npy" for m in rig.cameras},
+                                   "stamps": "depth/stamps_ns.npy"})
     if seq.style == "campus":
         route = make_trajectory(seq.world, rig.platform, seq.seed, QUERY_HORIZON_S, START_NS)
         write_queries(gt, campus_queries(seq.world.route, route))
