@@ -150,7 +150,7 @@ def test_the_whole_graph_in_lockstep_builds_the_offline_map_and_plans_in_it(ros,
         from scipy import ndimage
 
         space = planner.space
-        regions, _ = ndimage.label(space.safe, structure=np.ones((3, 3, 3)))
+        regions, _ = ndimage.label(space.dense("safe"), structure=np.ones((3, 3, 3)))
         largest = np.argmax(np.bincount(regions.ravel())[1:]) + 1
         safe = np.argwhere(regions == largest)
         rng = np.random.default_rng(0)

@@ -76,9 +76,41 @@ def test_multiresolution_leaves_rasterise_like_their_voxels(room):
     fine = np.array(list(voxels), np.int64)
     single = SafeSpace((fine + 0.5) * RES, np.full(len(fine), RES), np.array(list(voxels.values()), np.float32),
                        RES, RADIUS)
-    np.testing.assert_array_equal(space.state, single.state)
-    np.testing.assert_array_equal(space.safe, single.safe)
-    assert (space.state == -1).sum() == sum(v == -1 for v in voxels.values())
+    np.testing.assert_array_equal(space.dense("state"), single.dense("state"))
+    np.testing.assert_array_equal(space.dense("safe"), single.dense("safe"))
+    assert (space.dense("state") == -1).sum() == sum(v == -1 for v in voxels.values())
+
+
+def test_blocked_grid_clearance_equals_a_dense_distance_transform():
+    """Scattered free blobs over a box many blocks wide, most of it unknown: the safe cells equal an
+    exact Euclidean distance transform of the dense free grid, across block borders."""
+    from scipy import ndimage
+
+    rng = np.random.default_rng(5)
+    shape = (120, 90, 40)
+    free = np.zeros(shape, bool)
+    g = np.stack(np.meshgrid(*[np.arange(n) for n in shape], indexing="ij"), -1)
+    for centre in rng.uniform((0, 0, 0), shape, size=(8, 3)):
+        free |= np.linalg.norm(g + 0.5 - centre, axis=-1) < rng.uniform(6, 14)
+    free &= rng.random(shape) > 0.002  # specks of unknown inside the free space
+    occupied = ~free & ndimage.binary_dilation(free, iterations=2) & (rng.random(shape) < 0.5)  # surfaces
+    known = np.argwhere(free | occupied)
+    space = SafeSpace((known + 0.5) * RES, np.full(len(known), RES),
+                      np.where(free[tuple(known.T)], -2.0, 2.0).astype(np.float32), RES, RADIUS)
+    assert len(space.block_keys) < np.prod(space.block_index.shape)  # blocks of unknown are not stored
+    dense_free = space.dense("state") == -1
+    expected = np.zeros(space.shape, bool)
+    expected[tuple((np.argwhere(free) - space.origin_cell).T)] = True
+    np.testing.assert_array_equal(dense_free, expected)
+    passable = dense_free.copy()
+    passable[[0, -1]] = passable[:, [0, -1]] = passable[:, :, [0, -1]] = False
+    distance = ndimage.distance_transform_edt(passable)  # to the nearest impassable cell centre
+    reference = distance > (RADIUS + space.margin) / space.resolution
+    np.testing.assert_array_equal(space.dense("safe"), reference)
+    assert 1000 < space.safe_cells == reference.sum()
+    points = rng.uniform(-0.2, np.array(shape) * RES + 0.2, size=(5000, 3))
+    idx, inside = space.cells(points)
+    np.testing.assert_array_equal(space.is_valid(points), inside & reference[tuple(idx.T)])
 
 
 def test_checker_agrees_with_a_brute_force_sphere_test(room):

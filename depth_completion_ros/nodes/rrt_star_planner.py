@@ -92,7 +92,7 @@ class RrtStarPlanner(Node):
             self.space, self.map_stamp_ns = space, stamp_to_ns(msg.header.stamp)
             took = time.perf_counter() - t0
             self.diagnostics.latency(took)
-            self.get_logger().info(f"checker rebuilt from {len(sizes)} leaves in {took:.2f} s ({int(space.safe.sum())} safe cells)")
+            self.get_logger().info(f"checker rebuilt from {len(sizes)} leaves in {took:.2f} s ({space.safe_cells} safe cells)")
             if self.stopping.wait(2.0 * took):
                 return
 

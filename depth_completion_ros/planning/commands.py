@@ -92,7 +92,7 @@ def _plan(args) -> int:
               "mean_length_m": float(np.mean([r.length_m for r in found])) if found else None,
               "mean_planning_s": float(np.mean([r.planning_s for r in results])),
               "outcomes": [r.outcome for r in results]}
-    print(f"checker built in {build_s:.2f} s ({int(space.safe.sum())} of {space.safe.size} cells safe); "
+    print(f"checker built in {build_s:.2f} s ({space.safe_cells} of {np.prod(space.shape)} cells safe); "
           f"success {len(found)}/{len(results)}"
           + (f", mean length {report['mean_length_m']:.2f} m" if found else ""))
     if args.json:

@@ -16,11 +16,11 @@ COLOURS = ("#9e9e9e", "#d9d9d9", "#ffffff", "#b7e4b0", "#202020")
 
 def height_band_classes(space: SafeSpace, z_low: float, z_high: float) -> np.ndarray:
     """Per x, y column of the grid, the index into CLASSES of the cells between z_low and z_high."""
-    z = (space.origin_cell[2] + np.arange(space.state.shape[2]) + 0.5) * space.resolution
+    z = (space.origin_cell[2] + np.arange(space.shape[2]) + 0.5) * space.resolution
     band = (z >= z_low) & (z <= z_high)
     if not band.any():
         band[np.argmin(np.abs(z - 0.5 * (z_low + z_high)))] = True
-    state, safe = space.state[:, :, band], space.safe[:, :, band]
+    state, safe = space.dense("state")[:, :, band], space.dense("safe")[:, :, band]
     classes = np.zeros(state.shape[:2], np.int8)
     classes[np.any(state == FREE, axis=2)] = 1
     classes[np.all(state == FREE, axis=2)] = 2

@@ -2,11 +2,13 @@
 
 The planner never walks the octree per state. Once per map, the observed leaves are rasterised
 into a grid at the planning resolution (a cell is free only if every map voxel in it is known
-free), and a Euclidean distance transform of the free cells marks the safe ones: those whose
+free), stored in blocks of 16^3 cells where the map knows something (a dense box over an
+outdoor map is mostly unknown air and would cost a byte per cell of it), and a Euclidean distance transform of the free cells marks the safe ones: those whose
 centre is farther than the robot radius (plus the grid's quantisation margin) from every cell
 that is occupied or unknown. The transform is exact but truncated at that radius (a separable
-squared-distance pass per axis over a window of +-radius cells), which is all the test needs and
-several times faster than a full transform. A state query is then one array lookup.
+squared-distance pass per axis over a window of +-radius cells, per block with a halo of its
+neighbours), which is all the test needs and several times faster than a full transform. A state
+query is then two array lookups.
 
 A position p is valid iff every map voxel whose centre lies within `robot_radius` of p is known
 free (unknown is not free: the paper plans only into observed free space). The margin
@@ -21,76 +23,128 @@ from numba import njit, prange
 FREE, UNKNOWN, OCCUPIED = -1, 0, 1
 
 
+BLOCK = 16  # planning cells per block edge: only blocks that hold known space are stored
+
+
 @njit(cache=True, nogil=True)
-def _rasterise(first, extent, is_free, origin, factor, free_count, occupied):
-    """Add every leaf (min corner `first` and edge `extent` in map voxels) to the planning cells it
-    overlaps: the overlap volume (in voxels) to free_count for free leaves, a flag for occupied ones."""
-    shape = free_count.shape
+def _cell_range(first, n, origin, factor, shape, c0, c1, lo):
+    """Planning cells [c0, c1) overlapped by a leaf (min corner `first`, edge `n` in map voxels)."""
+    for a in range(3):
+        lo[a] = first[a] - origin[a]
+        c0[a] = max(lo[a] // factor, 0)
+        c1[a] = min((lo[a] + n - 1) // factor + 1, shape[a])
+
+
+@njit(cache=True, nogil=True)
+def _touch_blocks(first, extent, origin, factor, shape, touched):
+    """Mark every block that a leaf overlaps."""
+    lo = np.empty(3, np.int64)
+    c0 = np.empty(3, np.int64)
+    c1 = np.empty(3, np.int64)
+    for i in range(len(first)):
+        _cell_range(first[i], extent[i], origin, factor, shape, c0, c1, lo)
+        if c1[0] > c0[0] and c1[1] > c0[1] and c1[2] > c0[2]:
+            touched[c0[0] // BLOCK:(c1[0] - 1) // BLOCK + 1, c0[1] // BLOCK:(c1[1] - 1) // BLOCK + 1,
+                    c0[2] // BLOCK:(c1[2] - 1) // BLOCK + 1] = True
+
+
+@njit(cache=True, nogil=True)
+def _rasterise(first, extent, is_free, origin, factor, shape, index, free_count, occupied):
+    """Add every leaf to the planning cells it overlaps: the overlap volume (in voxels) to
+    free_count for free leaves, a flag for occupied ones (both stored per block)."""
     lo = np.empty(3, np.int64)
     c0 = np.empty(3, np.int64)
     c1 = np.empty(3, np.int64)
     for i in range(len(first)):
         n = extent[i]
-        for a in range(3):
-            lo[a] = first[i, a] - origin[a]
-            c0[a] = max(lo[a] // factor, 0)
-            c1[a] = min((lo[a] + n - 1) // factor + 1, shape[a])
+        _cell_range(first[i], n, origin, factor, shape, c0, c1, lo)
         for cx in range(c0[0], c1[0]):
             ox = min(lo[0] + n, (cx + 1) * factor) - max(lo[0], cx * factor)
             for cy in range(c0[1], c1[1]):
                 oy = min(lo[1] + n, (cy + 1) * factor) - max(lo[1], cy * factor)
                 for cz in range(c0[2], c1[2]):
+                    b = index[cx // BLOCK, cy // BLOCK, cz // BLOCK]
+                    x, y, z = cx % BLOCK, cy % BLOCK, cz % BLOCK
                     if is_free[i]:
                         oz = min(lo[2] + n, (cz + 1) * factor) - max(lo[2], cz * factor)
-                        free_count[cx, cy, cz] += ox * oy * oz
+                        free_count[b, x, y, z] += ox * oy * oz
                     else:
-                        occupied[cx, cy, cz] = True
+                        occupied[b, x, y, z] = True
+
+
+@njit(cache=True, nogil=True)
+def _passable_at(passable, index, gx, gy, gz):
+    """A cell of the whole grid; cells of blocks that are not stored are impassable."""
+    if gx < 0 or gy < 0 or gz < 0:
+        return False
+    bx, by, bz = gx // BLOCK, gy // BLOCK, gz // BLOCK
+    if bx >= index.shape[0] or by >= index.shape[1] or bz >= index.shape[2]:
+        return False
+    b = index[bx, by, bz]
+    return b >= 0 and passable[b, gx % BLOCK, gy % BLOCK, gz % BLOCK]
 
 
 @njit(cache=True, nogil=True, parallel=True)
-def _clear_cells(passable, radius_cells):
-    """Cells whose centre is farther than `radius_cells` (in cells) from every impassable cell's
-    centre. The grid's outer layer must be impassable (nothing beyond it is nearer)."""
-    nx, ny, nz = passable.shape
+def _clear_blocks(passable, index, keys, radius_cells):
+    """Per stored block, the cells whose centre is farther than `radius_cells` (in cells) from every
+    impassable cell's centre: an exact squared-distance pass per axis, truncated at the radius, over
+    the block and a halo of that radius gathered from its neighbours."""
     k = int(np.ceil(radius_cells))
-    cap = (k + 1) * (k + 1)
-    along_z = np.empty((nx, ny, nz), np.int16)  # squared distance along z, capped
-    for x in prange(nx):
-        for y in range(ny):
-            d = k + 1
-            for z in range(nz):
-                d = 0 if not passable[x, y, z] else min(d + 1, k + 1)
-                along_z[x, y, z] = d
-            d = k + 1
-            for z in range(nz - 1, -1, -1):
-                d = 0 if not passable[x, y, z] else min(d + 1, k + 1)
-                along_z[x, y, z] = min(along_z[x, y, z], d) ** 2
-    in_yz = np.full((nx, ny, nz), cap, np.int16)
-    for x in prange(nx):
-        for y in range(ny):
-            for dy in range(-k, k + 1):
-                if 0 <= y + dy < ny:
-                    for z in range(nz):
-                        v = along_z[x, y + dy, z] + dy * dy
-                        if v < in_yz[x, y, z]:
-                            in_yz[x, y, z] = v
+    w = BLOCK + 2 * k
     limit = radius_cells * radius_cells
-    clear = np.zeros((nx, ny, nz), np.bool_)
-    for x in prange(nx):
-        for y in range(ny):
-            for z in range(nz):
-                best = cap
-                for dx in range(-k, k + 1):
-                    if 0 <= x + dx < nx:
-                        v = in_yz[x + dx, y, z] + dx * dx
+    clear = np.zeros(passable.shape, np.bool_)
+    for b in prange(len(keys)):
+        x0, y0, z0 = keys[b, 0] * BLOCK - k, keys[b, 1] * BLOCK - k, keys[b, 2] * BLOCK - k
+        window = np.empty((w, w, w), np.bool_)
+        for x in range(w):
+            for y in range(w):
+                for z in range(w):
+                    window[x, y, z] = _passable_at(passable, index, x0 + x, y0 + y, z0 + z)
+        along_z = np.empty((w, w, BLOCK), np.int32)  # squared distance along z, capped
+        for x in range(w):
+            for y in range(w):
+                d = k + 1
+                for z in range(w):
+                    d = 0 if not window[x, y, z] else min(d + 1, k + 1)
+                    if k <= z < k + BLOCK:
+                        along_z[x, y, z - k] = d
+                d = k + 1
+                for z in range(w - 1, -1, -1):
+                    d = 0 if not window[x, y, z] else min(d + 1, k + 1)
+                    if k <= z < k + BLOCK:
+                        along_z[x, y, z - k] = min(along_z[x, y, z - k], d) ** 2
+        in_yz = np.empty((w, BLOCK, BLOCK), np.int32)
+        for x in range(w):
+            for y in range(BLOCK):
+                for z in range(BLOCK):
+                    best = (k + 1) * (k + 1)
+                    for dy in range(-k, k + 1):
+                        v = along_z[x, y + k + dy, z] + dy * dy
                         if v < best:
                             best = v
-                clear[x, y, z] = best > limit
+                    in_yz[x, y, z] = best
+        for x in range(BLOCK):
+            for y in range(BLOCK):
+                for z in range(BLOCK):
+                    best = (k + 1) * (k + 1)
+                    for dx in range(-k, k + 1):
+                        v = in_yz[x + k + dx, y, z] + dx * dx
+                        if v < best:
+                            best = v
+                    clear[b, x, y, z] = best > limit
     return clear
 
 
 @njit(cache=True, nogil=True)
-def _segments_clear(safe, a, b):
+def _lookup(safe, index, cells):
+    out = np.zeros(len(cells), np.bool_)
+    for i in range(len(cells)):
+        out[i] = _passable_at(safe, index, cells[i, 0], cells[i, 1], cells[i, 2])
+    return out
+
+
+@njit(cache=True, nogil=True)
+def _segments_clear(safe, index, a, b):
     """Whether every grid cell that each segment a[i] -> b[i] (in cell units) passes through is safe:
     an exact voxel traversal (Amanatides and Woo), so any part of a clear segment is clear too."""
     out = np.ones(len(a), np.bool_)
@@ -109,8 +163,7 @@ def _segments_clear(safe, a, b):
             else:
                 step[k], t_max[k], t_delta[k] = 0, np.inf, np.inf
         while True:
-            if not (0 <= cell[0] < safe.shape[0] and 0 <= cell[1] < safe.shape[1] and 0 <= cell[2] < safe.shape[2]) \
-                    or not safe[cell[0], cell[1], cell[2]]:
+            if not _passable_at(safe, index, cell[0], cell[1], cell[2]):
                 out[i] = False
                 break
             k = 0 if t_max[0] <= t_max[1] and t_max[0] <= t_max[2] else (1 if t_max[1] <= t_max[2] else 2)
@@ -177,23 +230,44 @@ class SafeSpace:
         # One unknown cell of padding all round: beyond the box nothing is known.
         self.origin_cell = np.floor_divide(lo_voxel, factor) - 1
         origin = self.origin_cell * factor  # in map voxels
-        shape = tuple(int(s) for s in -(-(hi_voxel - origin) // factor) + 1)
-        if np.prod(shape, dtype=np.float64) > max_cells:
-            raise ValueError(f"the planning grid would have {np.prod(shape, dtype=np.float64):.3g} cells "
-                             f"({shape}); limit the height with a z range or plan at a coarser resolution")
-        free_count = np.zeros(shape, np.int32)
-        occupied = np.zeros(shape, np.bool_)
-        _rasterise(first, extent, log_odds < 0, origin, factor, free_count, occupied)
-        self.state = np.full(shape, UNKNOWN, np.int8)
+        self.shape = tuple(int(s) for s in -(-(hi_voxel - origin) // factor) + 1)
+        touched = np.full(tuple(-(-s // BLOCK) for s in self.shape), unknown_is_free, np.bool_)
+        _touch_blocks(first, extent, origin, factor, np.array(self.shape), touched)
+        self.block_keys = np.argwhere(touched)
+        stored = len(self.block_keys) * BLOCK ** 3
+        if stored > max_cells:
+            raise ValueError(f"the planning grid would store {stored:.3g} cells of the {np.prod(self.shape, dtype=float):.3g} "
+                             f"in its box {self.shape}; limit the height with a z range or plan at a coarser resolution")
+        self.block_index = np.full(touched.shape, -1, np.int32)
+        self.block_index[tuple(self.block_keys.T)] = np.arange(len(self.block_keys), dtype=np.int32)
+        free_count = np.zeros((len(self.block_keys),) + (BLOCK,) * 3, np.int32)
+        occupied = np.zeros(free_count.shape, np.bool_)
+        _rasterise(first, extent, log_odds < 0, origin, factor, np.array(self.shape), self.block_index, free_count,
+                   occupied)
+        self.state = np.full(free_count.shape, UNKNOWN, np.int8)  # per stored block
         self.state[free_count == factor ** 3] = FREE
         self.state[occupied] = OCCUPIED
         del free_count, occupied
         passable = self.state != OCCUPIED if unknown_is_free else self.state == FREE
-        passable[[0, -1], :, :] = passable[:, [0, -1], :] = passable[:, :, [0, -1]] = False
-        self.safe = _clear_cells(passable, (self.robot_radius + self.margin) / self.resolution)
+        inner = [(1 <= c) & (c < n - 1) for c, n in zip(self._axis_cells(), self.shape)]  # not the padding
+        passable &= self._stored_cells(*inner)
+        self.safe = _clear_blocks(passable, self.block_index, self.block_keys,
+                                  (self.robot_radius + self.margin) / self.resolution)
         if z_range is not None:
-            z_centres = (self.origin_cell[2] + np.arange(shape[2]) + 0.5) * self.resolution
-            self.safe[:, :, (z_centres < self.bounds[0, 2]) | (z_centres > self.bounds[1, 2])] = False
+            z_centres = (self.origin_cell[2] + self._axis_cells()[2] + 0.5) * self.resolution
+            in_band = (z_centres >= self.bounds[0, 2]) & (z_centres <= self.bounds[1, 2])
+            self.safe &= self._stored_cells(*inner[:2], in_band)
+
+    def _axis_cells(self) -> list[np.ndarray]:
+        """Cell coordinates along each axis of the block grid."""
+        return [np.arange(n * BLOCK) for n in self.block_index.shape]
+
+    def _stored_cells(self, keep_x: np.ndarray, keep_y: np.ndarray, keep_z: np.ndarray) -> np.ndarray:
+        """Per stored cell, whether its coordinate is kept on every axis (one bool array per axis)."""
+        offsets = np.arange(BLOCK)
+        kx, ky, kz = (keep[self.block_keys[:, axis, None] * BLOCK + offsets]
+                      for axis, keep in enumerate((keep_x, keep_y, keep_z)))
+        return kx[:, :, None, None] & ky[:, None, :, None] & kz[:, None, None, :]
 
     @classmethod
     def from_map(cls, occ_map, robot_radius: float, **options) -> "SafeSpace":
@@ -201,11 +275,25 @@ class SafeSpace:
         return cls(centres, sizes, log_odds, occ_map.config.resolution, robot_radius, **options)
 
     # ----------------------------------------------------------------- queries
+    @property
+    def safe_cells(self) -> int:
+        return int(self.safe.sum())
+
+    def dense(self, which: str = "safe") -> np.ndarray:
+        """The whole grid of `safe` (bool) or `state` (FREE, UNKNOWN, OCCUPIED) as one array, for
+        plots and tests: it takes a byte per cell of the box, which the checker itself never does."""
+        stored = {"safe": self.safe, "state": self.state}[which]
+        out = np.full(tuple(int(n) * BLOCK for n in self.block_index.shape), UNKNOWN if which == "state" else False,
+                      stored.dtype)
+        for (bx, by, bz), block in zip(self.block_keys, stored):
+            out[bx * BLOCK:(bx + 1) * BLOCK, by * BLOCK:(by + 1) * BLOCK, bz * BLOCK:(bz + 1) * BLOCK] = block
+        return out[:self.shape[0], :self.shape[1], :self.shape[2]]
+
     def cells(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Grid indices (N x 3) of world points and whether each lies inside the grid."""
         pts = np.asarray(points, np.float64).reshape(-1, 3)
         idx = np.floor(pts / self.resolution).astype(np.int64) - self.origin_cell
-        inside = np.all((idx >= 0) & (idx < self.safe.shape), axis=1) & np.all(np.isfinite(pts), axis=1)
+        inside = np.all((idx >= 0) & (idx < self.shape), axis=1) & np.all(np.isfinite(pts), axis=1)
         return np.where(inside[:, None], idx, 0), inside
 
     def in_bounds(self, points: np.ndarray) -> np.ndarray:
@@ -215,7 +303,7 @@ class SafeSpace:
     def is_valid(self, points: np.ndarray) -> np.ndarray:
         """Whether the robot, centred at each of N x 3 points, lies wholly in known free space."""
         idx, inside = self.cells(points)
-        return inside & self.safe[idx[:, 0], idx[:, 1], idx[:, 2]]
+        return inside & _lookup(self.safe, self.block_index, idx)
 
     def segments_valid(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Validity of each straight motion a[i] -> b[i]: every state along it is valid (every grid
@@ -223,7 +311,7 @@ class SafeSpace:
         a, b = np.asarray(a, np.float64).reshape(-1, 3), np.asarray(b, np.float64).reshape(-1, 3)
         if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
             return np.zeros(len(a), bool)
-        return _segments_clear(self.safe, a / self.resolution - self.origin_cell, b / self.resolution - self.origin_cell)
+        return _segments_clear(self.safe, self.block_index, a / self.resolution - self.origin_cell, b / self.resolution - self.origin_cell)
 
     def nearest_valid(self, point: np.ndarray, tolerance: float) -> np.ndarray | None:
         """The valid cell centre nearest to `point` within `tolerance` metres, or None."""
