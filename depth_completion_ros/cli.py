@@ -17,6 +17,7 @@ COMMAND_MODULES = (
     "depth_completion_ros.planning.commands",
     "depth_completion_ros.nodes.launch",
     "depth_completion_ros.nodes.benchmark",
+    "depth_completion_ros.nodes.demo",
 )
 
 

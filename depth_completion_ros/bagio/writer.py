@@ -51,8 +51,12 @@ class BagWriter:
         self._writer.close()
 
     def write(self, topic: str, msgtype: str, message, t_ns: int):
+        self.write_serialized(topic, msgtype, self._serialize(message, msgtype), t_ns)
+
+    def write_serialized(self, topic: str, msgtype: str, data: bytes, t_ns: int):
+        """A message already serialised for this bag's format (CDR for ROS 2, as rclpy hands it over)."""
         conn = self._connections.get(topic)
         if conn is None:
             conn = self._writer.add_connection(topic, msgtype, typestore=self.typestore)
             self._connections[topic] = conn
-        self._writer.write(conn, int(t_ns), self._serialize(message, msgtype))
+        self._writer.write(conn, int(t_ns), data)

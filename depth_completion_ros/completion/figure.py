@@ -21,22 +21,45 @@ def _panel(fig, ax, data, title, cmap, vmin, vmax, unit):
     ax.axis("off")
 
 
-def write_evaluation_figure(path: Path, title: str, image, sparse, depth, sigma, gt, curves: dict,
-                            reliability: dict) -> Path:
-    """PNG with the frame's panels, the dataset's sparsification curves (DepthMetrics.curves) and its
-    sigma reliability curve (DepthMetrics.reliability)."""
-    with np.errstate(invalid="ignore"):
-        scored = np.isfinite(gt) & (gt > 0) & (gt <= MAX_DEPTH)
-    error = np.where(scored, np.abs(depth - np.nan_to_num(gt)), np.nan)
-    error_max = float(np.nanpercentile(error, 99)) if scored.any() else 0.0
-    error_max = error_max if error_max > 0 else 1.0
-    fig, axes = plt.subplots(2, 4, figsize=(21, 6.5))
-    ax = axes[0, 0]
+def _input_panel(ax, image, sparse):
     ax.imshow(image, cmap="gray", vmin=0, vmax=255)
     v, u = np.nonzero(sparse)
     ax.scatter(u, v, c=sparse[v, u], s=0.4, cmap="turbo", vmin=DEPTH_RANGE_M[0], vmax=DEPTH_RANGE_M[1], linewidths=0)
     ax.set_title(f"input: grey image + {len(u)} lidar returns", fontsize=9)
     ax.axis("off")
+
+
+def _error(depth, gt):
+    """|depth - truth| where the truth is scored (finite, within MAX_DEPTH), NaN elsewhere."""
+    with np.errstate(invalid="ignore"):
+        scored = np.isfinite(gt) & (gt > 0) & (gt <= MAX_DEPTH)
+    return np.where(scored, np.abs(depth - np.nan_to_num(gt)), np.nan), scored
+
+
+def write_frames_figure(path: Path, title: str, frames: list[dict]) -> Path:
+    """The paper's Fig. 5: a row per frame (dict of image, sparse, depth, sigma, gt, label) with the
+    input, the completed depth, its sigma and its error against the truth."""
+    fig, axes = plt.subplots(len(frames), 4, figsize=(21, 3.4 * len(frames)), squeeze=False)
+    for row, frame in zip(axes, frames):
+        error, scored = _error(frame["depth"], frame["gt"])
+        error_max = float(np.nanpercentile(error, 99)) if scored.any() else 1.0
+        _input_panel(row[0], frame["image"], frame["sparse"])
+        row[0].set_title(f"{frame['label']}: {row[0].get_title()}", fontsize=9)
+        _panel(fig, row[1], frame["depth"], "completed depth", "turbo", *DEPTH_RANGE_M, "m")
+        _panel(fig, row[2], frame["sigma"], "predicted sigma", "magma", 0.0, error_max or 1.0, "m")
+        _panel(fig, row[3], error, f"|error| (truth within {MAX_DEPTH:.0f} m)", "magma", 0.0, error_max or 1.0, "m")
+    return save_figure(fig, path, title, fontsize=11)
+
+
+def write_evaluation_figure(path: Path, title: str, image, sparse, depth, sigma, gt, curves: dict,
+                            reliability: dict) -> Path:
+    """PNG with the frame's panels, the dataset's sparsification curves (DepthMetrics.curves) and its
+    sigma reliability curve (DepthMetrics.reliability)."""
+    error, scored = _error(depth, gt)
+    error_max = float(np.nanpercentile(error, 99)) if scored.any() else 0.0
+    error_max = error_max if error_max > 0 else 1.0
+    fig, axes = plt.subplots(2, 4, figsize=(21, 6.5))
+    _input_panel(axes[0, 0], image, sparse)
     _panel(fig, axes[0, 1], np.where(gt > 0, gt, np.nan), "ground truth", "turbo", *DEPTH_RANGE_M, "m")
     _panel(fig, axes[0, 2], depth, "predicted depth", "turbo", *DEPTH_RANGE_M, "m")
     _panel(fig, axes[1, 0], sigma, "predicted sigma", "magma", 0.0, error_max, "m")

@@ -33,13 +33,22 @@ def ground_truth_positions(gt_dir: Path, rate_hz: float = 5.0) -> np.ndarray:
     return trajectory.at(stamps)[:, :3, 3]
 
 
-def evaluate_map(occ_map: OccupancyMap, gt_dir: Path, progress: bool = True) -> dict:
+def ground_truth_occupancy(gt_dir: Path, config, progress: bool = True) -> OccupancyMap:
+    """The dense ground-truth map of a simulated bag at a map configuration (for several maps of the
+    same bag and resolution, build it once)."""
+    world = trimesh.load(Path(gt_dir) / "world.ply", force="mesh", process=False)
+    return ground_truth_map(Raycaster(world), ground_truth_positions(gt_dir), config, progress=progress)
+
+
+def evaluate_map(occ_map: OccupancyMap, gt_dir: Path, progress: bool = True, gt: OccupancyMap | None = None) -> dict:
     gt_dir = Path(gt_dir)
-    world = trimesh.load(gt_dir / "world.ply", force="mesh", process=False)
     survey = np.asarray(trimesh.load(gt_dir / "survey_cloud.ply", process=False).vertices)
     if len(survey) == 0:
         raise ValueError(f"{gt_dir / 'survey_cloud.ply'} holds no points")
-    gt = ground_truth_map(Raycaster(world), ground_truth_positions(gt_dir), occ_map.config, progress=progress)
+    if gt is None:
+        gt = ground_truth_occupancy(gt_dir, occ_map.config, progress)
+    elif gt.config.resolution != occ_map.config.resolution:
+        raise ValueError(f"ground truth at {gt.config.resolution} m cannot score a map at {occ_map.config.resolution} m")
     res = occ_map.config.resolution
     voxel = res ** 3
 

@@ -185,6 +185,7 @@ class BagPlayer(Node):
                 self.diagnostics.count("messages_out")
         if in_flight:
             self.wait_for_mapper(in_flight[-1])
+        self.diagnostics.count("passes_completed")
         self.get_logger().info(f"bag played: {self.diagnostics.counts['messages_out']} messages")
 
 

@@ -11,7 +11,6 @@ drops and the mapper's fused-scan rate over that window.
 from __future__ import annotations
 
 import os
-import random
 import signal
 import subprocess
 import sys
@@ -106,11 +105,10 @@ def launch(args, pacing: str, extra: list[str]) -> subprocess.Popen:
 
 def run(args) -> int:
     from ..results import write_json
-    from .common import use_graph_transport
+    from .common import use_graph_transport, use_private_domain
 
     use_graph_transport()
-    os.environ.setdefault("ROS_DOMAIN_ID", str(random.randint(120, 220)))
-    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    use_private_domain()
     results = realtime(args) if args.realtime else lockstep(args)
     for key, value in results.items():
         print(f"{key:>36}: {value}")

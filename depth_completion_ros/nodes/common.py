@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import random
 import threading
 import time
 from collections import Counter
@@ -50,6 +51,13 @@ def use_graph_transport():
     """Point Fast DDS at the package's large-data profile (see fastdds.xml) unless one is set; call it
     before the rclpy context is initialised."""
     os.environ.setdefault("FASTRTPS_DEFAULT_PROFILES_FILE", str(FASTDDS_PROFILE))
+
+
+def use_private_domain():
+    """A random ROS domain on this host only, for commands that start and drive a whole graph of their
+    own (benchmarks, the demo) beside whatever else runs here; call it before rclpy is initialised."""
+    os.environ.setdefault("ROS_DOMAIN_ID", str(random.randint(120, 220)))
+    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 
 
 def run_in_background():
@@ -104,6 +112,10 @@ class Diagnostics:
 
     def count(self, key: str, n: int = 1):
         self.counts[key] += n
+
+    def gauge(self, key: str, value: int):
+        """A value reported as it stands (a stamp, a version), not summed."""
+        self.counts[key] = value
 
     def latency(self, seconds: float):
         self.latencies.append(seconds)

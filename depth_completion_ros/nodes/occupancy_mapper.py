@@ -206,6 +206,7 @@ class OccupancyMapper(Node):
                         depth, sigma, camera = frame.views[ns][1]
                         self.pipeline.fuse_completion(depth, sigma, camera, T_world_cams[ns])
                 self.version += 1
+                self.diagnostics.gauge("map_version", self.version)
         except ValueError as exc:
             self.diagnostics.malformed("frame", exc)
             return
@@ -259,8 +260,11 @@ class OccupancyMapper(Node):
                                         colour, self.p["colour_by_height"] and name == "occupied_cells_vis_array")
             self.map_publishers[name].publish(msg)
             self.published[name] = version
+            if name == "map_voxels":  # so a client can tell when the planner holds the newest map
+                self.diagnostics.gauge("map_voxels_stamp_ns", stamp)
+                self.diagnostics.gauge("map_voxels_version", version)
         self.diagnostics.count("maps_out")
-        self.diagnostics.counts["last_map_publish_ms"] = round(1e3 * (time.perf_counter() - t0))
+        self.diagnostics.gauge("last_map_publish_ms", round(1e3 * (time.perf_counter() - t0)))
 
     def on_save(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
         folder = Path(self.p["map_dir"])

@@ -90,6 +90,7 @@ class RrtStarPlanner(Node):
                 self.diagnostics.malformed("map_voxels", exc)
                 continue
             self.space, self.map_stamp_ns = space, stamp_to_ns(msg.header.stamp)
+            self.diagnostics.gauge("checker_map_stamp_ns", self.map_stamp_ns)
             took = time.perf_counter() - t0
             self.diagnostics.latency(took)
             self.get_logger().info(f"checker rebuilt from {len(sizes)} leaves in {took:.2f} s ({space.safe_cells} safe cells)")

@@ -1,0 +1,236 @@
+"""Drive a whole graph from outside, as robot software would: `dcr launch` on a bag in lockstep
+pacing, the graph's output topics recorded to MCAP, `plan_path` called once the planner holds the
+final map, and `~/save_map` asked for the map file.
+
+The session knows the graph only through its topics and services: /diagnostics says when the bag
+has played (`passes_completed`), when the mapper has published its newest map on `map_voxels`
+(`map_version`, `map_voxels_version`, `map_voxels_stamp_ns`) and when the planner's checker is
+built from it (`checker_map_stamp_ns`).
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import struct
+import subprocess
+import sys
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+RECORD_PERIOD_S = {  # topic -> seconds of message stamps between recorded messages (0: every one)
+    "/integrated": 0.0, "/planned_path": 0.0, "/diagnostics": 0.0, "/ground_truth/odom": 0.0,
+    "/lidar_kept": 1.0,
+    "/camera/infra1/image_sync": 4.0, "/camera/infra1/sparse_depth": 4.0,
+    "/camera/infra1/depth": 4.0, "/camera/infra1/depth_uncertainty": 4.0,
+}
+FINAL_ONLY = ("/occupied_cells", "/occupied_cells_vis_array")  # tens of MB each: the last one only
+STAMPED = ("sensor_msgs/msg/Image", "sensor_msgs/msg/PointCloud2", "std_msgs/msg/Header", "nav_msgs/msg/Odometry",
+           "nav_msgs/msg/Path")  # types that begin with a std_msgs/Header
+
+
+def header_stamp_ns(cdr: bytes) -> int:
+    """The stamp of a serialised message that begins with a Header (after CDR's 4-byte encapsulation)."""
+    sec, nanosec = struct.unpack_from("<iI" if cdr[1] == 1 else ">iI", cdr, 4)
+    return sec * 1_000_000_000 + nanosec
+
+
+@dataclass
+class Recorder:
+    """Writes serialised messages to an MCAP bag, thinned by their stamps (RECORD_PERIOD_S); of the
+    FINAL_ONLY topics only the newest message, written at close."""
+
+    path: Path
+    written: dict = field(default_factory=dict)  # topic -> messages written
+    _bucket: dict = field(default_factory=dict)
+    _final: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        from ..bagio.writer import BagWriter
+
+        self.lock = threading.Lock()
+        self.writer = BagWriter(self.path, "mcap").__enter__()
+
+    def add(self, topic: str, msgtype: str, cdr: bytes):
+        t_ns = time.time_ns()
+        with self.lock:
+            if topic in FINAL_ONLY:
+                self._final[topic] = (msgtype, cdr, t_ns)
+                return
+            period = RECORD_PERIOD_S[topic]
+            if period > 0 and msgtype in STAMPED:
+                bucket = header_stamp_ns(cdr) // round(period * 1e9)
+                if self._bucket.get(topic) == bucket:
+                    return
+                self._bucket[topic] = bucket
+            self.writer.write_serialized(topic, msgtype, cdr, t_ns)
+            self.written[topic] = self.written.get(topic, 0) + 1
+
+    def close(self) -> dict:
+        with self.lock:
+            for topic, (msgtype, cdr, t_ns) in self._final.items():
+                self.writer.write_serialized(topic, msgtype, cdr, t_ns)
+                self.written[topic] = self.written.get(topic, 0) + 1
+            self.writer.__exit__(None, None, None)
+        return dict(self.written)
+
+
+class GraphSession:
+    """`with GraphSession(config, bag, input_kind, map_dir, record=PATH) as graph:` starts the graph
+    (every node its own process) and a client node in this process; `graph.wait_until_mapped()`,
+    `graph.plan(start, goal)`, `graph.save_map()`; leaving the block stops the graph."""
+
+    def __init__(self, config: Path, bag: Path, input_kind: str, map_dir: Path, record: Path | None = None,
+                 params: tuple[str, ...] = (), log: Path | None = None):
+        self.command = [sys.executable, "-m", "depth_completion_ros.cli", "launch", str(config), "--bag", str(bag),
+                        "--pacing", "lockstep", "-p", f"input:={input_kind}", "-p", f"map_dir:={Path(map_dir).resolve()}",
+                        *(arg for p in params for arg in ("-p", p))]
+        self.record_path, self.log_path = record, log
+        self.diagnostics: dict[str, dict[str, str]] = {}
+        self.integrated = 0
+
+    # ------------------------------------------------------------------ lifetime
+    def __enter__(self) -> "GraphSession":
+        import rclpy
+        from diagnostic_msgs.msg import DiagnosticArray
+        from std_msgs.msg import Header
+
+        from .common import use_graph_transport, use_private_domain
+
+        use_graph_transport()
+        use_private_domain()
+        self.log = open(self.log_path, "w") if self.log_path else subprocess.DEVNULL
+        self.proc = subprocess.Popen(self.command, stdout=self.log, stderr=subprocess.STDOUT, start_new_session=True,
+                                     env=dict(os.environ, PYTHONUNBUFFERED="1"))
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context)
+        self.node = rclpy.create_node("dcr_graph_session", context=self.context)
+        self.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diagnostics, 100)
+        self.node.create_subscription(Header, "/integrated", self._on_integrated, 100)
+        self.recorder = Recorder(self.record_path) if self.record_path else None
+        self.executor = rclpy.executors.MultiThreadedExecutor(num_threads=2, context=self.context)
+        self.executor.add_node(self.node)
+        self.spinner = threading.Thread(target=self.executor.spin, daemon=True)
+        self.spinner.start()
+        if self.recorder:
+            self._subscribe_recorded()
+        return self
+
+    def __exit__(self, *exc):
+        if self.proc.poll() is None:
+            os.killpg(self.proc.pid, signal.SIGINT)
+        try:
+            self.proc.wait(timeout=60)
+        except subprocess.TimeoutExpired:
+            os.killpg(self.proc.pid, signal.SIGKILL)
+            self.proc.wait()
+        self.recorded = self.recorder.close() if self.recorder else {}
+        self.executor.shutdown()
+        self.node.destroy_node()
+        self.context.try_shutdown()
+        if self.log is not subprocess.DEVNULL:
+            self.log.close()
+
+    def _subscribe_recorded(self):
+        """Subscribe (serialised, no decoding) to every recorded topic once the graph has created it."""
+        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+        wanted = set(RECORD_PERIOD_S) | set(FINAL_ONLY)
+        deadline = time.monotonic() + 120
+        subscribed = set()
+        while time.monotonic() < deadline and self.proc.poll() is None and not {"/occupied_cells"} <= subscribed:
+            for topic, types in self.node.get_topic_names_and_types():
+                if topic in wanted and topic not in subscribed:
+                    latched = topic in FINAL_ONLY or topic == "/planned_path"
+                    qos = QoSProfile(depth=1 if latched else 50, reliability=ReliabilityPolicy.RELIABLE,
+                                     durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
+                    msgtype = types[0]
+                    self.node.create_subscription(
+                        _message_class(msgtype), topic,
+                        lambda cdr, topic=topic, msgtype=msgtype: self.recorder.add(topic, msgtype, cdr), qos, raw=True)
+                    subscribed.add(topic)
+            time.sleep(0.2)
+
+    def _on_diagnostics(self, msg):
+        for status in msg.status:
+            self.diagnostics[status.name.strip("/")] = {kv.key: kv.value for kv in status.values}
+
+    def _on_integrated(self, _msg):
+        self.integrated += 1
+
+    def value(self, node: str, key: str) -> int | None:
+        raw = self.diagnostics.get(node, {}).get(key)
+        return None if raw is None else int(float(raw)) if "e" in raw or "." in raw else int(raw)
+
+    def _wait(self, what: str, condition, timeout_s: float, progress=None):
+        deadline = time.monotonic() + timeout_s
+        while not condition():
+            if self.proc.poll() is not None:
+                raise RuntimeError(f"the graph stopped (exit {self.proc.returncode}) while waiting for {what}; "
+                                   f"see {self.log_path or 'its log'}")
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"no {what} within {timeout_s:.0f} s")
+            if progress:
+                progress(self)
+            time.sleep(0.25)
+
+    # ------------------------------------------------------------------ what a client does
+    def wait_until_mapped(self, timeout_s: float = 3600.0, progress=None):
+        """Until the bag has played, the mapper has published its final map on map_voxels and the
+        planner's checker is built from that map."""
+        self._wait("end of the bag", lambda: (self.value("bag_player", "passes_completed") or 0) >= 1, timeout_s, progress)
+
+        def planner_has_final_map():
+            version = self.value("occupancy_mapper", "map_version")
+            return (version is not None and self.value("occupancy_mapper", "map_voxels_version") == version
+                    and self.value("rrt_star_planner", "checker_map_stamp_ns")
+                    == self.value("occupancy_mapper", "map_voxels_stamp_ns"))
+
+        self._wait("planner checker on the final map", planner_has_final_map, 600.0)
+
+    def plan(self, start, goal, tolerance: float = 0.0, timeout_s: float = 120.0) -> np.ndarray:
+        """GetPlan through the planner's service: the path's waypoints (N x 3; none if no path)."""
+        from nav_msgs.srv import GetPlan
+
+        from ..msgs import RclpyTypes, matrix_to_pose_stamped
+
+        client = self.node.create_client(GetPlan, "/plan_path")
+        if not client.wait_for_service(timeout_sec=30.0):
+            raise TimeoutError("the planner's plan_path service did not appear")
+        request, pose, types = GetPlan.Request(), np.eye(4), RclpyTypes()
+        pose[:3, 3] = start
+        request.start = matrix_to_pose_stamped(pose, "map", 0, types)
+        pose[:3, 3] = goal
+        request.goal = matrix_to_pose_stamped(pose, "map", 0, types)
+        request.tolerance = float(tolerance)
+        response = self._call(client, request, timeout_s)
+        return np.array([[p.pose.position.x, p.pose.position.y, p.pose.position.z] for p in response.plan.poses]).reshape(-1, 3)
+
+    def save_map(self, timeout_s: float = 300.0) -> str:
+        from std_srvs.srv import Trigger
+
+        client = self.node.create_client(Trigger, "/occupancy_mapper/save_map")
+        if not client.wait_for_service(timeout_sec=30.0):
+            raise TimeoutError("the mapper's save_map service did not appear")
+        response = self._call(client, Trigger.Request(), timeout_s)
+        if not response.success:
+            raise RuntimeError(f"save_map failed: {response.message}")
+        return response.message
+
+    def _call(self, client, request, timeout_s: float):
+        future = client.call_async(request)
+        done = threading.Event()
+        future.add_done_callback(lambda _: done.set())
+        if not done.wait(timeout_s):
+            raise TimeoutError(f"{client.srv_name} gave no answer within {timeout_s:.0f} s")
+        return future.result()
+
+
+def _message_class(msgtype: str):
+    from ..msgs import RclpyTypes
+
+    return RclpyTypes.message_class(msgtype)
