@@ -6,9 +6,9 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 DCR := $(VENV)/bin/dcr
-DEMO_BAG ?= bags/demo
+DEMO_BAG ?= bags/demo_maths3cam
 
-.PHONY: venv demo test clean-demo
+.PHONY: venv demo experiments test clean-demo
 
 $(STAMP): requirements.txt setup.py setup.cfg package.xml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -18,21 +18,22 @@ $(STAMP): requirements.txt setup.py setup.cfg package.xml
 
 venv: $(STAMP)
 
-# The main job on the built-in default: simulate the campus, reconstruct it from the 16-beam lidar
-# and the camera depth completed by the bundled model, and score the map against the ground truth.
+# The main job on the built-in default, as a robot runs it: simulate a three-camera campus bag (40 s,
+# seed 301), run the ROS graph on it (separate processes, real DDS, lockstep replay) for raw 16, raw 64
+# and completed depth, plan the narrow passage through the planner's service, score and report in
+# out/demo/report.md. A second run reuses the bag and every finished graph run.
 demo: $(STAMP)
-	rm -rf $(DEMO_BAG)
-	$(DCR) simulate --out $(DEMO_BAG) --rig ncd --seed 7 --duration 10
-	$(DCR) map --bag $(DEMO_BAG) --input completed --model default --out $(DEMO_BAG)/map
-	$(DCR) eval-map --map $(DEMO_BAG)/map --gt $(DEMO_BAG)/ground_truth --json $(DEMO_BAG)/map/evaluation.json
-	@echo "demo: bag in $(DEMO_BAG), ground truth in $(DEMO_BAG)/ground_truth, sensors in $(DEMO_BAG)/contact_sheet.png,"
-	@echo "      map (bundled model, rho = 2) in $(DEMO_BAG)/map (map.npz, mesh.ply) scored in $(DEMO_BAG)/map/evaluation.json"
+	$(DCR) demo --out out/demo --bag $(DEMO_BAG)
+
+# Every table and figure of the paper on held-out data (about an hour on 2 cores): reports/experiments.md.
+experiments: $(STAMP)
+	$(DCR) experiments --out reports
 
 test: $(STAMP)
 	$(PY) -m pytest test -q
 
 clean-demo:
-	rm -rf $(DEMO_BAG)
+	rm -rf $(DEMO_BAG) out/demo
 
 # ---------------------------------------------------------------------------------------------
 # Retrain the bundled models from scratch (about 35 minutes on 2 CPU cores once the datasets exist),

@@ -14,6 +14,7 @@ COMMAND_MODULES = (
     "depth_completion_ros.completion.commands",
     "depth_completion_ros.evaluation.bench_map",
     "depth_completion_ros.evaluation.commands",
+    "depth_completion_ros.evaluation.experiments",
     "depth_completion_ros.planning.commands",
     "depth_completion_ros.nodes.launch",
     "depth_completion_ros.nodes.benchmark",

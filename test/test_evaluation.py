@@ -139,3 +139,25 @@ def test_reference_scoring_counts_every_class_voxel_by_voxel(tmp_path):
     assert main(["eval-map", "--map", str(tmp_path / "ours.npz"), "--reference", str(tmp_path / "reference.npz"),
                  "--json", str(out)]) == 0
     assert json.loads(out.read_text())["free_contradicted_m3"] == pytest.approx(expected[1])
+
+
+def test_ground_truth_is_built_once_per_configuration_and_again_when_damaged(raw_maps):
+    from dataclasses import replace
+
+    from depth_completion_ros.evaluation.map_metrics import ground_truth_occupancy
+
+    bag, maps = raw_maps
+    config = OccupancyMap.load(maps["raw16"][0] / "map.npz").config
+    first = ground_truth_occupancy(bag.ground_truth, config, progress=False)
+    cached = sorted((bag.ground_truth / "cache").glob("ground_truth_*.npz"))
+    again = ground_truth_occupancy(bag.ground_truth, replace(config, threads=1), progress=False)  # threads: same file
+    assert sorted((bag.ground_truth / "cache").glob("ground_truth_*.npz")) == cached
+    np.testing.assert_array_equal(again.occupied_voxels(), first.occupied_voxels())
+    assert again.free_volume() == first.free_volume() > 0
+    coarser = ground_truth_occupancy(bag.ground_truth, replace(config, resolution=0.2), progress=False)
+    assert len(list((bag.ground_truth / "cache").glob("ground_truth_*.npz"))) == len(cached) + 1
+    assert coarser.config.resolution == 0.2
+    for path in cached:
+        path.write_bytes(path.read_bytes()[:100])  # cut short
+    rebuilt = ground_truth_occupancy(bag.ground_truth, config, progress=False)
+    np.testing.assert_array_equal(rebuilt.occupied_voxels(), first.occupied_voxels())

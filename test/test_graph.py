@@ -215,3 +215,71 @@ def test_dcr_launch_fails_when_a_node_dies(simulated_bags, tmp_path):
     done = run_launch(simulated_bags["ros1"].root, tmp_path, "-p", "publish_period:=-1.0", timeout=120)
     assert done.returncode == 1
     assert "publish_period must be positive" in done.stdout and "node(s) died: occupancy_mapper" in done.stderr
+
+
+def test_dcr_launch_started_with_sigint_ignored_still_stops_every_node_on_sigint_and_sigterm(simulated_bags):
+    """A launcher started in the background inherits SIGINT ignored; it must still take every node down."""
+    import os
+    import random
+    import signal
+    import time
+    from pathlib import Path
+
+    for sent in (signal.SIGINT, signal.SIGTERM):
+        env = dict(os.environ, ROS_DOMAIN_ID=str(random.randint(102, 200)), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+        command = [sys.executable, "-m", "depth_completion_ros.cli", "launch", "config/sim_campus.yaml", "--bag",
+                   str(simulated_bags["ros1"].root), "-p", "input:=raw16", "-p", "loop:=true"]
+        proc = subprocess.Popen(command, cwd=Path(__file__).resolve().parents[1], env=env, stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT, text=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
+        nodes = []
+        deadline = time.monotonic() + 60
+        while len(nodes) < 4 and time.monotonic() < deadline:
+            time.sleep(0.5)
+            nodes = [int(c) for t in Path(f"/proc/{proc.pid}/task").iterdir() for c in (t / "children").read_text().split()]
+        assert len(nodes) == 4, nodes  # player, sync, mapper, planner (raw16: no completion)
+        time.sleep(3.0)
+        proc.send_signal(sent)
+        proc.wait(timeout=60)
+        assert all(not Path(f"/proc/{pid}").exists() or "Z" in Path(f"/proc/{pid}/stat").read_text().split()[2]
+                   for pid in nodes), f"nodes left running after {sent.name}: {nodes}"
+
+
+def test_dcr_demo_runs_the_graph_plans_through_the_service_records_and_reuses(simulated_bags, tmp_path):
+    """`dcr demo` on a short three-camera bag: every input through the graph, the report's keys, the
+    pictures, an MCAP that rosbags and the mcap library both read, and a second run that reuses."""
+    import json
+
+    from mcap.reader import make_reader
+
+    from depth_completion_ros.bagio.reader import open_bag
+    from depth_completion_ros.cli import main as dcr
+    from depth_completion_ros.mapping import OccupancyMap
+
+    sim = simulated_bags["mcap"]
+    out = tmp_path / "demo"
+    args = ["demo", "--bag", str(sim.root), "--out", str(out), "--inputs", "raw16,completed", "--query", "courtyard",
+            "--time-budget", "1"]
+    assert dcr(args) == 0
+    report = json.loads((out / "report.json").read_text())
+    assert set(report) == {"raw16", "completed"}
+    for kind, row in report.items():
+        assert {"accuracy_m", "completeness_m3", "correct_free_m3", "incorrect_free_pct", "plan_found",
+                "plan_length_m"} <= set(row)
+        assert isinstance(row["plan_found"], bool) and (row["plan_length_m"] is None) == (not row["plan_found"])
+        assert row["correct_free_m3"] > 0 and (out / f"topdown_{kind}.png").stat().st_size > 10_000
+        run = json.loads((out / kind / "run.json").read_text())
+        assert run["frames_integrated"] >= 2 and run["graph_frames_per_s"] > 0
+    assert (out / "fig5_frames.png").stat().st_size > 10_000 and "correct free" in (out / "report.md").read_text()
+    assert OccupancyMap.load(out / "completed_map.npz").free_volume() > OccupancyMap.load(out / "raw16" / "map.npz").free_volume()
+    with open_bag(out / "graph_completed") as reader:
+        topics = {c.topic for c in reader.connections}
+    assert {"/integrated", "/occupied_cells", "/camera/infra1/depth", "/camera/infra1/depth_uncertainty"} <= topics
+    mcap_file = next((out / "graph_completed").glob("*.mcap"))
+    with open(mcap_file, "rb") as f:
+        summary = make_reader(f).get_summary()
+    assert {c.topic for c in summary.channels.values()} == topics
+    recorded = json.loads((out / "completed" / "run.json").read_text())["recorded"]
+    assert summary.statistics.message_count == sum(recorded.values()) and recorded["/occupied_cells"] == 1
+    log_mtime = (out / "completed" / "graph.log").stat().st_mtime
+    assert dcr(args) == 0  # reuses both graph runs and their scores
+    assert (out / "completed" / "graph.log").stat().st_mtime == log_mtime

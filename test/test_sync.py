@@ -101,11 +101,23 @@ def test_a_camera_that_moved_past_a_scan_or_a_timeout_releases_it():
     assert s2.views == {"front": (302 * MS, "f2")}
 
 
-def test_without_cameras_scans_wait_only_for_poses_and_too_many_are_pushed_out():
+def test_without_cameras_scans_wait_only_for_poses_and_too_many_go_without_them():
     assembler = ScanAssembler([], slop_s=0.05, timeout_s=5.0, max_pending=2)
-    dropped = [d for t in (1, 2, 3) for d in assembler.add_scan(t * 100 * MS, t, now_s=0.0)]
-    assert [d.scan for d in dropped] == [1]
+    for t in (1, 2, 3):
+        assembler.add_scan(t * 100 * MS, t, now_s=0.0)
+    # Three wait for poses, one more than max_pending: the oldest goes out unposed (the caller counts it).
+    assert [f.scan for f in assembler.pop_ready(until(50 * MS), now_s=0.0)] == [1]
     assert [f.scan for f in assembler.pop_ready(until(250 * MS), now_s=0.0)] == [2]
+
+
+def test_a_camera_that_cannot_keep_up_never_holds_scans_back_beyond_max_pending():
+    assembler = ScanAssembler(["front"], slop_s=0.05, timeout_s=60.0, max_pending=3)
+    for t in range(1, 6):
+        assembler.add_scan(t * 100 * MS, t, now_s=0.0)
+    ready = assembler.pop_ready(until(10**12), now_s=0.0)
+    assert [f.scan for f in ready] == [1, 2] and all(f.views == {} for f in ready)
+    assembler.add_view("front", 302 * MS, "f3")
+    assert [(f.scan, f.views) for f in assembler.pop_ready(until(10**12), now_s=0.0)] == [(3, {"front": (302 * MS, "f3")})]
 
 
 def test_after_time_jumps_back_only_the_previous_pass_is_forgotten():

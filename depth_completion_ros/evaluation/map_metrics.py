@@ -9,6 +9,8 @@ Real data has no survey: there a map is scored against a reference map of the sa
 
 from __future__ import annotations
 
+import hashlib
+import json
 from pathlib import Path
 
 import numpy as np
@@ -34,10 +36,24 @@ def ground_truth_positions(gt_dir: Path, rate_hz: float = 5.0) -> np.ndarray:
 
 
 def ground_truth_occupancy(gt_dir: Path, config, progress: bool = True) -> OccupancyMap:
-    """The dense ground-truth map of a simulated bag at a map configuration (for several maps of the
-    same bag and resolution, build it once)."""
-    world = trimesh.load(Path(gt_dir) / "world.ply", force="mesh", process=False)
-    return ground_truth_map(Raycaster(world), ground_truth_positions(gt_dir), config, progress=progress)
+    """The dense ground-truth map of a simulated bag at a map configuration. It takes minutes, so it
+    is kept in GT_DIR/cache/, keyed by the configuration, the positions and the world mesh."""
+    gt_dir = Path(gt_dir)
+    positions = ground_truth_positions(gt_dir)
+    settings = {k: v for k, v in config.to_dict().items() if k != "threads"}  # threads change no voxel
+    key = hashlib.sha256(json.dumps(settings, sort_keys=True).encode() + positions.tobytes()
+                         + (gt_dir / "world.ply").read_bytes()).hexdigest()[:16]
+    cached = gt_dir / "cache" / f"ground_truth_{key}.npz"
+    if cached.is_file():
+        try:
+            return OccupancyMap.load(cached)
+        except ValueError:  # a damaged cache file: build it again
+            cached.unlink()
+    world = trimesh.load(gt_dir / "world.ply", force="mesh", process=False)
+    gt = ground_truth_map(Raycaster(world), positions, config, progress=progress)
+    cached.parent.mkdir(exist_ok=True)
+    gt.save(cached)  # atomic
+    return gt
 
 
 def evaluate_map(occ_map: OccupancyMap, gt_dir: Path, progress: bool = True, gt: OccupancyMap | None = None) -> dict:

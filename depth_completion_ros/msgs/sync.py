@@ -97,8 +97,10 @@ class ScanAssembler:
 
     A scan is ready, oldest first, once every camera has either sent its view or sent a view newer
     than the scan (the completion node skipped it to keep up), and the poses reach every stamp it
-    needs; after `timeout_s` it goes with what it has. Views that arrive before their scan wait in a
-    short per-camera queue; views for a scan already handed out are late and are counted by the caller.
+    needs; after `timeout_s`, or when more than `max_pending` scans wait behind it, it goes with what
+    it has (a scan is never held back for a camera that cannot keep up). Views that arrive before
+    their scan wait in a short per-camera queue; views for a scan already handed out are late and are
+    counted by the caller.
     """
 
     def __init__(self, cameras: list[str], slop_s: float, timeout_s: float, max_pending: int = 10):
@@ -123,8 +125,8 @@ class ScanAssembler:
             self.newest_view_ns[camera] = max((item[0] for item in self.early[camera]), default=None)
         self.last_out_ns = None
 
-    def add_scan(self, stamp_ns: int, scan, now_s: float) -> list[PendingScan]:
-        """Queue a scan; returns the scans pushed out because more than `max_pending` wait."""
+    def add_scan(self, stamp_ns: int, scan, now_s: float):
+        """Queue a scan (with any of its views that came first)."""
         frame = PendingScan(stamp_ns, scan, now_s)
         for camera, queue in self.early.items():
             for item in list(queue):
@@ -132,10 +134,6 @@ class ScanAssembler:
                     self._attach(frame, camera, item)
                     queue.remove(item)
         self.pending.append(frame)
-        dropped = []
-        while len(self.pending) > self.max_pending:
-            dropped.append(self.pending.popleft())
-        return dropped
 
     def add_view(self, camera: str, stamp_ns: int, view) -> bool:
         """Attach a camera's view to its scan; returns False if that scan was already handed out."""
@@ -165,7 +163,7 @@ class ScanAssembler:
         ready = []
         while self.pending:
             frame = self.pending[0]
-            timed_out = now_s - frame.arrived_s >= self.timeout_s
+            timed_out = now_s - frame.arrived_s >= self.timeout_s or len(self.pending) > self.max_pending
             posed = all(poses_cover(s) for s in (frame.stamp_ns, *(s for s, _ in frame.views.values())))
             if not timed_out and not (self._settled(frame) and posed):
                 break

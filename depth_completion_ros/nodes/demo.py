@@ -24,7 +24,7 @@ INPUTS = ("raw16", "raw64", "completed")
 LABELS = {"raw16": "raw 16 beams", "raw64": "raw 64 beams", "completed": "16 beams + completed depth, 3 cameras"}
 MAP_KEYS = ("accuracy_m", "completeness_m3", "correct_free_m3", "incorrect_free_pct", "free_m3", "gt_free_m3",
             "gt_occupied_m3", "map_memory_mb")
-Z_BAND_M = (-0.25, 0.15)  # the robot's centre around the start's height, as in the README's planning runs
+Z_BAND_M = (-0.25, 0.15)  # the robot's centre from below the lower to above the higher of start and goal
 FIG5_CAMERA = "/camera/infra1"
 
 
@@ -65,7 +65,7 @@ def run(args) -> int:
             shutil.copy2(args.out / "completed" / name, args.out / f"completed_{name}")
         frames_figure(args, gt_dir)
     write_report(args, report, time.monotonic() - t0)
-    print(f"demo: {args.out / 'report.md'} ({time.monotonic() - t0:.0f} s)")
+    print(f"demo: {args.out / 'report.md'} ({time.monotonic() - t0:.0f} s)", flush=True)
     return 0
 
 
@@ -77,14 +77,19 @@ def ensure_bag(args) -> Path:
 
     gt_dir = args.bag / "ground_truth"
     if (args.bag / "metadata.yaml").is_file() and (gt_dir / "planning_queries.yaml").is_file():
-        print(f"demo: reusing {args.bag}")
+        print(f"demo: reusing {args.bag}", flush=True)
         return gt_dir
     if args.bag.exists():  # an interrupted simulation
         shutil.rmtree(args.bag)
-    print(f"demo: simulating {args.duration:.0f} s of the maths3cam campus, seed {args.seed}, cameras at 5 Hz")
+    print(f"demo: simulating {args.duration:.0f} s of the maths3cam campus, seed {args.seed}, cameras at 5 Hz", flush=True)
     bag = simulate(args.bag, get_rig("maths3cam"), args.seed, args.duration, "mcap", camera_rate=5.0)
     write_contact_sheet(bag, load_calibration(gt_dir), args.out / "contact_sheet.png")
     return gt_dir
+
+
+def z_band(query: dict) -> tuple[float, float]:
+    heights = (query["start"][2], query["goal"][2])
+    return min(heights) + Z_BAND_M[0], max(heights) + Z_BAND_M[1]
 
 
 def graph_run(args, kind: str, query: dict) -> dict:
@@ -94,11 +99,12 @@ def graph_run(args, kind: str, query: dict) -> dict:
 
     from ..bagio.reader import open_bag
     from .graph_session import GraphSession
+    from .launch import shared_parameters
 
     run_dir = args.out / kind
     saved = run_dir / "run.json"
     if saved.is_file() and (run_dir / "map.npz").is_file() and not args.fresh:
-        print(f"demo: reusing the {kind} graph run in {run_dir}")
+        print(f"demo: reusing the {kind} graph run in {run_dir}", flush=True)
         return json.loads(saved.read_text())
     if run_dir.exists():
         shutil.rmtree(run_dir)
@@ -106,11 +112,14 @@ def graph_run(args, kind: str, query: dict) -> dict:
     record = args.out / "graph_completed" if kind == "completed" else None
     if record is not None and record.exists():
         shutil.rmtree(record)
+    shared = shared_parameters(args.config)
     with open_bag(args.bag) as reader:
-        scans = int(round(reader.duration * 1e-9 * 5.0))
+        lidar = sum(c.msgcount for c in reader.connections if c.topic == shared["lidar_topic"])
+    scans = -(-lidar // int(shared.get("every_nth_scan", 1)))
     start, goal = np.asarray(query["start"]), np.asarray(query["goal"])
+    z_min, z_max = z_band(query)
     params = (f"robot_radius:={args.robot_radius}", f"time_budget:={args.time_budget}", "use_z_band:=true",
-              f"z_min:={start[2] + Z_BAND_M[0]:.3f}", f"z_max:={start[2] + Z_BAND_M[1]:.3f}")
+              f"z_min:={z_min:.3f}", f"z_max:={z_max:.3f}")
     t0 = time.monotonic()
     with tqdm(total=scans, desc=f"graph {kind}", unit="scan") as bar, \
             GraphSession(args.config, args.bag, kind, run_dir, record=record, params=params,
@@ -122,13 +131,14 @@ def graph_run(args, kind: str, query: dict) -> dict:
         graph.save_map()
         frames = graph.integrated
     length = float(np.linalg.norm(np.diff(waypoints, axis=0), axis=1).sum()) if len(waypoints) > 1 else None
+    said = [line.split("plan_path: ", 1)[1] for line in (run_dir / "graph.log").read_text().splitlines() if "plan_path: " in line]
     result = {"input": kind, "frames_integrated": frames, "graph_s": round(mapped_s, 1),
               "graph_frames_per_s": round(frames / mapped_s, 3), "plan_found": bool(len(waypoints)),
-              "plan_length_m": length, "waypoints": waypoints.round(4).tolist(),
+              "plan_length_m": length, "planner_said": said[-1] if said else "", "waypoints": waypoints.round(4).tolist(),
               "recorded": getattr(graph, "recorded", {})}
     saved.write_text(json.dumps(result, indent=1))
     print(f"demo: {kind}: {frames} scans in {mapped_s:.0f} s; passage "
-          f"{'found, %.2f m' % length if length else 'not found'}")
+          f"{'found, %.2f m' % length if length else 'not found'}", flush=True)
     return result
 
 
@@ -149,19 +159,19 @@ def score_and_plot(args, gt_dir: Path, query: dict, runs: dict) -> dict:
             metrics = json.loads(cached.read_text())
         else:
             if gt is None:
-                print("demo: the dense ground-truth map (once for all maps)")
+                print("demo: the dense ground-truth map (once for all maps)", flush=True)
                 gt = ground_truth_occupancy(gt_dir, occ_map.config)
             metrics = evaluate_map(occ_map, gt_dir, gt=gt)
             cached.write_text(json.dumps(metrics, indent=1))
         run = runs[kind]
         report[kind] = {**{k: metrics[k] for k in MAP_KEYS}, "plan_found": run["plan_found"],
-                        "plan_length_m": run["plan_length_m"], "graph_frames_per_s": run["graph_frames_per_s"]}
-        space = SafeSpace.from_map(occ_map, args.robot_radius, z_range=(start[2] + Z_BAND_M[0], start[2] + Z_BAND_M[1]))
+                        "plan_length_m": run["plan_length_m"], "planner_outcome": run.get("planner_said", "").split(":", 1)[0],
+                        "graph_frames_per_s": run["graph_frames_per_s"]}
+        space = SafeSpace.from_map(occ_map, args.robot_radius, z_range=z_band(query))
         waypoints = np.asarray(run["waypoints"]).reshape(-1, 3)
-        outcome = "found" if run["plan_found"] else "no_path"
-        message = (f"plan_path: {len(waypoints)} waypoints, {run['plan_length_m']:.2f} m" if run["plan_found"]
-                   else "plan_path returned an empty plan (see graph.log)")
-        plot_plan(space, PlanResult(outcome, message, waypoints, start=list(start), goal=list(goal)),
+        said = run.get("planner_said", "")
+        outcome = "found" if run["plan_found"] else said.split(":", 1)[0] or "no_path"
+        plot_plan(space, PlanResult(outcome, f"plan_path: {said}", waypoints, start=list(start), goal=list(goal)),
                   args.out / f"topdown_{kind}.png", f"{LABELS[kind]}: the {args.query} query through plan_path")
     return report
 
@@ -179,7 +189,7 @@ def frames_figure(args, gt_dir: Path):
             by_stamp.setdefault(stamp_to_ns(msg.header.stamp), {})[topics[topic]] = image_to_array(msg)
     complete = sorted(s for s, f in by_stamp.items() if len(f) == len(topics))
     if not complete:
-        print("demo: the recording holds no complete camera frame; no Fig. 5")
+        print("demo: the recording holds no complete camera frame; no Fig. 5", flush=True)
         return
     stamps = np.load(gt_dir / "depth" / "stamps_ns.npy")
     gt_depth = np.load(gt_dir / "depth" / "front.npy", mmap_mode="r")
@@ -200,7 +210,7 @@ def write_report(args, report: dict, took_s: float):
     rows = ["| map | accuracy (m) | completeness (m³) | correct free (m³) | incorrect free (%) | passage through plan_path | graph frames/s |",
             "|---|---|---|---|---|---|---|"]
     for kind, r in report.items():
-        plan = f"found, {r['plan_length_m']:.2f} m" if r["plan_found"] else "not found"
+        plan = f"found, {r['plan_length_m']:.2f} m" if r["plan_found"] else f"not found ({r['planner_outcome']})"
         rows.append(f"| {LABELS[kind]} | {r['accuracy_m']:.3f} | {r['completeness_m3']:.1f} | {r['correct_free_m3']:.1f} | "
                     f"{r['incorrect_free_pct']:.2f} | {plan} | {r['graph_frames_per_s']:.2f} |")
     ratio = ""

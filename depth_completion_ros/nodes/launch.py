@@ -117,6 +117,10 @@ def calibration_overrides(calibration: Path, params: dict) -> dict:
 def run(args) -> int:
     from .common import use_graph_transport
 
+    # Ctrl-C, and SIGTERM from a supervisor, stop the graph cleanly; a launcher started in the
+    # background inherits SIGINT ignored, so the handler is set, not assumed.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, signal.default_int_handler)
     use_graph_transport()  # for the node processes and this one alike
     nodes, ros_args = plan_graph(args)
     print(f"dcr launch: {', '.join(nodes)} ({'one process' if args.single_process else 'one process each'})", flush=True)

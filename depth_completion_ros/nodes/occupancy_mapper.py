@@ -40,6 +40,9 @@ from ..sensors.se3 import PoseBuffer
 from .common import (LATCHED_QOS, POSE_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics,
                      declare_parameters, run_in_background, spin)
 
+MAX_BACKLOG = 3  # ready scans beyond which the older are fused without their views (above lockstep's window)
+MAX_BACKLOG_SCANS = 20  # ready scans beyond which the oldest are dropped (4 s of the 5 Hz lidar)
+
 PARAMETERS = {
     **RIG_PARAMETERS,
     "lidar_model": ("os1-64", f"the lidar's beam layout: {sorted(LIDARS)}"),
@@ -132,8 +135,7 @@ class OccupancyMapper(Node):
                                                               "waiting scans dropped, the map is kept")
                 self.assembler.forget_after(stamp)
             self.last_scan_ns = stamp
-            for dropped in self.assembler.add_scan(stamp, (xyz, rings), time.monotonic()):
-                self.diagnostics.count("scans_dropped")
+            self.assembler.add_scan(stamp, (xyz, rings), time.monotonic())
             self.lock.notify()
 
     def on_info(self, ns: str, msg: CameraInfo):
@@ -171,6 +173,9 @@ class OccupancyMapper(Node):
 
     # ------------------------------------------------------------------ fusion (worker thread)
     def integrate_loop(self):
+        """Fuse ready scans in stamp order. Behind by more than MAX_BACKLOG scans (realtime input faster
+        than this computer maps), the older ones are fused from the lidar alone, which is cheap, and
+        beyond MAX_BACKLOG_SCANS the oldest are dropped: the map keeps up with the lidar first."""
         while self.running:
             with self.lock:
                 frames = self.assembler.pop_ready(self.poses.covers, time.monotonic())
@@ -178,9 +183,17 @@ class OccupancyMapper(Node):
                     self.lock.wait(timeout=0.05)
                     continue
                 posed = [self.pose_frame(frame) for frame in frames]
-            for frame, poses in zip(frames, posed):
-                if poses is not None:
-                    self.fuse(frame, *poses)
+            if len(frames) > MAX_BACKLOG_SCANS:
+                self.diagnostics.count("scans_dropped", len(frames) - MAX_BACKLOG_SCANS)
+                frames, posed = frames[-MAX_BACKLOG_SCANS:], posed[-MAX_BACKLOG_SCANS:]
+            for i, (frame, poses) in enumerate(zip(frames, posed)):
+                if poses is None:
+                    continue
+                T_world_lidar, T_world_cams = poses
+                if len(frames) - i > MAX_BACKLOG and T_world_cams:
+                    self.diagnostics.count("views_skipped_behind", len(T_world_cams))
+                    T_world_cams = {}
+                self.fuse(frame, T_world_lidar, T_world_cams)
 
     def pose_frame(self, frame):
         """(T_world_lidar, {ns: T_world_cam}) of a frame, or None (counted) if the odometry misses it."""

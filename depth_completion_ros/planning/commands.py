@@ -41,7 +41,8 @@ def register(sub: argparse._SubParsersAction):
     p.add_argument("--goal-tolerance", type=float, default=0.0, help="move an invalid goal up to this far")
     p.add_argument("--start-tolerance", type=float, default=0.0, help="move an invalid start up to this far")
     p.add_argument("--z-band", type=_band, help="LOW,HIGH: the robot's centre stays within this band of heights "
-                                                "relative to the start (ground robots), e.g. -0.3,0.5")
+                                                "from LOW below the lower to HIGH above the higher of start and goal "
+                                                "(ground robots), e.g. -0.3,0.5")
     p.add_argument("--resolution", type=float, help="planning cell (a multiple of the map's voxel; default the voxel)")
     p.add_argument("--unknown-is-free", action="store_true", help="treat unknown space as free (for comparison)")
     p.add_argument("--json", type=Path, help="write the result here")
@@ -73,7 +74,8 @@ def _plan(args) -> int:
         raise ValueError(f"--runs must be >= 1, got {args.runs}")
     occ_map = OccupancyMap.load(args.map / "map.npz" if args.map.is_dir() else args.map)
     t0 = time.perf_counter()
-    z_range = None if args.z_band is None else (start[2] + args.z_band[0], start[2] + args.z_band[1])
+    z_range = None if args.z_band is None else (min(start[2], goal[2]) + args.z_band[0],
+                                                max(start[2], goal[2]) + args.z_band[1])
     space = SafeSpace.from_map(occ_map, args.robot_radius, resolution=args.resolution,
                                unknown_is_free=args.unknown_is_free, z_range=z_range)
     build_s = time.perf_counter() - t0
