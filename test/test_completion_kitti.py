@@ -3,6 +3,7 @@
 import json
 
 import numpy as np
+import pytest
 import yaml
 
 from depth_completion_ros.cli import main as dcr
@@ -134,3 +135,69 @@ def test_real_dataset_holds_held_out_and_accumulated_truth_inside_its_split(kitt
     both = (accumulated > 0) & (held_out > 0)
     assert np.all(accumulated[both] <= held_out[both] + 1e-4)  # the nearest return wins each pixel
     assert np.median(np.abs(accumulated[both] - held_out[both])) < 0.05  # the poses register the scans
+
+
+def test_import_kitti_reads_kittis_own_layout_with_its_timestamps_and_oxts_poses(kitti_sample_dir, tmp_path):
+    """The sample laid out as KITTI publishes a drive, with OXTS fixes made from the KISS-ICP poses by
+    inverting the devkit's Mercator projection here: the imported bag has those poses and stamps."""
+    from scipy.spatial.transform import Rotation
+
+    from depth_completion_ros.bagio.kitti import EARTH_RADIUS_M, KittiDrive
+    from depth_completion_ros.bagio.poses import read_poses_csv
+
+    n = 6
+    calib = yaml.safe_load((kitti_sample_dir / "calib.yaml").read_text())
+    date = tmp_path / "2011_09_26"
+    drive = date / "2011_09_26_drive_0001_sync"
+    for sub, ext in (("image_02", "png"), ("velodyne_points", "bin")):
+        (drive / sub / "data").mkdir(parents=True)
+        for i in range(n):
+            (drive / sub / "data" / f"{i:010d}.{ext}").symlink_to(kitti_sample_dir / sub / f"{i:010d}.{ext}")
+
+    def numbers(a):
+        return " ".join(f"{v:.17g}" for v in np.ravel(a))
+
+    T_cam0_velo = np.asarray(calib["T_cam0_velo"], float).reshape(4, 4)
+    (date / "calib_cam_to_cam.txt").write_text(
+        f"calib_time: 09-Jan-2012 13:57:47\nS_rect_02: {numbers(calib['image_size'])}\n"
+        f"R_rect_00: {numbers(calib['R_rect_00'])}\nP_rect_02: {numbers(calib['P_rect_02'])}\n")
+    (date / "calib_velo_to_cam.txt").write_text(f"calib_time: 15-Mar-2012 11:37:16\nR: {numbers(T_cam0_velo[:3, :3])}\n"
+                                                f"T: {numbers(T_cam0_velo[:3, 3])}\n")
+    T_velo_imu = np.eye(4)
+    T_velo_imu[:3, :3] = Rotation.from_euler("xyz", [0.01, -0.02, 0.015]).as_matrix()
+    T_velo_imu[:3, 3] = [-0.81, 0.32, -0.80]
+    (date / "calib_imu_to_velo.txt").write_text(f"R: {numbers(T_velo_imu[:3, :3])}\nT: {numbers(T_velo_imu[:3, 3])}\n")
+    stamps = np.datetime64("2011-09-26T13:02:25.964389445", "ns").astype(np.int64) + np.arange(n) * 103_700_000
+    (drive / "velodyne_points" / "timestamps.txt").write_text(
+        "\n".join(str(np.datetime64(int(s), "ns")).replace("T", " ") for s in stamps) + "\n")
+
+    rows = np.loadtxt(kitti_sample_dir / "poses_kissicp.csv", delimiter=",", comments="#")[:n]
+    lidar = np.tile(np.eye(4), (n, 1, 1))
+    lidar[:, :3, :3] = Rotation.from_quat(rows[:, 4:8]).as_matrix()
+    lidar[:, :3, 3] = rows[:, 1:4]
+    lidar = np.linalg.inv(lidar[0]) @ lidar
+    imu = np.linalg.inv(T_velo_imu) @ lidar @ T_velo_imu  # IMU poses relative to the first
+    lat0, lon0, alt0 = 49.011, 8.4227, 112.0
+    scale = np.cos(np.deg2rad(lat0))
+    world0 = np.eye(4)
+    world0[:3, :3] = Rotation.from_euler("ZYX", [0.7, 0.01, -0.02]).as_matrix()
+    world0[:3, 3] = [scale * EARTH_RADIUS_M * np.deg2rad(lon0),
+                     scale * EARTH_RADIUS_M * np.log(np.tan(np.deg2rad(90 + lat0) / 2)), alt0]
+    (drive / "oxts" / "data").mkdir(parents=True)
+    for i, T in enumerate(world0 @ imu):
+        lon = np.rad2deg(T[0, 3] / (scale * EARTH_RADIUS_M))
+        lat = np.rad2deg(2 * np.arctan(np.exp(T[1, 3] / (scale * EARTH_RADIUS_M)))) - 90
+        yaw, pitch, roll = Rotation.from_matrix(T[:3, :3]).as_euler("ZYX")
+        (drive / "oxts" / "data" / f"{i:010d}.txt").write_text(numbers([lat, lon, T[2, 3], roll, pitch, yaw] + [0.0] * 24))
+
+    official, sample = KittiDrive(drive), KittiSample(kitti_sample_dir)
+    assert len(official) == n
+    np.testing.assert_array_equal(official.camera.P, sample.camera.P)
+    np.testing.assert_allclose(official.T_cam_lidar, sample.T_cam_lidar, atol=1e-12)
+    assert dcr(["import-kitti", "--raw", str(drive), "--out", str(tmp_path / "bag")]) == 0
+    poses = read_poses_csv(tmp_path / "bag" / "ground_truth" / "registered_poses.csv")
+    np.testing.assert_array_equal(poses.stamps_ns, stamps)
+    np.testing.assert_allclose(poses.at(stamps), lidar, atol=1e-6)
+    (drive / "velodyne_points" / "timestamps.txt").write_text("2011-09-26 13:02:25.9\n")
+    with pytest.raises(ValueError, match="1 timestamps for 6 scans"):
+        KittiDrive(drive)

@@ -21,13 +21,16 @@ def register(sub: argparse._SubParsersAction):
     p = sub.add_parser("import-kitti", help="write a KITTI raw drive (velodyne_points, image_02, calibration) as a bag",
                        description="Writes the drive with the topics and types of the simulated kitti rig: a "
                                    "ring-tagged PointCloud2 (x, y, z, intensity, ring), mono8 Image and CameraInfo "
-                                   "of image_02, and Odometry of the lidar from a poses file, plus ground_truth/ "
-                                   "(calibration.yaml, registered_poses.csv), at 10 Hz.")
-    p.add_argument("--raw", type=Path, required=True, help="drive directory (calib.yaml, image_02/, velodyne_points/)")
+                                   "of image_02, and Odometry of the lidar from a poses file or OXTS, plus ground_truth/ "
+                                   "(calibration.yaml, registered_poses.csv), at the drive's timestamps (else 10 Hz).")
+    p.add_argument("--raw", type=Path, required=True,
+                   help="drive directory: the sample's layout (calib.yaml, image_02/, velodyne_points/) or KITTI's "
+                        "own (a *_sync folder: image_02/data/, velodyne_points/data/ and timestamps.txt, oxts/data/, "
+                        "calib_*.txt beside it or in the date folder)")
     p.add_argument("--out", type=Path, required=True, help="bag directory to create, e.g. bags/kitti_real")
     p.add_argument("--poses", type=Path,
                    help="lidar poses: frame,x,y,z,qx,qy,qz,qw rows or an NCD registered_poses.csv "
-                        "(default RAW/poses_kissicp.csv)")
+                        "(default RAW/poses_kissicp.csv, else the drive's OXTS)")
     p.add_argument("--frames", type=_frames, help="first-last frame to import, e.g. 20-39 (default all)")
     p.add_argument("--format", default="mcap", choices=BAG_FORMATS)
     p.set_defaults(func=_import_kitti)
@@ -40,7 +43,7 @@ def register(sub: argparse._SubParsersAction):
     )
     p.add_argument("--raw", type=Path, required=True, help="KITTI drive directory (calib.yaml, image_02/, velodyne_points/)")
     p.add_argument("--frames", type=_frames, required=True, help="first-last frame, e.g. 0-19")
-    p.add_argument("--poses", type=Path, help="lidar poses (default RAW/poses_kissicp.csv)")
+    p.add_argument("--poses", type=Path, help="lidar poses (default RAW/poses_kissicp.csv, else the drive's OXTS)")
     p.add_argument("--out", type=Path, required=True)
     p.set_defaults(func=_dataset_kitti)
 
@@ -48,16 +51,13 @@ def register(sub: argparse._SubParsersAction):
 def _import_kitti(args) -> int:
     from .kitti import import_kitti
 
-    poses = args.poses or args.raw / "poses_kissicp.csv"
-    if not poses.is_file():
-        raise FileNotFoundError(f"{poses} not found: give the drive's lidar poses with --poses (OXTS is not read)")
-    print(f"wrote {import_kitti(args.raw, args.out, poses, args.format, args.frames)}")
+    print(f"wrote {import_kitti(args.raw, args.out, args.poses, args.format, args.frames)}")
     return 0
 
 
 def _dataset_kitti(args) -> int:
     from ..completion.kitti_sample import export_kitti_dataset
 
-    out = export_kitti_dataset(args.raw, args.out, args.frames, args.poses or args.raw / "poses_kissicp.csv")
+    out = export_kitti_dataset(args.raw, args.out, args.frames, args.poses)
     print(f"wrote {out / 'manifest.json'}")
     return 0

@@ -33,13 +33,13 @@ class KittiSample(KittiDrive):
         return image, sparse, held_out
 
 
-def export_kitti_dataset(raw: Path, out: Path, frames: range, poses_csv: Path, window: int = ACCUMULATED_HALF_WINDOW) -> Path:
+def export_kitti_dataset(raw: Path, out: Path, frames: range, poses_csv: Path | None = None,
+                         window: int = ACCUMULATED_HALF_WINDOW) -> Path:
     """A `dcr dataset` directory of real frames for training and choosing on: image, sparse16 (every
     4th ring), depth64 (the other 48 rings of the frame: held-out real returns, never the input) and
     accumulated (those plus every ring of the scans within `window` frames, moved with the poses,
     as NCD's and KITTI's own depth benchmarks accumulate). Only frames inside `frames` are
     accumulated, so a split's targets hold no return of another split's scans."""
-    from ..bagio.kitti import read_frame_poses
     from ..sensors import invert, transform_points
 
     sample = KittiSample(raw)
@@ -49,7 +49,7 @@ def export_kitti_dataset(raw: Path, out: Path, frames: range, poses_csv: Path, w
     out = Path(out)
     if (out / "manifest.json").exists():
         raise ValueError(f"{out} already holds a dataset; remove it or choose another --out")
-    poses = read_frame_poses(poses_csv, len(sample))
+    poses = sample.lidar_poses(poses_csv)
     shard = out / "shard_000"
     shard.mkdir(parents=True, exist_ok=True)
     shape = (len(frames), *sample.camera.shape)
