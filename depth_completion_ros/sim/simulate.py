@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import trimesh
+from numba import njit
 from numpy.lib.format import open_memmap
 from scipy.spatial import cKDTree
 from tqdm import tqdm
@@ -93,6 +94,30 @@ def simulate(out: Path, rig: Rig, seed: int, duration: float, fmt: str, style: s
     return bag_dir
 
 
+@njit(cache=True, nogil=True)
+def _rays_to_trace(pts, normals, stations, station_of, seen, radius):
+    """For each point not yet seen: the ray from its station, if within `radius` and the face turns
+    towards the station (indices, origins, unit directions, distances), in one pass."""
+    todo = np.empty(len(pts), np.int64)
+    origin = np.empty((len(pts), 3), np.float32)
+    direction = np.empty((len(pts), 3), np.float32)
+    dist = np.empty(len(pts), np.float64)
+    m = 0
+    for i in range(len(pts)):
+        if seen[i]:
+            continue
+        s = stations[station_of[i]]
+        rx, ry, rz = pts[i, 0] - s[0], pts[i, 1] - s[1], pts[i, 2] - s[2]
+        d = np.sqrt(rx * rx + ry * ry + rz * rz)
+        if not 0 < d <= radius or rx * normals[i, 0] + ry * normals[i, 1] + rz * normals[i, 2] >= 0:
+            continue
+        todo[m], dist[m] = i, d
+        origin[m, 0], origin[m, 1], origin[m, 2] = s[0], s[1], s[2]
+        direction[m, 0], direction[m, 1], direction[m, 2] = rx / d, ry / d, rz / d
+        m += 1
+    return todo[:m], origin[:m], direction[:m], dist[:m]
+
+
 def _visible(seq: Sequence, stations: np.ndarray, pts: np.ndarray, normals: np.ndarray, radius: float,
              nearest: int, chunk: int = 20_000_000) -> np.ndarray:
     """Whether a ray from one of the `nearest` stations (tried nearest first) of each point reaches
@@ -107,14 +132,10 @@ def _visible(seq: Sequence, stations: np.ndarray, pts: np.ndarray, normals: np.n
         order = order.reshape(-1, nearest)
         p, n, part_seen = pts[part], normals[part], seen[part]
         for rank in range(nearest):
-            todo = np.flatnonzero(~part_seen)
-            origin = stations[order[todo, rank]]
-            ray = p[todo] - origin
-            dist = np.linalg.norm(ray, axis=1)
-            facing = (dist <= radius) & (np.einsum("ij,ij->i", ray, n[todo]) < 0)
-            todo, origin, ray, dist = todo[facing], origin[facing], ray[facing], dist[facing]
+            todo, origin, direction, dist = _rays_to_trace(p, n, stations, np.ascontiguousarray(order[:, rank]),
+                                                           part_seen, radius)
             if len(todo):
-                part_seen[todo] = seq.raycaster.distances(origin, ray / dist[:, None]) >= dist - 0.01
+                part_seen[todo] = seq.raycaster.distances(origin, direction) >= dist - 0.01
         seen[part] = part_seen
     return seen
 
