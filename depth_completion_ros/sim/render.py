@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -15,21 +17,31 @@ from .textures import albedo
 SKY_DEPTH = 256.0  # metres, the sky value of Virtual KITTI's depth maps
 
 
+PARALLEL_RAYS = 100_000  # casts of more rays than this are split over the CPUs (Embree frees the GIL)
+
+
 class Raycaster:
-    """First-hit ray casting against a triangle mesh (Embree via embreex)."""
+    """First-hit ray casting against a triangle mesh (Embree via embreex), on every CPU for large casts."""
 
     def __init__(self, mesh):
         self._scene = rtcore_scene.EmbreeScene()
         TriangleMesh(self._scene, np.ascontiguousarray(mesh.triangles, dtype=np.float32))
         self.face_normals = np.asarray(mesh.face_normals, dtype=np.float32)
+        self._threads = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+        self._pool = ThreadPoolExecutor(self._threads) if self._threads > 1 else None
 
     def cast(self, origins: np.ndarray, directions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Distance along unit `directions` (inf on a miss) and the face hit (-1 on a miss)."""
         directions = np.ascontiguousarray(directions, dtype=np.float32).reshape(-1, 3)
         origins = np.ascontiguousarray(np.broadcast_to(origins, directions.shape), dtype=np.float32)
-        hit = self._scene.run(origins, directions, output=1)
-        face = hit["primID"].astype(np.int64)
-        t = np.where(face >= 0, hit["tfar"], np.inf).astype(np.float32)
+        if self._pool is None or len(directions) < PARALLEL_RAYS:
+            hits = [self._scene.run(origins, directions, output=1)]
+        else:
+            bounds = np.linspace(0, len(directions), self._threads + 1).astype(int)
+            hits = list(self._pool.map(lambda ab: self._scene.run(origins[ab[0]:ab[1]], directions[ab[0]:ab[1]], output=1),
+                                       zip(bounds[:-1], bounds[1:])))
+        face = np.concatenate([h["primID"] for h in hits]).astype(np.int64)
+        t = np.where(face >= 0, np.concatenate([h["tfar"] for h in hits]), np.inf).astype(np.float32)
         return t, face
 
     def distances(self, origins: np.ndarray, directions: np.ndarray) -> np.ndarray:
