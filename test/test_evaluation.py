@@ -161,3 +161,29 @@ def test_ground_truth_is_built_once_per_configuration_and_again_when_damaged(raw
         path.write_bytes(path.read_bytes()[:100])  # cut short
     rebuilt = ground_truth_occupancy(bag.ground_truth, config, progress=False)
     np.testing.assert_array_equal(rebuilt.occupied_voxels(), first.occupied_voxels())
+
+
+def test_dcr_experiments_writes_every_table_from_dcr_commands_and_reuses_them(simulated_bags, tmp_path):
+    bag = simulated_bags["mcap"]  # maths3cam: three cameras
+    assert main(["dataset", "--out", str(tmp_path / "campus_test"), "--rig", "ncd", "--seeds", "100", "--samples", "2"]) == 0
+    args = ["experiments", "--out", str(tmp_path / "reports"), "--work", str(tmp_path / "work"), "--bag", str(bag.root),
+            "--campus-test", str(tmp_path / "campus_test"), "--kitti", str(tmp_path / "no_kitti"),
+            "--kitti-test", str(tmp_path / "no_kitti_test"), "--rhos", "2,1000", "--plan-runs", "2", "--skip-runtime"]
+    assert main(args) == 0
+    results = json.loads((tmp_path / "reports" / "experiments.json").read_text())
+    assert set(results["table_1"]["campus"]) >= {"linear", "ipbasic", "default"}
+    assert results["table_1"]["campus"]["default"]["n_frames"] == 2 and "skipped" in results["table_1"]["kitti_real"]
+    maps = results["table_2"]
+    assert set(maps) == {"raw16", "raw64", "completed_mono", "completed_3cam"}
+    assert maps["completed_3cam"]["camera_frames"] == 3 * maps["completed_mono"]["camera_frames"] > 0
+    # The rho = 2 map of the ablation is built apart from Table II's and comes out the same.
+    assert results["rho_ablation"]["2.0"]["correct_free_m3"] == pytest.approx(maps["completed_3cam"]["correct_free_m3"], rel=1e-9)
+    assert results["rho_ablation"]["1000.0"]["free_m3"] >= results["rho_ablation"]["2.0"]["free_m3"]
+    assert all(0 <= p["success_rate"] <= 1 and p["runs"] == 2 for p in results["planning"].values())
+    assert all(isinstance(c["holds"], bool) for c in results["claims"]) and len(results["claims"]) >= 7
+    assert any(c.startswith("dcr map --bag") for c in results["commands"])
+    text = (tmp_path / "reports" / "experiments.md").read_text()
+    assert "Table II" in text and "rho_ablation.png" in text and (tmp_path / "reports" / "rho_ablation.png").is_file()
+    logs = sorted((tmp_path / "work" / "logs").iterdir())
+    assert main(args) == 0  # every step's output is there: nothing runs again
+    assert sorted((tmp_path / "work" / "logs").iterdir()) == logs

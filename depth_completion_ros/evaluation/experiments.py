@@ -50,6 +50,8 @@ def register(sub):
     p.add_argument("--campus-test", type=Path, default=Path("data/campus_test"), help="made if missing")
     p.add_argument("--kitti", type=Path, default=Path("../shared/kitti_raw_sample"), help="real KITTI (skipped if absent)")
     p.add_argument("--kitti-test", type=Path, default=Path("data/kitti_real_test"), help="made from --kitti if missing")
+    p.add_argument("--rhos", default=",".join(f"{r:g}" for r in RHOS), help="rho values of the ablation (1000: none)")
+    p.add_argument("--plan-runs", type=int, default=PLAN_RUNS, help="RRT* seeds per map")
     p.add_argument("--skip-runtime", action="store_true", help="leave out the runtime benchmarks")
     p.set_defaults(func=run)
 
@@ -61,7 +63,9 @@ class Steps:
         self.log_dir = log_dir
         self.commands: list[str] = []
 
-    def dcr(self, args: list, output: Path) -> Path:
+    def dcr(self, args: list, output: Path, exit_codes: tuple[int, ...] = (0,)) -> Path:
+        """Run `dcr ARGS` unless `output` exists; `exit_codes` are the exits that still mean a result
+        (`dcr plan` exits 1 when it found no path)."""
         args = [str(a) for a in args]
         self.commands.append(shlex.join(["dcr", *args]))
         if Path(output).exists():
@@ -73,7 +77,7 @@ class Steps:
         with open(log, "w") as f:
             done = subprocess.run([sys.executable, "-m", "depth_completion_ros.cli", *args], stdout=f,
                                   stderr=subprocess.STDOUT, env=dict(os.environ, PYTHONUNBUFFERED="1"))
-        if done.returncode != 0 or not Path(output).exists():
+        if done.returncode not in exit_codes or not Path(output).exists():
             raise ValueError(f"`dcr {shlex.join(args)}` failed (exit {done.returncode}); its log: {log}\n"
                              + "".join(log.read_text().splitlines(keepends=True)[-15:]))
         print(f"experiments:   done in {time.monotonic() - t0:.0f} s", flush=True)
@@ -91,10 +95,12 @@ def run(args) -> int:
     gt = args.bag / "ground_truth"
     results["table_1"] = table_1(args, steps, work)
     results["table_2"] = {key: map_step(steps, args.bag, gt, work / "maps" / key, extra) for key, extra in MAPS.items()}
+    rhos = [float(r) for r in args.rhos.split(",")]
     results["rho_ablation"] = {str(rho): map_step(steps, args.bag, gt, work / "maps" / f"rho_{rho:g}",
                                                   [*MAPS["completed_3cam"], "--rho", rho])
-                               for rho in RHOS}
-    results["planning"] = {key: plan_step(steps, gt, work / "maps" / key, work / "plan" / key) for key in MAPS}
+                               for rho in rhos}
+    results["planning"] = {key: plan_step(steps, gt, work / "maps" / key, work / "plan" / key, args.plan_runs)
+                           for key in MAPS}
     if not args.skip_runtime:
         results["runtime"] = runtime(steps, args.bag, work, results["table_2"])
     results["claims"] = claims(results)
@@ -150,9 +156,10 @@ def map_step(steps: Steps, bag: Path, gt: Path, map_dir: Path, extra: list) -> d
             "mean_scan_s": summary["mean_scan_s"], "mean_camera_s": summary["mean_camera_s"]}
 
 
-def plan_step(steps: Steps, gt: Path, map_dir: Path, out: Path) -> dict:
+def plan_step(steps: Steps, gt: Path, map_dir: Path, out: Path, runs: int) -> dict:
     report = read(steps.dcr(["plan", "--map", map_dir, "--query", "passage", "--gt", gt, "--z-band=-0.25,0.15",
-                             "--runs", PLAN_RUNS, "--json", f"{out}.json", "--plot", f"{out}.png"], Path(f"{out}.json")))
+                             "--runs", runs, "--json", f"{out}.json", "--plot", f"{out}.png"], Path(f"{out}.json"),
+                            exit_codes=(0, 1)))
     return {k: report.get(k) for k in ("success_rate", "runs", "mean_length_m", "outcome", "message", "checker_build_s")}
 
 
@@ -259,7 +266,7 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
     parts.append("## The ρ ablation (3 cameras)\n\n" + _table(["ρ", "accuracy m", "correct free m³", "incorrect free %"], [
         ["∞ (1000)" if float(rho) >= 1000 else rho, f"{r['accuracy_m']:.3f}", f"{r['correct_free_m3']:.1f}",
          f"{r['incorrect_free_pct']:.2f}"] for rho, r in results["rho_ablation"].items()]) + "\n\n![rho](rho_ablation.png)")
-    parts.append(f"## Planning: RRT* through the narrow passage, {PLAN_RUNS} seeds per map (robot radius 0.3 m, 5 s)\n\n" + _table(
+    parts.append(f"## Planning: RRT* through the narrow passage, {args.plan_runs} seeds per map (robot radius 0.3 m, 5 s)\n\n" + _table(
         ["map", "success", "mean length m", "checker build s", "first outcome"],
         [[MAP_LABELS[k], f"{r['success_rate']:.0%}", "-" if r["mean_length_m"] is None else f"{r['mean_length_m']:.2f}",
           f"{r['checker_build_s']:.2f}", r["outcome"]] for k, r in results["planning"].items()]))
