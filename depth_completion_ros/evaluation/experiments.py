@@ -242,8 +242,9 @@ def _table(header: list[str], rows: list[list[str]]) -> str:
 
 def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
     m = results["machine"]
-    parts = [f"# Experiments: the paper's tables on held-out data\n\nWritten by `dcr experiments --out {args.out}` in "
-             f"{took_s / 60:.0f} min (steps whose output was in `{args.work}` reused). Machine: {m['cpu']}, {m['cores']} cores, "
+    parts = [f"# Experiments: the paper's tables on held-out data\n\nWritten by `dcr experiments --out {args.out}`; this "
+             f"run took {took_s / 60:.0f} min, reusing every step whose output was already in `{args.work}` (each step's "
+             f"own log, with its time, is in `{args.work / 'logs'}`). Machine: {m['cpu']}, {m['cores']} cores, "
              f"{m['memory_gb']} GiB, Python {m['python']}, {m['gpu']}.\n\nHeld-out data: the campus bag `{args.bag}` "
              f"(`dcr simulate {shlex.join(HELD_OUT_BAG)}`; seed 201 was never used for training, tuning or tests), the campus "
              f"test world (seed 100, `dcr dataset {shlex.join(CAMPUS_TEST)}`) and the real KITTI frames {KITTI_TEST_FRAMES} "
