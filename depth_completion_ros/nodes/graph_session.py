@@ -139,6 +139,8 @@ class GraphSession:
         """Subscribe (serialised, no decoding) to every recorded topic once the graph has created it."""
         from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
+        from ..msgs import RclpyTypes
+
         wanted = set(RECORD_PERIOD_S) | set(FINAL_ONLY)
         deadline = time.monotonic() + 120
         subscribed = set()
@@ -150,7 +152,7 @@ class GraphSession:
                                      durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
                     msgtype = types[0]
                     self.node.create_subscription(
-                        _message_class(msgtype), topic,
+                        RclpyTypes.message_class(msgtype), topic,
                         lambda cdr, topic=topic, msgtype=msgtype: self.recorder.add(topic, msgtype, cdr), qos, raw=True)
                     subscribed.add(topic)
             time.sleep(0.2)
@@ -163,8 +165,8 @@ class GraphSession:
         self.integrated += 1
 
     def value(self, node: str, key: str) -> int | None:
-        raw = self.diagnostics.get(node, {}).get(key)
-        return None if raw is None else int(float(raw)) if "e" in raw or "." in raw else int(raw)
+        raw = self.diagnostics.get(node, {}).get(key)  # gauges are ints, published exactly as str(int)
+        return None if raw is None else int(raw)
 
     def _wait(self, what: str, condition, timeout_s: float, progress=None):
         deadline = time.monotonic() + timeout_s
@@ -228,9 +230,3 @@ class GraphSession:
         if not done.wait(timeout_s):
             raise TimeoutError(f"{client.srv_name} gave no answer within {timeout_s:.0f} s")
         return future.result()
-
-
-def _message_class(msgtype: str):
-    from ..msgs import RclpyTypes
-
-    return RclpyTypes.message_class(msgtype)
