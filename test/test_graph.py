@@ -217,17 +217,24 @@ def test_dcr_launch_fails_when_a_node_dies(simulated_bags, tmp_path):
     assert "publish_period must be positive" in done.stdout and "node(s) died: occupancy_mapper" in done.stderr
 
 
-def test_dcr_launch_started_with_sigint_ignored_still_stops_every_node_on_sigint_and_sigterm(simulated_bags):
-    """A launcher started in the background inherits SIGINT ignored; it must still take every node down."""
+def test_dcr_launch_started_with_sigint_ignored_still_stops_every_node_on_sigint_and_sigterm(simulated_bags, tmp_path):
+    """A launcher started in the background inherits SIGINT ignored; it must still take every node down.
+    Each node process also starts at its nice level (here the planner's, set in the config)."""
     import os
     import random
     import signal
     import time
     from pathlib import Path
 
+    import yaml
+
+    root = Path(__file__).resolve().parents[1]
+    config = yaml.safe_load((root / "config" / "sim_campus.yaml").read_text())
+    config["rrt_star_planner"]["ros__parameters"]["niceness"] = 7
+    (tmp_path / "niced.yaml").write_text(yaml.safe_dump(config))
     for sent in (signal.SIGINT, signal.SIGTERM):
         env = dict(os.environ, ROS_DOMAIN_ID=str(random.randint(102, 200)), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-        command = [sys.executable, "-m", "depth_completion_ros.cli", "launch", "config/sim_campus.yaml", "--bag",
+        command = [sys.executable, "-m", "depth_completion_ros.cli", "launch", str(tmp_path / "niced.yaml"), "--bag",
                    str(simulated_bags["ros1"].root), "-p", "input:=raw16", "-p", "loop:=true"]
         proc = subprocess.Popen(command, cwd=Path(__file__).resolve().parents[1], env=env, stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, text=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
@@ -237,6 +244,9 @@ def test_dcr_launch_started_with_sigint_ignored_still_stops_every_node_on_sigint
             time.sleep(0.5)
             nodes = [int(c) for t in Path(f"/proc/{proc.pid}/task").iterdir() for c in (t / "children").read_text().split()]
         assert len(nodes) == 4, nodes  # player, sync, mapper, planner (raw16: no completion)
+        niceness = {Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")[2].decode().rsplit(".", 1)[1]:
+                    os.getpriority(os.PRIO_PROCESS, pid) - os.getpriority(os.PRIO_PROCESS, 0) for pid in nodes}
+        assert niceness == {"bag_player": 0, "lidar_camera_sync": 0, "occupancy_mapper": 0, "rrt_star_planner": 7}
         time.sleep(3.0)
         proc.send_signal(sent)
         proc.wait(timeout=60)
@@ -283,3 +293,19 @@ def test_dcr_demo_runs_the_graph_plans_through_the_service_records_and_reuses(si
     log_mtime = (out / "completed" / "graph.log").stat().st_mtime
     assert dcr(args) == 0  # reuses both graph runs and their scores
     assert (out / "completed" / "graph.log").stat().st_mtime == log_mtime
+
+
+def test_launch_niceness_defaults_to_the_launcher_table_and_refuses_bad_values(tmp_path):
+    import pytest
+
+    from depth_completion_ros.nodes.launch import NICENESS, node_niceness
+
+    config = tmp_path / "rig.yaml"
+    config.write_text("occupancy_mapper:\n  ros__parameters:\n    niceness: 3\n")
+    assert node_niceness(config, "occupancy_mapper") == 3
+    assert node_niceness(config, "depth_completion") == NICENESS["depth_completion"] == 10
+    assert node_niceness(config, "bag_player") == 0
+    for bad in ("-1", "20", "2.5", "high"):
+        config.write_text(f"occupancy_mapper:\n  ros__parameters:\n    niceness: {bad}\n")
+        with pytest.raises(ValueError, match="occupancy_mapper.niceness must be an integer in"):
+            node_niceness(config, "occupancy_mapper")

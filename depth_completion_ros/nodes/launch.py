@@ -1,7 +1,7 @@
 """`dcr launch CONFIG`: start a rig's node graph (no ROS launch package is on PyPI, so this is it).
 
-Each node runs as its own process (default) or all in one process on a MultiThreadedExecutor
-(`--single-process`), with the config file's sections as parameters and the command line's
+Each node runs as its own process (default, at its NICENESS) or all in one process on a
+MultiThreadedExecutor (`--single-process`), with the config file's sections as parameters and the command line's
 overrides after them. Log lines carry the node's name. Ctrl-C, or the end of the bag with
 `--exit-on-bag-end`, shuts everything down; the exit status is 1 if a node died.
 """
@@ -20,6 +20,11 @@ from pathlib import Path
 
 import yaml
 
+# Nice level each node process starts at (a node section's `niceness` in the config overrides it).
+# The map comes first: on a machine that cannot complete every frame, completion yields the CPU
+# and drops frames (counted), and the mapper still fuses every scan, as ROS launch's
+# `prefix="nice -n 10"` would arrange.
+NICENESS = {"depth_completion": 10}
 NODES = ("bag_player", "lidar_camera_sync", "depth_completion", "occupancy_mapper", "rrt_star_planner")
 CLASSES = {"bag_player": "BagPlayer", "lidar_camera_sync": "LidarCameraSync", "depth_completion": "DepthCompletion",
            "occupancy_mapper": "OccupancyMapper", "rrt_star_planner": "RrtStarPlanner"}
@@ -49,6 +54,16 @@ def shared_parameters(config: Path) -> dict:
         if isinstance(section, dict):
             values.update(section.get("ros__parameters", {}))
     return values
+
+
+def node_niceness(config: Path, name: str) -> int:
+    """The nice level to start node `name` at: its config section's `niceness`, else NICENESS's."""
+    with open(config) as f:
+        section = (yaml.safe_load(f) or {}).get(name) or {}
+    value = (section.get("ros__parameters") or {}).get("niceness", NICENESS.get(name, 0))
+    if not isinstance(value, int) or isinstance(value, bool) or not 0 <= value <= 19:
+        raise ValueError(f"{config}: {name}.niceness must be an integer in [0, 19], got {value!r}")
+    return value
 
 
 def plan_graph(args) -> tuple[list[str], list[str]]:
@@ -123,10 +138,13 @@ def run(args) -> int:
     signal.signal(signal.SIGTERM, signal.default_int_handler)
     use_graph_transport()  # for the node processes and this one alike
     nodes, ros_args = plan_graph(args)
-    print(f"dcr launch: {', '.join(nodes)} ({'one process' if args.single_process else 'one process each'})", flush=True)
     if args.single_process:
+        print(f"dcr launch: {', '.join(nodes)} (one process)", flush=True)
         return run_single_process(nodes, ros_args, args)
-    return run_processes(nodes, ros_args, args)
+    niceness = {name: node_niceness(args.config.resolve(), name) for name in nodes}
+    niced = "".join(f"; {name} at nice {n}" for name, n in niceness.items() if n)
+    print(f"dcr launch: {', '.join(nodes)} (one process each{niced})", flush=True)
+    return run_processes(nodes, ros_args, niceness, args)
 
 
 def call_save_map(context=None) -> str:
@@ -154,14 +172,14 @@ def _relay(name: str, stream, width: int):
         sys.stdout.flush()
 
 
-def run_processes(nodes: list[str], ros_args: list[str], args) -> int:
+def run_processes(nodes: list[str], ros_args: list[str], niceness: dict[str, int], args) -> int:
     width = max(map(len, nodes))
     env = dict(os.environ, PYTHONUNBUFFERED="1")
     procs = {}
     for name in nodes:
         procs[name] = subprocess.Popen([sys.executable, "-m", f"depth_completion_ros.nodes.{name}", *ros_args],
                                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
-                                       start_new_session=True)
+                                       start_new_session=True, preexec_fn=lambda n=niceness[name]: os.nice(n))
         threading.Thread(target=_relay, args=(name, procs[name].stdout, width), daemon=True).start()
     died = []
     interrupted = False
