@@ -119,6 +119,27 @@ class DenseGrid:
 
 
 # ---------------------------------------------------------------------------------------- tests
+@pytest.mark.parametrize("lidar", ["os1-64", "hdl-64e"])
+def test_ring_lookup_entry_or_the_next_is_the_row_a_binary_search_finds(lidar):
+    """The integration finds a cell's lidar row as its lookup bin's entry plus one compare; that
+    holds only if the true row is the entry or the next, checked here on random sines and on
+    every row edge and its floating-point neighbours (HDL-64E's rows are of two widths)."""
+    from depth_completion_ros.mapping.kernels import ring_lookup
+    from depth_completion_ros.sensors import LIDARS
+
+    el = LIDARS[lidar].elevations
+    half = 0.5 * LIDARS[lidar].vertical_resolution
+    edges = np.sin(np.concatenate([[el[0] + half[0]], 0.5 * (el[:-1] + el[1:]), [el[-1] - half[-1]]]))
+    lut, per_sine = ring_lookup(edges)
+    s = np.random.default_rng(0).uniform(edges[-1], edges[0], 200_000)
+    s = np.concatenate([s, edges, np.nextafter(edges, np.inf), np.nextafter(edges, -np.inf)])
+    s = s[(s <= edges[0]) & (s >= edges[-1])]
+    truth = np.minimum(np.searchsorted(-edges[1:], -s, side="left"), len(edges) - 2)  # first lower edge <= s
+    entry = lut[np.minimum(((edges[0] - s) * per_sine).astype(np.int64), len(lut) - 1)]
+    assert set(np.unique(truth - entry)) <= {0, 1}
+    assert np.mean(truth == entry) > 0.5
+
+
 def test_sensor_model_breakpoints():
     sigma, tau = 0.2, 0.39
     peak = -L_MIN * tau / (6 * sigma)

@@ -122,6 +122,18 @@ def _ring_of(sin_edges, s):
     return lo
 
 
+def ring_lookup(sin_edges: np.ndarray) -> tuple[np.ndarray, float]:
+    """For equal bins of sin(elevation), each at most a quarter of the narrowest row, the row of
+    the bin above each one (safe from rounding), and the bins per unit sine. A point's row is then
+    its bin's entry or the next one (what _ring_of finds), decided without a branch."""
+    edges = np.asarray(sin_edges, np.float64)
+    span = edges[0] - edges[-1]
+    bins = int(math.ceil(4.0 * span / np.min(-np.diff(edges)))) + 1
+    tops = edges[0] - span * (np.arange(bins) - 1.0) / bins
+    rows = np.searchsorted(-edges[1:], -tops, side="left").clip(0, len(edges) - 2)
+    return rows.astype(np.int64), bins / span
+
+
 @njit(cache=True, nogil=True, inline="always")
 def _azimuth_turns(x, y):
     """(pi - atan2(y, x)) / (2 pi) in [0, 1]: a polynomial atan (error < 2e-5 rad), 3x faster than libm."""
@@ -140,41 +152,6 @@ def _azimuth_turns(x, y):
     if y < 0.0:
         a = -a
     return (math.pi - a) * (0.5 / math.pi)
-
-
-@njit(cache=True, nogil=True, inline="always")
-def _project(kind, sp, sin_edges, row_rays, x, y, z):
-    """Pixel index (-1 outside the image or in a row that casts no ray) and measurement (depth z or
-    range) of a sensor-frame point.
-
-    sp = [width, height, pixel angle, fx, fy, cx, cy] for a pinhole (pixel centres at integer
-    coordinates) or [width, height, pixel angle, top, bottom elevation] for a spherical lidar.
-    row_rays[r] is 0 for a row without a ray (a dropped lidar ring): its points stop before the
-    azimuth, which is most of the work for a 16-beam scan stored as 64 rings.
-    """
-    width = np.int64(sp[0])
-    height = np.int64(sp[1])
-    if kind == PINHOLE:
-        if z <= 0.0:
-            return -1, z
-        col = np.int64(math.floor(sp[3] * x / z + sp[5] + 0.5))
-        row = np.int64(math.floor(sp[4] * y / z + sp[6] + 0.5))
-        if col < 0 or col >= width or row < 0 or row >= height or row_rays[row] == 0:
-            return -1, z
-        return row * width + col, z
-    m = math.sqrt(x * x + y * y + z * z)
-    if m <= 0.0:
-        return -1, m
-    s = z / m
-    if s > sin_edges[0] or s < sin_edges[height]:
-        return -1, m
-    ring = _ring_of(sin_edges, s)
-    if row_rays[ring] == 0:
-        return -1, m
-    col = np.int64(_azimuth_turns(x, y) * width)
-    if col >= width:
-        col -= width
-    return ring * width + col, m
 
 
 @njit(cache=True, nogil=True)
@@ -521,51 +498,131 @@ def carve(node_child, node_mean, node_weight, block_offset, block_scale, cell_me
             jobs[:n_jobs], job_node[:n_jobs], job_corner[:n_jobs])
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean, cell_weight,
-                  kind, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap, row_rays):
-    """Phase 2: the inverse sensor model at the centre of every cell of blocks jobs[lo:hi]."""
-    # Each call below inlines the loop with a constant sensor kind, so the per-cell projection
-    # carries no branch on it (about 25% faster).
-    if kind == SPHERICAL:
-        _update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean, cell_weight,
-                       SPHERICAL, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap, row_rays)
-    else:
-        _update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean, cell_weight,
-                       PINHOLE, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap, row_rays)
+                  kind, sp, sin_edges, ring_lut, T_sw, resolution, meas, sigma, tau, l_min, cap, row_rays):
+    """Phase 2: the inverse sensor model at the centre of every cell of blocks jobs[lo:hi].
 
+    sp = [width, height, pixel angle, fx, fy, cx, cy] for a pinhole or [width, height, pixel
+    angle, top, bottom elevation, ring_lookup bins per unit sine] for a spherical lidar, whose
+    rows are bounded by sin_edges (descending) and found through ring_lut. row_rays[r] is 0 for a
+    row without a ray (a dropped lidar ring).
 
-@njit(cache=True, nogil=True, inline="always")
-def _update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean, cell_weight,
-                   kind, sp, sin_edges, T_sw, resolution, meas, sigma, tau, l_min, cap, row_rays):
-    R = T_sw[:3, :3]
-    t = T_sw[:3, 3]
+    Each block goes in passes with no data-dependent branch, the first ones vectorised: the cell
+    centres are projected, the cells whose pixel casts a ray are listed, and only those are
+    updated. A 16-beam scan stored as 64 rings lists one cell in four. (numpy's error model: a
+    cell at the sensor's centre divides to NaN and is not listed.)
+    """
+    rot = (T_sw[0, 0], T_sw[0, 1], T_sw[0, 2], T_sw[1, 0], T_sw[1, 1], T_sw[1, 2], T_sw[2, 0], T_sw[2, 1],
+           T_sw[2, 2])
+    scratch = np.empty((3, 512))
+    cells = np.empty(512, np.int64)
+    pixels = np.empty(512, np.int64)
     for j in range(lo, hi):
         b = jobs[j]
         s = block_scale[b]
-        n = 8 >> s
-        step = (1 << s) * resolution
         wx = (job_corner[j, 0] + 0.5 * (1 << s)) * resolution
         wy = (job_corner[j, 1] + 0.5 * (1 << s)) * resolution
         wz = (job_corner[j, 2] + 0.5 * (1 << s)) * resolution
-        px = R[0, 0] * wx + R[0, 1] * wy + R[0, 2] * wz + t[0]
-        py = R[1, 0] * wx + R[1, 1] * wy + R[1, 2] * wz + t[1]
-        pz = R[2, 0] * wx + R[2, 1] * wy + R[2, 2] * wz + t[2]
-        i = block_offset[b]
-        for kk in range(n):
-            for jj in range(n):
-                for ii in range(n):
-                    x = px + step * (R[0, 0] * ii + R[0, 1] * jj + R[0, 2] * kk)
-                    y = py + step * (R[1, 0] * ii + R[1, 1] * jj + R[1, 2] * kk)
-                    z = pz + step * (R[2, 0] * ii + R[2, 1] * jj + R[2, 2] * kk)
-                    pix, m = _project(kind, sp, sin_edges, row_rays, x, y, z)
-                    if pix >= 0:
-                        delta = m - meas[pix]
-                        thickness = tau[pix]
-                        if delta < thickness:  # False for NaN: that pixel casts no ray
-                            _fuse_cell(cell_mean, cell_weight, i,
-                                       inverse_sensor_model(delta, sigma[pix], thickness, l_min), cap, l_min)
-                    i += 1
+        origin = (T_sw[0, 0] * wx + T_sw[0, 1] * wy + T_sw[0, 2] * wz + T_sw[0, 3],
+                  T_sw[1, 0] * wx + T_sw[1, 1] * wy + T_sw[1, 2] * wz + T_sw[1, 3],
+                  T_sw[2, 0] * wx + T_sw[2, 1] * wy + T_sw[2, 2] * wz + T_sw[2, 3])
+        step = (1 << s) * resolution
+        if kind == PINHOLE:
+            count = _pinhole_cells(s, origin, rot, step, sp, row_rays, scratch, cells, pixels)
+        else:
+            count = _spherical_cells(s, origin, rot, step, sp, sin_edges, ring_lut, row_rays, scratch, cells, pixels)
+        off = block_offset[b]
+        ranges = scratch[0]
+        for k in range(count):
+            c = cells[k]
+            _update_cell(cell_mean, cell_weight, off + c, ranges[c], pixels[k], meas, sigma, tau, l_min, cap)
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _cell_centre(c, s, origin, rot, step):
+    """Sensor-frame centre of cell c (x fastest, then y, then z) of a block of scale s."""
+    lg = 3 - s
+    mask = (8 >> s) - 1
+    ii = c & mask
+    jj = (c >> lg) & mask
+    kk = c >> (2 * lg)
+    return (origin[0] + step * (rot[0] * ii + rot[1] * jj + rot[2] * kk),
+            origin[1] + step * (rot[3] * ii + rot[4] * jj + rot[5] * kk),
+            origin[2] + step * (rot[6] * ii + rot[7] * jj + rot[8] * kk))
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _pinhole_cells(s, origin, rot, step, sp, row_rays, scratch, cells, pixels):
+    """List the block's cells whose centre projects into a pixel (pixel centres at integer
+    coordinates) of a row with rays; scratch[0] gets every cell's depth z. Returns the count."""
+    width = sp[0]
+    height = sp[1]
+    depth, u, v = scratch[0], scratch[1], scratch[2]
+    ncell = (8 >> s) ** 3
+    for c in range(ncell):
+        x, y, z = _cell_centre(c, s, origin, rot, step)
+        depth[c] = z
+        u[c] = math.floor(sp[3] * x / z + sp[5] + 0.5)
+        v[c] = math.floor(sp[4] * y / z + sp[6] + 0.5)
+    count = 0
+    for c in range(ncell):
+        inside = (depth[c] > 0.0) & (u[c] >= 0.0) & (u[c] < width) & (v[c] >= 0.0) & (v[c] < height)
+        row = np.int64(v[c]) if inside else 0
+        cells[count] = c
+        pixels[count] = row * np.int64(width) + (np.int64(u[c]) if inside else 0)
+        count += np.int64(inside & (row_rays[row] != 0))
+    return count
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _spherical_cells(s, origin, rot, step, sp, sin_edges, ring_lut, row_rays, scratch, cells, pixels):
+    """List the block's cells whose centre falls in a lidar row with rays, with their pixel (the
+    row from the lookup and one compare, as _ring_of would find it; then the azimuth column);
+    scratch[0] gets every cell's range. Returns the count."""
+    width = np.int64(sp[0])
+    last_row = np.int64(sp[1]) - 1
+    sin_top = sin_edges[0]
+    sin_bottom = sin_edges[sin_edges.shape[0] - 1]
+    last_bin = np.float64(ring_lut.shape[0] - 1)
+    ranges, sines, bins = scratch[0], scratch[1], scratch[2]
+    ncell = (8 >> s) ** 3
+    for c in range(ncell):
+        x, y, z = _cell_centre(c, s, origin, rot, step)
+        m = math.sqrt(x * x + y * y + z * z)
+        e = z / m
+        q = (sin_top - e) * sp[5]
+        ranges[c] = m
+        sines[c] = e
+        bins[c] = min(q, last_bin) if q >= 0.0 else 0.0  # NaN (a cell at the centre) reads bin 0
+    count = 0
+    for c in range(ncell):
+        e = sines[c]
+        row = ring_lut[np.int64(bins[c])]
+        row = min(row + np.int64(sin_edges[row + 1] > e), last_row)
+        cells[count] = c
+        pixels[count] = row
+        count += np.int64((ranges[c] > 0.0) & (e <= sin_top) & (e >= sin_bottom) & (row_rays[row] != 0))
+    for k in range(count):
+        x, y, _ = _cell_centre(cells[k], s, origin, rot, step)
+        col = np.int64(_azimuth_turns(x, y) * width)
+        pixels[k] = pixels[k] * width + (col - width if col >= width else col)
+    return count
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _update_cell(cell_mean, cell_weight, i, m, pix, meas, sigma, tau, l_min, cap):
+    """Fuse the inverse sensor model of pixel pix into cell i, m along the pixel's ray. The fused
+    value is computed wherever the cell lies on the ray and stored only in front of the band's
+    end, so the choice is a select, not a mispredicted branch."""
+    delta = m - meas[pix]
+    thickness = tau[pix]
+    w = cell_weight[i]
+    fused = encode_mean((decode_mean(cell_mean[i], l_min) * np.float64(w)
+                         + inverse_sensor_model(delta, sigma[pix], thickness, l_min)) / (w + 1.0), l_min)
+    update = delta < thickness  # False for NaN: that pixel casts no ray
+    cell_mean[i] = fused if update else cell_mean[i]
+    cell_weight[i] = min(w + 1, cap) if update else w
 
 
 @njit(cache=True, nogil=True)

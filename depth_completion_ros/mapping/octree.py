@@ -161,7 +161,7 @@ class OccupancyMap:
         corner_x = (max(cx, camera.width - 1 - cx) + 0.5) / fx
         corner_y = (max(cy, camera.height - 1 - cy) + 0.5) / fy
         ray_factor = np.sqrt(1.0 + corner_x ** 2 + corner_y ** 2)
-        self._integrate(kernels.PINHOLE, sp, np.zeros(1), pm, camera.height, camera.width, T, ray_factor)
+        self._integrate(kernels.PINHOLE, sp, np.zeros(1), np.zeros(1, np.int64), pm, camera.height, camera.width, T, ray_factor)
 
     def integrate_scan(self, scan: np.ndarray, lidar: SphericalLidar, T_world_lidar: np.ndarray,
                        sigma: np.ndarray | None = None):
@@ -193,11 +193,12 @@ class OccupancyMap:
         edges = np.concatenate([[elevations[0] + half[0]], 0.5 * (elevations[:-1] + elevations[1:]),
                                 [elevations[-1] - half[-1]]])
         pixel_angle = max(float(lidar.vertical_resolution.max()), lidar.horizontal_resolution)
-        sp = np.array([lidar.columns, lidar.rings, pixel_angle, edges[0], edges[-1]])
+        ring_lut, lut_scale = kernels.ring_lookup(np.sin(edges))
+        sp = np.array([lidar.columns, lidar.rings, pixel_angle, edges[0], edges[-1], lut_scale])
         pm = pixel_model(ranges, sigma, self.config, lidar.min_range, min(self.config.max_range, lidar.max_range))
-        self._integrate(kernels.SPHERICAL, sp, np.sin(edges), pm, lidar.rings, lidar.columns, T, 1.0)
+        self._integrate(kernels.SPHERICAL, sp, np.sin(edges), ring_lut, pm, lidar.rings, lidar.columns, T, 1.0)
 
-    def _integrate(self, kind: int, sp: np.ndarray, sin_edges: np.ndarray, pm: PixelModel, height: int,
+    def _integrate(self, kind: int, sp: np.ndarray, sin_edges: np.ndarray, ring_lut: np.ndarray, pm: PixelModel, height: int,
                    width: int, T_world_sensor: np.ndarray, ray_factor: float):
         valid = np.isfinite(pm.measurement)
         if not valid.any():
@@ -213,7 +214,7 @@ class OccupancyMap:
                                                             fp, bp, offsets, l_min, cap)
         self._arrays = arrays
         row_rays = valid.reshape(height, width).any(axis=1).astype(np.uint8)
-        self._update_blocks(jobs, job_corner, sensor + (l_min, cap, row_rays))
+        self._update_blocks(jobs, job_corner, sensor[:3] + (ring_lut,) + sensor[3:] + (l_min, cap, row_rays))
         kernels.release_blocks(jobs, job_node, *self._arrays, self._counts, first_block, first_cell, l_min)
         self._compact_if_wasteful()
 

@@ -16,21 +16,20 @@ from ..sensors import sigma as sigma_model
 from .config import MapConfig
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def inverse_sensor_model(delta: float, sigma: float, tau: float, l_min: float) -> float:
     """Log-odds sample for a point `delta` metres behind the measured surface along the ray.
 
     Free (l_min) more than 3 sigma in front; a linear ramp through 0 at the surface up to
-    -l_min * tau / (6 sigma) at tau/2; constant to tau; NaN (no update) from tau on.
+    -l_min * tau / (6 sigma) at tau/2; constant to tau; NaN (no update) from tau on. Every piece
+    is computed and one selected, so the kernels carry no data-dependent branch here (a
+    mispredicted branch per cell cost more than the arithmetic).
     """
     three_sigma = 3.0 * sigma
-    if delta < -three_sigma:
-        return l_min
-    if delta < 0.5 * tau:
-        return l_min - l_min / three_sigma * (delta + three_sigma)
-    if delta < tau:
-        return -l_min * tau / (2.0 * three_sigma)
-    return np.nan
+    ramp = l_min - l_min / three_sigma * (delta + three_sigma)
+    band = -l_min * tau / (2.0 * three_sigma)
+    value = l_min if delta < -three_sigma else (ramp if delta < 0.5 * tau else band)
+    return value if delta < tau else np.nan
 
 
 def linear_sigma(d: np.ndarray, config: MapConfig) -> np.ndarray:
