@@ -13,6 +13,7 @@ COMMAND_MODULES = (
     "depth_completion_ros.bagio.commands",
     "depth_completion_ros.completion.commands",
     "depth_completion_ros.evaluation.bench_map",
+    "depth_completion_ros.evaluation.beam_gap",
     "depth_completion_ros.evaluation.commands",
     "depth_completion_ros.evaluation.experiments",
     "depth_completion_ros.planning.commands",

@@ -247,6 +247,11 @@ def test_dcr_launch_started_with_sigint_ignored_still_stops_every_node_on_sigint
         niceness = {Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")[2].decode().rsplit(".", 1)[1]:
                     os.getpriority(os.PRIO_PROCESS, pid) - os.getpriority(os.PRIO_PROCESS, 0) for pid in nodes}
         assert niceness == {"bag_player": 0, "lidar_camera_sync": 0, "occupancy_mapper": 0, "rrt_star_planner": 7}
+        for pid in nodes:  # with autogroup scheduling, each node's session carries its nice level too
+            autogroup = Path(f"/proc/{pid}/autogroup")
+            if autogroup.exists():
+                is_planner = b"rrt_star_planner" in Path(f"/proc/{pid}/cmdline").read_bytes()
+                assert autogroup.read_text().split()[-1] == ("7" if is_planner else "0"), autogroup.read_text()
         time.sleep(3.0)
         proc.send_signal(sent)
         proc.wait(timeout=60)

@@ -350,6 +350,7 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
         assert integrated[0].frame_id == "map" and integrated[0].stamp.nanosec == 100 * MS
         assert counts["views_fused"] == (1 if input_kind == "completed" else 0)
         np.testing.assert_array_equal(node.pipeline.map.occupied_voxels(), core.map.occupied_voxels())
+        assert counts["map_mb"] == round(core.map.memory_bytes() / 1e6) and counts["map_version"] == 1
 
         # The latched topics: occupied voxel centres, every known leaf (free cubes merged), one CUBE_LIST per depth.
         spin_until(executor, lambda: all(len(o) for o in outs.values()))

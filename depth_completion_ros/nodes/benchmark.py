@@ -164,9 +164,10 @@ def realtime(args) -> dict:
     try:
         while time.monotonic() < deadline and proc.poll() is None:
             time.sleep(5.0)
-            samples.append((time.monotonic(), child_rss_mb(proc.pid)))
+            samples.append((time.monotonic(), child_rss_mb(proc.pid), dict(watcher.diagnostics)))
     finally:
-        os.killpg(proc.pid, signal.SIGINT)
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGINT)
         proc.wait(timeout=60)
         watcher.close()
     # Memory from the end of the first pass through the bag (the map then holds the whole bag) to the end.
@@ -174,7 +175,7 @@ def realtime(args) -> dict:
     steady = [sample for sample in samples if sample[0] - launched >= first_pass_s]
     if len(steady) < 4:
         raise ValueError(f"the graph stopped before the measurement was done (run longer than {first_pass_s:.0f} s)")
-    (t_start, start), (t_end, end) = steady[0], steady[-1]
+    (t_start, start, d_start), (t_end, end, d_end) = steady[0], steady[-1]
     span = t_end - t_start
     in_span = [t for t in watcher.integrated if t_start <= t <= t_end]
     d = watcher.diagnostics
@@ -182,6 +183,15 @@ def realtime(args) -> dict:
         "bag": str(args.bag), "input": args.input, "rate": args.rate, "minutes": args.minutes,
         "memory_window_s": [round(t_start - launched), round(t_end - launched)],
         "rss_mb_start": {k: round(v) for k, v in start.items()}, "rss_mb_end": {k: round(v) for k, v in end.items()},
+        # The map itself grows while later passes fuse views the first pass missed; the rest of the
+        # mapper's growth is the process's.
+        "mapper_map_mb_start": d_start.get("occupancy_mapper", {}).get("map_mb"),
+        "mapper_map_mb_end": d_end.get("occupancy_mapper", {}).get("map_mb"),
+        "cores_per_node": {k: round((v.get("cpu_s", 0.0) - d_start.get(k, {}).get("cpu_s", 0.0)) / span, 2)
+                           for k, v in d_end.items()},
+        # Share of the window the mapper spent fusing: near 1 means it cannot take more.
+        "mapper_busy_share": round((d_end.get("occupancy_mapper", {}).get("busy_s", 0.0)
+                                    - d_start.get("occupancy_mapper", {}).get("busy_s", 0.0)) / span, 2),
         "fused_scans_per_s": round(len(in_span) / span, 2), "lidar_kept_per_s": round(5.0 * args.rate, 2),
         "completion_dropped": d.get("depth_completion", {}).get("dropped", 0),
         "completion_completed": d.get("depth_completion", {}).get("completed", 0),

@@ -25,6 +25,11 @@ import yaml
 # and drops frames (counted), and the mapper still fuses every scan, as ROS launch's
 # `prefix="nice -n 10"` would arrange.
 NICENESS = {"depth_completion": 10}
+# glibc's allocator keeps the large numpy buffers the nodes free (clouds, images, map snapshots) in
+# per-thread arenas and lets its mmap threshold drift up, so a node's resident memory climbs for
+# minutes (the mapper 530 -> 910 MB in 2 min of 2x replay) though nothing is held: buffers of 1 MB
+# and more are mapped and unmapped instead, in two arenas (530 -> 470 MB). The environment wins.
+NODE_ENVIRONMENT = {"MALLOC_MMAP_THRESHOLD_": "1048576", "MALLOC_ARENA_MAX": "2"}
 NODES = ("bag_player", "lidar_camera_sync", "depth_completion", "occupancy_mapper", "rrt_star_planner")
 CLASSES = {"bag_player": "BagPlayer", "lidar_camera_sync": "LidarCameraSync", "depth_completion": "DepthCompletion",
            "occupancy_mapper": "OccupancyMapper", "rrt_star_planner": "RrtStarPlanner"}
@@ -64,6 +69,17 @@ def node_niceness(config: Path, name: str) -> int:
     if not isinstance(value, int) or isinstance(value, bool) or not 0 <= value <= 19:
         raise ValueError(f"{config}: {name}.niceness must be an integer in [0, 19], got {value!r}")
     return value
+
+
+def lower_priority(niceness: int):
+    """Nice the calling process, and its session's autogroup: with Linux's autogroup scheduling (on by
+    default) each session gets an equal share of the CPU whatever its processes' nice levels, and
+    every node runs in a session of its own."""
+    os.nice(niceness)
+    try:
+        Path("/proc/self/autogroup").write_text(str(niceness))
+    except OSError:  # no autogroup scheduling here: the process's nice level is what counts
+        pass
 
 
 def plan_graph(args) -> tuple[list[str], list[str]]:
@@ -174,12 +190,12 @@ def _relay(name: str, stream, width: int):
 
 def run_processes(nodes: list[str], ros_args: list[str], niceness: dict[str, int], args) -> int:
     width = max(map(len, nodes))
-    env = dict(os.environ, PYTHONUNBUFFERED="1")
+    env = {**NODE_ENVIRONMENT, **os.environ, "PYTHONUNBUFFERED": "1"}
     procs = {}
     for name in nodes:
         procs[name] = subprocess.Popen([sys.executable, "-m", f"depth_completion_ros.nodes.{name}", *ros_args],
                                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
-                                       start_new_session=True, preexec_fn=lambda n=niceness[name]: os.nice(n))
+                                       start_new_session=True, preexec_fn=lambda n=niceness[name]: lower_priority(n))
         threading.Thread(target=_relay, args=(name, procs[name].stdout, width), daemon=True).start()
     died = []
     interrupted = False

@@ -41,7 +41,7 @@ from .common import (LATCHED_QOS, POSE_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnost
                      declare_parameters, run_in_background, spin)
 
 MAX_BACKLOG = 3  # ready scans beyond which the older are fused without their views (above lockstep's window)
-MAX_BACKLOG_SCANS = 20  # ready scans beyond which the oldest are dropped (4 s of the 5 Hz lidar)
+MAX_BACKLOG_SCANS = 40  # ready scans beyond which the oldest are dropped (8 s of the 5 Hz lidar)
 
 PARAMETERS = {
     **RIG_PARAMETERS,
@@ -220,6 +220,7 @@ class OccupancyMapper(Node):
                         self.pipeline.fuse_completion(depth, sigma, camera, T_world_cams[ns])
                 self.version += 1
                 self.diagnostics.gauge("map_version", self.version)
+                self.diagnostics.gauge("map_mb", round(self.pipeline.map.memory_bytes() / 1e6))
         except ValueError as exc:
             self.diagnostics.malformed("frame", exc)
             return
