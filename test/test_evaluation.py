@@ -22,6 +22,39 @@ def test_finest_voxels_tile_leaves_exactly():
     assert np.allclose(big.min(axis=0), -0.15) and np.allclose(big.max(axis=0), 0.15)
 
 
+def test_free_volume_by_distance_matches_every_finest_voxel_counted_by_hand(raw_maps):
+    """Against the finest voxels of the raw 64-beam map, each placed in its band by its own centre:
+    tiling big leaves into blocks moves volume between bands by at most a block's half diagonal."""
+    from scipy.spatial import cKDTree
+
+    from depth_completion_ros.evaluation.beam_gap import free_volume_by_distance
+
+    bag, maps = raw_maps
+    occ = OccupancyMap.load(maps["raw64"][0] / "map.npz")
+    positions = np.array([[0.0, 0.0, 1.5], [3.0, 0.0, 1.5]]) + occ.leaves()[0].mean(axis=0) * [1, 1, 0]
+    edges = (0.0, 5.0, 15.0, 50.0)
+    bands = free_volume_by_distance(occ, positions, edges)
+    centres, sizes, log_odds = occ.leaves()
+    voxels = np.concatenate(list(finest_voxels(centres[log_odds < 0], sizes[log_odds < 0], occ.config.resolution)))
+    distance = cKDTree(positions).query(voxels)[0]
+    exact = np.histogram(distance, edges)[0] * occ.config.resolution ** 3
+    assert bands.sum() == pytest.approx(exact.sum(), rel=0.01)
+    assert np.allclose(bands, exact, rtol=0.05)
+    assert np.all(exact > 0)
+
+
+def test_beam_gap_one_scan_of_sixteen_beams_frees_about_a_quarter_of_sixty_four(tmp_path):
+    out = tmp_path / "gap.json"
+    assert main(["beam-gap", "--rig", "ncd", "--seed", "3", "--duration", "0.6", "--checkpoints", "1",
+                 "--json", str(out), "--plot", str(tmp_path / "gap.png")]) == 0
+    result = json.loads(out.read_text())
+    assert result["scans"] == 3 and result["scans_at"] == [1, 3]
+    assert 3.0 < result["first_scan_ratio"] < 5.0  # one ring in four, from one pose
+    assert result["final_ratio_raw64_over_raw16"] < result["first_scan_ratio"]  # motion fills the gaps
+    assert result["travelled_m"][0] == 0.0 and result["travelled_m"][-1] > 0.3
+    assert (tmp_path / "gap.png").stat().st_size > 10_000
+
+
 @pytest.fixture(scope="module")
 def raw_maps(simulated_bags, tmp_path_factory):
     bag = simulated_bags["mcap"]

@@ -1,7 +1,7 @@
 """`dcr beam-gap`: where the free space of 16 beams falls short of 64, against time and distance.
 
 The same scans go into two maps, all 64 rings and every fourth ring (the paper's sparse lidar), at
-the 5 Hz the paper integrates. After every scan it records each map's free volume by distance from
+the 5 Hz the paper integrates. Along the way it records each map's free volume by distance from
 the path travelled so far (0-10, 10-20, 20-50 m), with the distance travelled. The scans come from
 the simulator (any rig, seed, speed and duration, rendered on the fly: no bag, no cameras) or
 from a real KITTI raw drive with its lidar poses, so the two can be compared on the same motion.
@@ -35,6 +35,7 @@ def register(sub: argparse._SubParsersAction):
     p.add_argument("--still", action="store_true", help="no bob and no wobble on the simulated platform")
     p.add_argument("--every", type=int, default=2, help="integrate every n-th scan of the 10 Hz lidar (2: 5 Hz)")
     p.add_argument("--voxel", type=float, default=VOXEL_M, help="map resolution in metres")
+    p.add_argument("--checkpoints", type=int, default=12, help="how many times along the way to measure (and at the end)")
     p.add_argument("--json", type=Path, help="write the curves here")
     p.add_argument("--plot", type=Path, help="draw the curves (free volume per band against time) here")
     p.set_defaults(func=_beam_gap)
@@ -108,8 +109,9 @@ def kitti_scans(raw: Path, poses: Path | None, every: int):
     return HDL_64E, len(frames_idx), frames()
 
 
-def beam_gap(lidar, n_frames: int, frames, voxel: float, edges=BANDS_M) -> dict:
-    """Integrate each frame into one map per input and record free volume per band after each."""
+def beam_gap(lidar, n_frames: int, frames, voxel: float, checkpoints: int = 12, edges=BANDS_M) -> dict:
+    """Integrate each frame into one map per input; record free volume per band after the first
+    frame, at `checkpoints` evenly spaced frames and after the last."""
     from tqdm import tqdm
 
     from ..mapping import MapConfig, OccupancyMap
@@ -118,17 +120,22 @@ def beam_gap(lidar, n_frames: int, frames, voxel: float, edges=BANDS_M) -> dict:
     maps = {name: OccupancyMap(MapConfig(resolution=voxel)) for name in INPUTS}
     masks = {name: beam_mask(np.arange(lidar.rings), keep_every=k)[:, None] for name, k in INPUTS.items()}
     curves = {name: [] for name in INPUTS}
-    positions, travelled = [], [0.0]
-    for ranges, T in tqdm(frames, total=n_frames, desc="beam gap", unit="scan"):
+    measured_at = set(np.linspace(0, n_frames - 1, checkpoints + 1).round().astype(int).tolist()) | {0}
+    positions, travelled, scans_at, travelled_at = [], 0.0, [], []
+    for i, (ranges, T) in enumerate(tqdm(frames, total=n_frames, desc="beam gap", unit="scan")):
         if positions:
-            travelled.append(travelled[-1] + float(np.linalg.norm(T[:3, 3] - positions[-1])))
+            travelled += float(np.linalg.norm(T[:3, 3] - positions[-1]))
         positions.append(T[:3, 3])
         for name, occ_map in maps.items():
             occ_map.integrate_scan(np.where(masks[name], ranges, 0.0), lidar, T)
-            curves[name].append(free_volume_by_distance(occ_map, np.array(positions), edges).tolist())
+        if i in measured_at:
+            scans_at.append(i + 1)
+            travelled_at.append(travelled)
+            for name, occ_map in maps.items():
+                curves[name].append(free_volume_by_distance(occ_map, np.array(positions), edges).tolist())
     final = {name: np.array(curves[name][-1]) for name in INPUTS}
     return {
-        "bands_m": list(edges), "scans": len(positions), "travelled_m": travelled,
+        "bands_m": list(edges), "scans": len(positions), "scans_at": scans_at, "travelled_m": travelled_at,
         "free_m3": curves,
         "final_free_m3": {name: final[name].tolist() for name in INPUTS},
         "final_ratio_raw64_over_raw16": (final["raw64"].sum() / max(final["raw16"].sum(), 1e-9)),
@@ -171,7 +178,7 @@ def _beam_gap(args) -> int:
     else:
         lidar, n, frames = simulated_scans(args.rig, args.seed, args.duration, args.speed, args.still, args.every)
         title = f"simulated {args.rig}, seed {args.seed}" + (f", {args.speed:g} m/s" if args.speed is not None else "")
-    result = beam_gap(lidar, n, frames, args.voxel)
+    result = beam_gap(lidar, n, frames, args.voxel, args.checkpoints)
     result["source"] = title
     bands = result["bands_m"]
     print(f"{title}: {result['scans']} scans over {result['travelled_m'][-1]:.1f} m")
