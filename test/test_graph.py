@@ -114,8 +114,8 @@ def test_the_whole_graph_in_lockstep_builds_the_offline_map_and_plans_in_it(ros,
 
     bag = simulated_bags["mcap"]  # maths3cam: three cameras
     config = Path(__file__).resolve().parents[1] / "config" / "sim_campus.yaml"
-    names, ros_args = plan_graph(launch_args(config, bag.root, "publish_period:=0.5", "device:=cpu", "time_budget:=10.0"))
-    assert names == ["bag_player", "lidar_camera_sync", "depth_completion", "occupancy_mapper", "rrt_star_planner"]
+    names, ros_args, paced = plan_graph(launch_args(config, bag.root, "publish_period:=0.5", "device:=cpu", "time_budget:=10.0"))
+    assert names == ["bag_player", "lidar_camera_sync", "depth_completion", "occupancy_mapper", "rrt_star_planner"] and paced
     executor = MultiThreadedExecutor(context=ros)
     tester = rclpy.create_node("graph_tester", context=ros)
     outs = {name: [] for name in ("occupied_cells", "occupied_cells_vis_array", "map_voxels", "planned_path")}

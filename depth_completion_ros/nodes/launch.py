@@ -20,16 +20,20 @@ from pathlib import Path
 
 import yaml
 
-# Nice level each node process starts at (a node section's `niceness` in the config overrides it).
-# The map comes first: on a machine that cannot complete every frame, completion yields the CPU
-# and drops frames (counted), and the mapper still fuses every scan, as ROS launch's
-# `prefix="nice -n 10"` would arrange.
+# Nice level each node process starts at (a node section's `niceness` in the config overrides it),
+# except in lockstep pacing. The map comes first: on a machine that cannot complete every frame,
+# completion yields the CPU and drops frames (counted), and the mapper still fuses every scan, as
+# ROS launch's `prefix="nice -n 10"` would arrange.
 NICENESS = {"depth_completion": 10}
-# glibc's allocator keeps the large numpy buffers the nodes free (clouds, images, map snapshots) in
-# per-thread arenas and lets its mmap threshold drift up, so a node's resident memory climbs for
-# minutes (the mapper 530 -> 910 MB in 2 min of 2x replay) though nothing is held: buffers of 1 MB
-# and more are mapped and unmapped instead, in two arenas (530 -> 470 MB). The environment wins.
-NODE_ENVIRONMENT = {"MALLOC_MMAP_THRESHOLD_": "1048576", "MALLOC_ARENA_MAX": "2"}
+# glibc's allocator keeps the large buffers the mapper and the planner free (map snapshots, leaf
+# clouds, checker grids) in per-thread arenas and lets its mmap threshold drift up, so their
+# resident memory climbs for minutes (the mapper 527 -> 914 MB in 2 min of 2x replay, its map
+# 21 MB) though nothing is held: they map and unmap buffers of 1 MB and more instead, in two arenas
+# (444 -> 473 MB). Not the completion node: its network's buffers would then be faulted in afresh
+# every frame (a third more time offline). Realtime only, like NICENESS: in lockstep the page faults
+# cost throughput (0.80x of `dcr map` without, 0.71-0.73x with). The environment wins.
+MALLOC_SETTINGS = {"MALLOC_MMAP_THRESHOLD_": "1048576", "MALLOC_ARENA_MAX": "2"}
+NODE_ENVIRONMENT = {"occupancy_mapper": MALLOC_SETTINGS, "rrt_star_planner": MALLOC_SETTINGS}
 NODES = ("bag_player", "lidar_camera_sync", "depth_completion", "occupancy_mapper", "rrt_star_planner")
 CLASSES = {"bag_player": "BagPlayer", "lidar_camera_sync": "LidarCameraSync", "depth_completion": "DepthCompletion",
            "occupancy_mapper": "OccupancyMapper", "rrt_star_planner": "RrtStarPlanner"}
@@ -82,8 +86,9 @@ def lower_priority(niceness: int):
         pass
 
 
-def plan_graph(args) -> tuple[list[str], list[str]]:
-    """The nodes to start and the ROS arguments every one of them gets."""
+def plan_graph(args) -> tuple[list[str], list[str], bool]:
+    """The nodes to start, the ROS arguments every one of them gets, and whether a bag is replayed
+    in lockstep pacing (the command line's pacing or `-p`, else the config's)."""
     config = args.config.resolve()
     if not config.is_file():
         raise FileNotFoundError(f"no parameter file at {config}")
@@ -95,11 +100,12 @@ def plan_graph(args) -> tuple[list[str], list[str]]:
         name, value = item.split(":=", 1)
         params[name] = overrides[name] = yaml.safe_load(value)
     nodes = [n for n in NODES if (n != "bag_player" or args.bag) and (n != "depth_completion" or params.get("input", "completed") == "completed")]
+    paced = bool(args.bag) and (args.pacing or params.get("pacing")) == "lockstep"
     if args.bag:
         overrides.update(bag=str(args.bag.resolve()), exit_on_end=bool(args.exit_on_bag_end))
         if args.pacing:
             overrides["pacing"] = args.pacing
-        if (args.pacing or params.get("pacing")) == "lockstep":  # every frame waits for its cameras, however slow
+        if paced:  # every frame waits for its cameras, however slow
             overrides["camera_timeout"] = params.get("lockstep_timeout", 60.0)
         if args.rate:
             overrides["rate"] = args.rate
@@ -108,7 +114,7 @@ def plan_graph(args) -> tuple[list[str], list[str]]:
             overrides["wait_for_topics"] = [ns + "/image_sync" for ns in params.get("camera_namespaces", [])]
     if args.save_map:
         overrides["map_dir"] = str(args.save_map.resolve())
-    return nodes, ["--ros-args", "--params-file", str(config), "--params-file", str(override_file(nodes, overrides))]
+    return nodes, ["--ros-args", "--params-file", str(config), "--params-file", str(override_file(nodes, overrides))], paced
 
 
 class _NoAliases(yaml.SafeDumper):
@@ -153,14 +159,15 @@ def run(args) -> int:
     signal.signal(signal.SIGINT, signal.default_int_handler)
     signal.signal(signal.SIGTERM, signal.default_int_handler)
     use_graph_transport()  # for the node processes and this one alike
-    nodes, ros_args = plan_graph(args)
+    nodes, ros_args, paced = plan_graph(args)
     if args.single_process:
         print(f"dcr launch: {', '.join(nodes)} (one process)", flush=True)
         return run_single_process(nodes, ros_args, args)
-    niceness = {name: node_niceness(args.config.resolve(), name) for name in nodes}
+    # In lockstep every node waits for the slowest one (completion), so none yields to the others.
+    niceness = {name: 0 if paced else node_niceness(args.config.resolve(), name) for name in nodes}
     niced = "".join(f"; {name} at nice {n}" for name, n in niceness.items() if n)
     print(f"dcr launch: {', '.join(nodes)} (one process each{niced})", flush=True)
-    return run_processes(nodes, ros_args, niceness, args)
+    return run_processes(nodes, ros_args, niceness, paced, args)
 
 
 def call_save_map(context=None) -> str:
@@ -188,11 +195,11 @@ def _relay(name: str, stream, width: int):
         sys.stdout.flush()
 
 
-def run_processes(nodes: list[str], ros_args: list[str], niceness: dict[str, int], args) -> int:
+def run_processes(nodes: list[str], ros_args: list[str], niceness: dict[str, int], paced: bool, args) -> int:
     width = max(map(len, nodes))
-    env = {**NODE_ENVIRONMENT, **os.environ, "PYTHONUNBUFFERED": "1"}
     procs = {}
     for name in nodes:
+        env = {**({} if paced else NODE_ENVIRONMENT.get(name, {})), **os.environ, "PYTHONUNBUFFERED": "1"}
         procs[name] = subprocess.Popen([sys.executable, "-m", f"depth_completion_ros.nodes.{name}", *ros_args],
                                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
                                        start_new_session=True, preexec_fn=lambda n=niceness[name]: lower_priority(n))

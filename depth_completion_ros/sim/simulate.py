@@ -128,7 +128,7 @@ def _visible(seq: Sequence, stations: np.ndarray, pts: np.ndarray, normals: np.n
     step = max(1, chunk // nearest)
     for start in range(0, len(pts), step):
         part = slice(start, start + step)
-        _, order = tree.query(pts[part], k=nearest)
+        _, order = tree.query(pts[part], k=nearest, workers=-1)
         order = order.reshape(-1, nearest)
         p, n, part_seen = pts[part], normals[part], seen[part]
         for rank in range(nearest):
@@ -158,7 +158,7 @@ def survey_cloud(seq: Sequence, stamps_ns: np.ndarray, radius: float = SURVEY_RA
     stations = survey_stations(seq.trajectory.at(stamps_ns)[:, :3, 3])
     tree = cKDTree(stations)
     tri = mesh.triangles
-    near = np.min([tree.query(tri[:, k])[0] for k in range(3)], axis=0) <= radius
+    near = np.min([tree.query(tri[:, k], workers=-1)[0] for k in range(3)], axis=0) <= radius
     # A (planar) face turned away from every station is seen by none: not worth sampling.
     facing = np.zeros(len(tri), dtype=bool)
     for station in stations:
