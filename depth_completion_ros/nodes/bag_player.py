@@ -92,6 +92,7 @@ class BagPlayer(Node):
         self.acked_ns = -1
         self.ack = threading.Condition()
         self.ack_subscription = self.create_subscription(Header, "integrated", self.on_integrated, 10)
+        self.ack_topic = self.ack_subscription.topic_name
         self.finished = threading.Event()
         self.failed: str | None = None
         self.thread = threading.Thread(target=self.play, name="bag_player", daemon=True)
@@ -133,13 +134,30 @@ class BagPlayer(Node):
 
     def graph_ready(self) -> bool:
         """Someone takes the lidar and every wait_for_topics topic, the lidar publisher has matched every
-        subscriber the graph knows of (else the first scans are lost), and for lockstep the acks arrive."""
+        subscriber the graph knows of (else the first scans are lost), and for lockstep the acks arrive
+        and the odometry the player publishes has its subscriber matched too (else the first poses are
+        lost, the mapper cannot place the first scan, and lockstep waits out its timeout)."""
+        lockstep = self.p["pacing"] == "lockstep"
+        matched = {self.remaps.get(topic, topic): pub for topic, pub in self.publishers_.items()}  # by topic published
+        if self.poses is not None:
+            matched[self.p["odometry_topic"]] = self.odometry_publisher
         lidar = self.remaps.get(self.p["lidar_topic"], self.p["lidar_topic"])
-        if any(self.count_subscribers(t) == 0 for t in [lidar, *(self.p["wait_for_topics"] or [])]):
+        odometry = self.p["odometry_topic"] if self.poses is not None else \
+            self.remaps.get(self.p["odometry_topic"], self.p["odometry_topic"])
+        checked = [lidar] + ([odometry] if lockstep and odometry in matched else [])
+        if any(self.count_subscribers(t) == 0 for t in checked + list(self.p["wait_for_topics"] or [])):
             return False
-        if lidar in self.publishers_ and self.publishers_[lidar].get_subscription_count() < self.count_subscribers(lidar):
+        if any(t in matched and matched[t].get_subscription_count() < self.count_subscribers(t) for t in checked):
             return False
-        return self.p["pacing"] != "lockstep" or self.ack_subscription.get_publisher_count() > 0
+        if not lockstep:
+            return True
+        # The node that acks (the mapper) must itself be among the odometry's subscribers: other
+        # nodes (the sync node) take the odometry too, and their subscriptions may be known first.
+        ackers = {(i.node_namespace, i.node_name) for i in self.get_publishers_info_by_topic(self.ack_topic)}
+        if odometry not in matched:
+            return bool(ackers)
+        takers = {(i.node_namespace, i.node_name) for i in self.get_subscriptions_info_by_topic(odometry)}
+        return bool(ackers) and ackers <= takers
 
     def play(self):
         deadline = time.monotonic() + self.p["wait_for_graph"]

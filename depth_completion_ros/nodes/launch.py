@@ -110,8 +110,11 @@ def plan_graph(args) -> tuple[list[str], list[str], bool]:
         if args.rate:
             overrides["rate"] = args.rate
         overrides.update(calibration_overrides(args.bag.resolve() / "ground_truth" / "calibration.yaml", params))
-        if "depth_completion" in nodes:  # wait for the network to load before playing
-            overrides["wait_for_topics"] = [ns + "/image_sync" for ns in params.get("camera_namespaces", [])]
+        wait = [ns + "/image_sync" for ns in params.get("camera_namespaces", [])] if "depth_completion" in nodes else []
+        if paced:  # the mapper takes the kept scans before the first is played (lockstep cannot lose one)
+            wait.append("lidar_kept")
+        if wait:  # and the network has loaded
+            overrides["wait_for_topics"] = wait
     if args.save_map:
         overrides["map_dir"] = str(args.save_map.resolve())
     return nodes, ["--ros-args", "--params-file", str(config), "--params-file", str(override_file(nodes, overrides))], paced
