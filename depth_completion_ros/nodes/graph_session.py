@@ -29,6 +29,12 @@ RECORD_PERIOD_S = {  # topic -> seconds of message stamps between recorded messa
     "/camera/infra1/depth": 4.0, "/camera/infra1/depth_uncertainty": 4.0,
 }
 FINAL_ONLY = ("/occupied_cells", "/occupied_cells_vis_array")  # tens of MB each: the last one only
+RECORDED_TYPES = {"/integrated": "std_msgs/msg/Header", "/planned_path": "nav_msgs/msg/Path",
+                  "/diagnostics": "diagnostic_msgs/msg/DiagnosticArray", "/ground_truth/odom": "nav_msgs/msg/Odometry",
+                  "/lidar_kept": "sensor_msgs/msg/PointCloud2", "/occupied_cells": "sensor_msgs/msg/PointCloud2",
+                  "/occupied_cells_vis_array": "visualization_msgs/msg/MarkerArray",
+                  **{f"/camera/infra1/{name}": "sensor_msgs/msg/Image"
+                     for name in ("image_sync", "sparse_depth", "depth", "depth_uncertainty")}}
 STAMPED = ("sensor_msgs/msg/Image", "sensor_msgs/msg/PointCloud2", "std_msgs/msg/Header", "nav_msgs/msg/Odometry",
            "nav_msgs/msg/Path")  # types that begin with a std_msgs/Header
 
@@ -103,9 +109,6 @@ class GraphSession:
 
         use_graph_transport()
         use_private_domain()
-        self.log = open(self.log_path, "w") if self.log_path else subprocess.DEVNULL
-        self.proc = subprocess.Popen(self.command, stdout=self.log, stderr=subprocess.STDOUT, start_new_session=True,
-                                     env=dict(os.environ, PYTHONUNBUFFERED="1"))
         self.context = rclpy.Context()
         rclpy.init(context=self.context)
         self.node = rclpy.create_node("dcr_graph_session", context=self.context)
@@ -118,6 +121,11 @@ class GraphSession:
         self.spinner.start()
         if self.recorder:
             self._subscribe_recorded()
+        # The graph starts once this client listens, so its subscriptions are known before the
+        # first frame is played (a short bag's only recorded frame was otherwise lost at times).
+        self.log = open(self.log_path, "w") if self.log_path else subprocess.DEVNULL
+        self.proc = subprocess.Popen(self.command, stdout=self.log, stderr=subprocess.STDOUT, start_new_session=True,
+                                     env=dict(os.environ, PYTHONUNBUFFERED="1"))
         return self
 
     def __exit__(self, *exc):
@@ -136,26 +144,18 @@ class GraphSession:
             self.log.close()
 
     def _subscribe_recorded(self):
-        """Subscribe (serialised, no decoding) to every recorded topic once the graph has created it."""
+        """Subscribe (serialised, no decoding) to every recorded topic, before the graph starts."""
         from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
         from ..msgs import RclpyTypes
 
-        wanted = set(RECORD_PERIOD_S) | set(FINAL_ONLY)
-        deadline = time.monotonic() + 120
-        subscribed = set()
-        while time.monotonic() < deadline and self.proc.poll() is None and not {"/occupied_cells"} <= subscribed:
-            for topic, types in self.node.get_topic_names_and_types():
-                if topic in wanted and topic not in subscribed:
-                    latched = topic in FINAL_ONLY or topic == "/planned_path"
-                    qos = QoSProfile(depth=1 if latched else 50, reliability=ReliabilityPolicy.RELIABLE,
-                                     durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
-                    msgtype = types[0]
-                    self.node.create_subscription(
-                        RclpyTypes.message_class(msgtype), topic,
-                        lambda cdr, topic=topic, msgtype=msgtype: self.recorder.add(topic, msgtype, cdr), qos, raw=True)
-                    subscribed.add(topic)
-            time.sleep(0.2)
+        for topic, msgtype in RECORDED_TYPES.items():
+            latched = topic in FINAL_ONLY or topic == "/planned_path"
+            qos = QoSProfile(depth=1 if latched else 50, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
+            self.node.create_subscription(
+                RclpyTypes.message_class(msgtype), topic,
+                lambda cdr, topic=topic, msgtype=msgtype: self.recorder.add(topic, msgtype, cdr), qos, raw=True)
 
     def _on_diagnostics(self, msg):
         for status in msg.status:
