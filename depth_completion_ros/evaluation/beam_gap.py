@@ -50,19 +50,16 @@ def free_volume_by_distance(occ_map, positions: np.ndarray, edges=BANDS_M) -> np
     from scipy.spatial import cKDTree
 
     from ..mapping.kernels import BLOCK_SCALE
+    from ..mapping.octree import finest_voxels
 
     centres, sizes, log_odds = occ_map.leaves()
     free = log_odds < 0
     centres, sizes = centres[free], sizes[free]
     block = occ_map.config.resolution * (1 << BLOCK_SCALE)
-    parts, volumes = [centres[sizes <= block]], [sizes[sizes <= block] ** 3]
-    for size in np.unique(sizes[sizes > block]):
-        n = int(round(size / block))
-        offsets = (np.stack(np.meshgrid(*[np.arange(n)] * 3, indexing="ij"), -1).reshape(-1, 3) + 0.5) * block
-        corners = centres[sizes == size] - 0.5 * size
-        parts.append((corners[:, None, :] + offsets[None]).reshape(-1, 3))
-        volumes.append(np.full(len(parts[-1]), block ** 3))
-    points, volume = np.concatenate(parts), np.concatenate(volumes)
+    big = sizes > block
+    tiles = np.concatenate([np.empty((0, 3)), *finest_voxels(centres[big], sizes[big], block)])
+    points = np.concatenate([centres[~big], tiles])
+    volume = np.concatenate([sizes[~big] ** 3, np.full(len(tiles), block ** 3)])
     distance = cKDTree(positions).query(points)[0]
     band = np.digitize(distance, edges) - 1
     inside = (band >= 0) & (band < len(edges) - 1)
