@@ -238,19 +238,23 @@ def test_dcr_launch_started_with_sigint_ignored_still_stops_every_node_on_sigint
                    str(simulated_bags["ros1"].root), "-p", "input:=raw16", "-p", "loop:=true"]
         proc = subprocess.Popen(command, cwd=Path(__file__).resolve().parents[1], env=env, stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, text=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
-        nodes = []
+        node_names = {}  # pid -> node module, once the forked child has exec'd it (before that, cmdline is the launcher's)
         deadline = time.monotonic() + 60
-        while len(nodes) < 4 and time.monotonic() < deadline:
+        while len(node_names) < 4 and time.monotonic() < deadline:
             time.sleep(0.5)
-            nodes = [int(c) for t in Path(f"/proc/{proc.pid}/task").iterdir() for c in (t / "children").read_text().split()]
-        assert len(nodes) == 4, nodes  # player, sync, mapper, planner (raw16: no completion)
-        niceness = {Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")[2].decode().rsplit(".", 1)[1]:
-                    os.getpriority(os.PRIO_PROCESS, pid) - os.getpriority(os.PRIO_PROCESS, 0) for pid in nodes}
+            children = [int(c) for t in Path(f"/proc/{proc.pid}/task").iterdir() for c in (t / "children").read_text().split()]
+            node_names = {pid: module.rsplit(".", 1)[1] for pid in children
+                          for module in Path(f"/proc/{pid}/cmdline").read_text().split("\0")
+                          if module.startswith("depth_completion_ros.nodes.")}
+        nodes = list(node_names)
+        assert len(nodes) == 4, node_names  # player, sync, mapper, planner (raw16: no completion)
+        niceness = {name: os.getpriority(os.PRIO_PROCESS, pid) - os.getpriority(os.PRIO_PROCESS, 0)
+                    for pid, name in node_names.items()}
         assert niceness == {"bag_player": 0, "lidar_camera_sync": 0, "occupancy_mapper": 0, "rrt_star_planner": 7}
         for pid in nodes:  # with autogroup scheduling, each node's session carries its nice level too
             autogroup = Path(f"/proc/{pid}/autogroup")
             if autogroup.exists():
-                is_planner = b"rrt_star_planner" in Path(f"/proc/{pid}/cmdline").read_bytes()
+                is_planner = node_names[pid] == "rrt_star_planner"
                 assert autogroup.read_text().split()[-1] == ("7" if is_planner else "0"), autogroup.read_text()
         time.sleep(3.0)
         proc.send_signal(sent)
