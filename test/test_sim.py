@@ -326,6 +326,10 @@ def test_same_seed_renders_identical_bytes_and_matches_the_bag(simulated_bags, b
     image_again, depth_again = second.camera_frame(mount, image_stamp)
     assert image.tobytes() == image_again.tobytes() == bytes(image_msg.data)
     assert np.array_equal(depth, depth_again)
+    # The simulator renders frames on several threads: each lands in its own row of the dense depth.
+    gt = sim.root / "ground_truth" / "depth"
+    row = list(np.load(gt / "stamps_ns.npy")).index(image_stamp)
+    assert np.array_equal(np.load(gt / f"{mount.name}.npy", mmap_mode="r")[row], depth)
     assert not np.array_equal(first.lidar_scan(stamp + 100_000_000)["range"], scan["range"])
 
 

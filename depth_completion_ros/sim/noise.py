@@ -1,10 +1,11 @@
 """Deterministic value noise: the basis of every procedural texture (numba kernels, one pass per
-point with no temporaries: textures are most of a simulated camera frame)."""
+point with no temporaries). Serial kernels: the simulator renders whole frames on several threads
+at once, which numba's parallel kernels (workqueue layer) do not allow."""
 
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 _PRIMES = (np.uint64(73856093), np.uint64(19349663), np.uint64(83492791))
 
@@ -24,19 +25,19 @@ def _hash(ix, iy, iz, mix):
     return np.float32(h & np.uint64(0xFFFFFF)) / np.float32(1 << 24)
 
 
-@njit(cache=True, nogil=True, parallel=True)
+@njit(cache=True, nogil=True)
 def _hash_points(ix, iy, iz, mix):
     out = np.empty(len(ix), np.float32)
-    for k in prange(len(ix)):
+    for k in range(len(ix)):
         out[k] = _hash(ix[k], iy[k], iz[k], mix)
     return out
 
 
-@njit(cache=True, nogil=True, parallel=True)
+@njit(cache=True, nogil=True)
 def _value_noise(p, scale, mix):
     out = np.empty(len(p), np.float32)
     one, two, three = np.float32(1), np.float32(2), np.float32(3)
-    for k in prange(len(p)):
+    for k in range(len(p)):
         i = np.empty(3, np.int64)
         f = np.empty(3, np.float32)
         for a in range(3):

@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from embreex import rtcore_scene
@@ -78,12 +79,23 @@ def _shade(world, raycaster, lighting, points, dirs, faces):
     return a * (lighting.ambient + (1 - lighting.ambient) * lambert * 1.2), a, n
 
 
+@lru_cache(maxsize=8)
+def _unit_pixel_rays(width, height, fx, fy, cx, cy) -> tuple[np.ndarray, np.ndarray]:
+    """Unit ray through every pixel centre in the camera frame and the length of its z = 1 ray
+    (read-only; computing them took a seventh of a frame)."""
+    rays = PinholeCamera.from_intrinsics(width, height, fx, fy, cx, cy).pixel_rays().reshape(-1, 3)
+    norm = np.linalg.norm(rays, axis=1)
+    unit = rays / norm[:, None]
+    unit.flags.writeable = norm.flags.writeable = False
+    return unit, norm
+
+
 def render_camera(world, raycaster, lighting, camera: PinholeCamera, T_world_cam: np.ndarray,
                   rng: np.random.Generator, gain: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
     """Grey mono8 image and exact z-depth (float32 metres, sky = 256) seen by a camera."""
-    rays_cam = camera.pixel_rays().reshape(-1, 3)
-    norm = np.linalg.norm(rays_cam, axis=1)
-    dirs = (rays_cam / norm[:, None]) @ T_world_cam[:3, :3].T
+    P = camera.P
+    unit_rays, norm = _unit_pixel_rays(camera.width, camera.height, P[0, 0], P[1, 1], P[0, 2], P[1, 2])
+    dirs = unit_rays @ T_world_cam[:3, :3].T
     origin = T_world_cam[:3, 3]
     t, faces = raycaster.cast(origin, dirs)
     hit = faces >= 0

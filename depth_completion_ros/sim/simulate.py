@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+from collections import deque
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -59,38 +62,46 @@ def simulate(out: Path, rig: Rig, seed: int, duration: float, fmt: str, style: s
     odom_stamps = seq.stamps(ODOM_HZ)
     bag_dir = out if fmt != "ros1" else out / f"{out.name}.bag"
     gt = out / "ground_truth"
-    events = sorted([(t, "lidar") for t in lidar_stamps] + [(t, "camera") for t in camera_stamps]
-                    + [(t, "odom") for t in odom_stamps])
+    events = sorted([(t, "lidar", None) for t in lidar_stamps] + [(t, "odom", None) for t in odom_stamps]
+                    + [(t, "camera", m) for t in camera_stamps for m in rig.cameras], key=lambda e: e[:2])
+    camera_index = {int(t): i for i, t in enumerate(camera_stamps)}
     if fmt == "ros1":
         out.mkdir(parents=True)
-    with BagWriter(bag_dir, fmt) as bag:
+    workers = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    with BagWriter(bag_dir, fmt) as bag, ThreadPoolExecutor(workers + 1, thread_name_prefix="simulate") as pool:
         (gt / "depth").mkdir(parents=True)
+        # The ground truth needs only the world and the path, so it is made while the messages render.
+        ground_truth = pool.submit(write_ground_truth, gt, seq, lidar_stamps, survey_radius)
         depth_files = {
             m.name: open_memmap(gt / "depth" / f"{m.name}.npy", "w+", np.float32, (len(camera_stamps), *m.camera.shape))
             for m in rig.cameras
         }
         types = bag.types
-        camera_index = 0
-        for stamp, kind in tqdm(events, desc=f"simulate {rig.name} seed {seed}", unit="msg"):
+
+        def render(stamp, kind, mount):
+            """The messages of one event (and a camera's exact depth); frames render independently."""
             if kind == "lidar":
                 cloud = array_to_cloud(ouster_points(seq.lidar_scan(stamp)), rig.lidar.frame_id, stamp, types)
-                bag.write(rig.lidar_topic, "sensor_msgs/msg/PointCloud2", cloud, stamp)
-            elif kind == "odom":
+                return [(rig.lidar_topic, "sensor_msgs/msg/PointCloud2", cloud)], None
+            if kind == "odom":
                 odom = matrix_to_odometry(seq.trajectory.at(stamp), "map", rig.lidar.frame_id, stamp, types)
-                bag.write(ODOM_TOPIC, "nav_msgs/msg/Odometry", odom, stamp)
-            else:
-                for mount in rig.cameras:
-                    image, depth = seq.camera_frame(mount, stamp)
-                    depth_files[mount.name][camera_index] = depth
-                    msg = array_to_image(image, "mono8", mount.camera.frame_id, stamp, types)
-                    bag.write(mount.image_topic, "sensor_msgs/msg/Image", msg, stamp)
-                    info = camera_to_camera_info(mount.camera, stamp, types)
-                    bag.write(mount.info_topic, "sensor_msgs/msg/CameraInfo", info, stamp)
-                camera_index += 1
+                return [(ODOM_TOPIC, "nav_msgs/msg/Odometry", odom)], None
+            image, depth = seq.camera_frame(mount, stamp)
+            return [(mount.image_topic, "sensor_msgs/msg/Image",
+                     array_to_image(image, "mono8", mount.camera.frame_id, stamp, types)),
+                    (mount.info_topic, "sensor_msgs/msg/CameraInfo", camera_to_camera_info(mount.camera, stamp, types))], depth
+
+        rendered = _in_order(pool, render, events, ahead=2 * workers)
+        for (stamp, kind, mount), (messages, depth) in tqdm(zip(events, rendered), total=len(events),
+                                                             desc=f"simulate {rig.name} seed {seed}", unit="msg"):
+            for topic, msgtype, msg in messages:
+                bag.write(topic, msgtype, msg, stamp)
+            if depth is not None:
+                depth_files[mount.name][camera_index[int(stamp)]] = depth
         for memmap in depth_files.values():
             memmap.flush()
+        ground_truth.result()
     np.save(gt / "depth" / "stamps_ns.npy", camera_stamps)
-    write_ground_truth(gt, seq, lidar_stamps, survey_radius)
     return bag_dir
 
 
@@ -138,6 +149,17 @@ def _visible(seq: Sequence, stations: np.ndarray, pts: np.ndarray, normals: np.n
                 part_seen[todo] = seq.raycaster.distances(origin, direction) >= dist - 0.01
         seen[part] = part_seen
     return seen
+
+
+def _in_order(pool: ThreadPoolExecutor, fn, items, ahead: int):
+    """fn(*item) for every item, computed up to `ahead` items in advance on the pool, yielded in order."""
+    pending = deque()
+    for item in items:
+        pending.append(pool.submit(fn, *item))
+        if len(pending) > ahead:
+            yield pending.popleft().result()
+    while pending:
+        yield pending.popleft().result()
 
 
 def survey_stations(positions: np.ndarray, spacing: float = 1.0) -> np.ndarray:
