@@ -15,12 +15,11 @@ import signal
 import subprocess
 import sys
 import tempfile
-import threading
 import time
 from pathlib import Path
 
+from .graph_session import GraphListener
 from .launch import NODES
-
 
 
 def register(sub):
@@ -36,43 +35,6 @@ def register(sub):
                    help="parameter override for the graph's nodes (as dcr launch -p)")
     p.add_argument("--json", type=Path, help="write the results here")
     p.set_defaults(func=run)
-
-
-class GraphWatcher:
-    """Listens to a running graph: `integrated` stamps with their arrival times and the nodes' diagnostics."""
-
-    def __init__(self):
-        import rclpy
-        from diagnostic_msgs.msg import DiagnosticArray
-        from std_msgs.msg import Header
-
-        rclpy.init()
-        self.node = rclpy.create_node("dcr_bench_graph")
-        self.integrated: list[float] = []
-        self.diagnostics: dict[str, dict] = {}
-        self.node.create_subscription(Header, "integrated", lambda _: self.integrated.append(time.monotonic()), 100)
-        self.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diagnostics, 100)
-        self.running = True
-        self.thread = threading.Thread(target=self._spin, daemon=True)
-        self.thread.start()
-
-    def _on_diagnostics(self, msg):
-        for status in msg.status:
-            self.diagnostics[status.name.strip("/")] = {kv.key: float(kv.value) for kv in status.values}
-
-    def _spin(self):
-        import rclpy
-
-        while self.running and rclpy.ok():
-            rclpy.spin_once(self.node, timeout_sec=0.1)
-
-    def close(self):
-        import rclpy
-
-        self.running = False
-        self.thread.join()
-        self.node.destroy_node()
-        rclpy.try_shutdown()
 
 
 def child_rss_mb(pid: int) -> dict[str, float]:
@@ -123,20 +85,20 @@ def lockstep(args) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         offline = build_map(args.bag, Path(tmp), args.input, cameras="all", until_s=args.until)
     offline_fps = offline["scans"] / offline["loop_s"]
-    watcher = GraphWatcher()
+    listener = GraphListener("dcr_bench_graph")
     extra = ["--exit-on-bag-end"] + (["-p", f"duration:={args.until + 0.05}"] if args.until else [])
     started = time.monotonic()
     proc = launch(args, "lockstep", extra)
     code = proc.wait()
     time.sleep(1.5)  # the last diagnostics
-    watcher.close()
-    stamps = watcher.integrated
+    listener.close()
+    stamps, diagnostics = listener.integrated_at, listener.numbers()
     if code != 0 or len(stamps) < 2:
         raise ValueError(f"the graph failed (exit {code}, {len(stamps)} frames integrated)")
     graph_s = stamps[-1] - stamps[0]
     graph_fps = (len(stamps) - 1) / graph_s
-    busy = {name: values.get("busy_s", 0.0) for name, values in watcher.diagnostics.items()}
-    cpu = {name: values.get("cpu_s", 0.0) for name, values in watcher.diagnostics.items()}
+    busy = {name: values.get("busy_s", 0.0) for name, values in diagnostics.items()}
+    cpu = {name: values.get("cpu_s", 0.0) for name, values in diagnostics.items()}
     core_nodes = ("lidar_camera_sync", "depth_completion", "occupancy_mapper")
     core_s = sum(busy.get(n, 0.0) for n in core_nodes)
     core_cpu_s = sum(cpu.get(n, 0.0) for n in core_nodes)
@@ -156,7 +118,7 @@ def lockstep(args) -> dict:
 
 
 def realtime(args) -> dict:
-    watcher = GraphWatcher()
+    listener = GraphListener("dcr_bench_graph")
     launched = time.monotonic()
     proc = launch(args, "realtime", ["-p", f"rate:={args.rate}", "-p", "loop:=true"])
     samples = []
@@ -164,12 +126,12 @@ def realtime(args) -> dict:
     try:
         while time.monotonic() < deadline and proc.poll() is None:
             time.sleep(5.0)
-            samples.append((time.monotonic(), child_rss_mb(proc.pid), dict(watcher.diagnostics)))
+            samples.append((time.monotonic(), child_rss_mb(proc.pid), listener.numbers()))
     finally:
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGINT)
         proc.wait(timeout=60)
-        watcher.close()
+        listener.close()
     # Memory from the end of the first pass through the bag (the map then holds the whole bag) to the end.
     first_pass_s = bag_seconds(args.bag) / args.rate + 15.0
     steady = [sample for sample in samples if sample[0] - launched >= first_pass_s]
@@ -177,8 +139,8 @@ def realtime(args) -> dict:
         raise ValueError(f"the graph stopped before the measurement was done (run longer than {first_pass_s:.0f} s)")
     (t_start, start, d_start), (t_end, end, d_end) = steady[0], steady[-1]
     span = t_end - t_start
-    in_span = [t for t in watcher.integrated if t_start <= t <= t_end]
-    d = watcher.diagnostics
+    in_span = [t for t in listener.integrated_at if t_start <= t <= t_end]
+    d = listener.numbers()
     return {
         "bag": str(args.bag), "input": args.input, "rate": args.rate, "minutes": args.minutes,
         "memory_window_s": [round(t_start - launched), round(t_end - launched)],

@@ -85,6 +85,47 @@ class Recorder:
         return dict(self.written)
 
 
+class GraphListener:
+    """A client node in this process, on its own rclpy context and spun on a thread, that hears what
+    a running graph reports: the arrival time of every `/integrated` frame and each node's newest
+    /diagnostics values (strings, as published). `dcr demo` and `dcr bench-graph` both listen so."""
+
+    def __init__(self, name: str):
+        import rclpy
+        from diagnostic_msgs.msg import DiagnosticArray
+        from std_msgs.msg import Header
+
+        self.integrated_at: list[float] = []  # time.monotonic() of each /integrated message
+        self.diagnostics: dict[str, dict[str, str]] = {}
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context)
+        self.node = rclpy.create_node(name, context=self.context)
+        self.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diagnostics, 100)
+        self.node.create_subscription(Header, "/integrated", lambda _: self.integrated_at.append(time.monotonic()), 100)
+        self.executor = rclpy.executors.MultiThreadedExecutor(num_threads=2, context=self.context)
+        self.executor.add_node(self.node)
+        self.spinner = threading.Thread(target=self.executor.spin, daemon=True)
+        self.spinner.start()
+
+    def _on_diagnostics(self, msg):
+        for status in msg.status:
+            self.diagnostics[status.name.strip("/")] = {kv.key: kv.value for kv in status.values}
+
+    def value(self, node: str, key: str) -> int | None:
+        """An integer gauge (published exactly as str(int)); None until the node has reported it."""
+        raw = self.diagnostics.get(node, {}).get(key)
+        return None if raw is None else int(raw)
+
+    def numbers(self) -> dict[str, dict[str, float]]:
+        """Every node's values as floats, a snapshot (a node's values are replaced whole, never edited)."""
+        return {node: {key: float(v) for key, v in values.items()} for node, values in dict(self.diagnostics).items()}
+
+    def close(self):
+        self.executor.shutdown()
+        self.node.destroy_node()
+        self.context.try_shutdown()
+
+
 class GraphSession:
     """`with GraphSession(config, bag, input_kind, map_dir, record=PATH) as graph:` starts the graph
     (every node its own process) and a client node in this process; `graph.wait_until_mapped()`,
@@ -96,29 +137,15 @@ class GraphSession:
                         "--pacing", "lockstep", "-p", f"input:={input_kind}", "-p", f"map_dir:={Path(map_dir).resolve()}",
                         *(arg for p in params for arg in ("-p", p))]
         self.record_path, self.log_path = record, log
-        self.diagnostics: dict[str, dict[str, str]] = {}
-        self.integrated = 0
 
     # ------------------------------------------------------------------ lifetime
     def __enter__(self) -> "GraphSession":
-        import rclpy
-        from diagnostic_msgs.msg import DiagnosticArray
-        from std_msgs.msg import Header
-
         from .common import use_graph_transport, use_private_domain
 
         use_graph_transport()
         use_private_domain()
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context)
-        self.node = rclpy.create_node("dcr_graph_session", context=self.context)
-        self.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diagnostics, 100)
-        self.node.create_subscription(Header, "/integrated", self._on_integrated, 100)
+        self.listener = GraphListener("dcr_graph_session")
         self.recorder = Recorder(self.record_path) if self.record_path else None
-        self.executor = rclpy.executors.MultiThreadedExecutor(num_threads=2, context=self.context)
-        self.executor.add_node(self.node)
-        self.spinner = threading.Thread(target=self.executor.spin, daemon=True)
-        self.spinner.start()
         if self.recorder:
             self._subscribe_recorded()
         # The graph starts once this client listens, so its subscriptions are known before the
@@ -137,9 +164,7 @@ class GraphSession:
             os.killpg(self.proc.pid, signal.SIGKILL)
             self.proc.wait()
         self.recorded = self.recorder.close() if self.recorder else {}
-        self.executor.shutdown()
-        self.node.destroy_node()
-        self.context.try_shutdown()
+        self.listener.close()
         if self.log is not subprocess.DEVNULL:
             self.log.close()
 
@@ -153,20 +178,17 @@ class GraphSession:
             latched = topic in FINAL_ONLY or topic == "/planned_path"
             qos = QoSProfile(depth=1 if latched else 50, reliability=ReliabilityPolicy.RELIABLE,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
-            self.node.create_subscription(
+            self.listener.node.create_subscription(
                 RclpyTypes.message_class(msgtype), topic,
                 lambda cdr, topic=topic, msgtype=msgtype: self.recorder.add(topic, msgtype, cdr), qos, raw=True)
 
-    def _on_diagnostics(self, msg):
-        for status in msg.status:
-            self.diagnostics[status.name.strip("/")] = {kv.key: kv.value for kv in status.values}
-
-    def _on_integrated(self, _msg):
-        self.integrated += 1
+    @property
+    def integrated(self) -> int:
+        """Frames the mapper has integrated so far."""
+        return len(self.listener.integrated_at)
 
     def value(self, node: str, key: str) -> int | None:
-        raw = self.diagnostics.get(node, {}).get(key)  # gauges are ints, published exactly as str(int)
-        return None if raw is None else int(raw)
+        return self.listener.value(node, key)
 
     def _wait(self, what: str, condition, timeout_s: float, progress=None):
         deadline = time.monotonic() + timeout_s
@@ -200,7 +222,7 @@ class GraphSession:
 
         from ..msgs import RclpyTypes, matrix_to_pose_stamped
 
-        client = self.node.create_client(GetPlan, "/plan_path")
+        client = self.listener.node.create_client(GetPlan, "/plan_path")
         if not client.wait_for_service(timeout_sec=30.0):
             raise TimeoutError("the planner's plan_path service did not appear")
         request, pose, types = GetPlan.Request(), np.eye(4), RclpyTypes()
@@ -215,7 +237,7 @@ class GraphSession:
     def save_map(self, timeout_s: float = 300.0) -> str:
         from std_srvs.srv import Trigger
 
-        client = self.node.create_client(Trigger, "/occupancy_mapper/save_map")
+        client = self.listener.node.create_client(Trigger, "/occupancy_mapper/save_map")
         if not client.wait_for_service(timeout_sec=30.0):
             raise TimeoutError("the mapper's save_map service did not appear")
         response = self._call(client, Trigger.Request(), timeout_s)
