@@ -21,6 +21,8 @@ import sys
 import time
 from pathlib import Path
 
+from ..machine import usable_cpus
+
 RHOS = (1.0, 1.5, 2.0, 3.0, 4.0, 1000.0)  # 1000: no rejection (rho must stay finite in MapConfig)
 HELD_OUT_BAG = ["--rig", "maths3cam", "--seed", "201", "--duration", "40", "--camera-rate", "5"]
 CAMPUS_TEST = ["--rig", "ncd", "--seeds", "100", "--samples", "48"]  # the Makefile's test split
@@ -117,7 +119,7 @@ def machine() -> dict:
     model = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
                   if line.startswith("model name")), platform.processor()) if Path("/proc/cpuinfo").is_file() else platform.processor()
     memory_gb = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2**30 if hasattr(os, "sysconf") else None
-    return {"cpu": model, "cores": len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count(),
+    return {"cpu": model, "cores": usable_cpus(),
             "memory_gb": round(memory_gb, 1) if memory_gb else None, "python": platform.python_version(),
             "platform": platform.platform(), "gpu": "none used"}
 

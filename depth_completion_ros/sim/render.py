@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from functools import lru_cache
@@ -11,6 +10,7 @@ import numpy as np
 from embreex import rtcore_scene
 from embreex.mesh_construction import TriangleMesh
 
+from ..machine import usable_cpus
 from ..sensors.camera import PinholeCamera
 from ..sensors.lidar import SphericalLidar
 from .textures import albedo
@@ -28,7 +28,7 @@ class Raycaster:
         self._scene = rtcore_scene.EmbreeScene()
         TriangleMesh(self._scene, np.ascontiguousarray(mesh.triangles, dtype=np.float32))
         self.face_normals = np.asarray(mesh.face_normals, dtype=np.float32)
-        self._threads = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+        self._threads = usable_cpus()
         self._pool = ThreadPoolExecutor(self._threads) if self._threads > 1 else None
 
     def cast(self, origins: np.ndarray, directions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

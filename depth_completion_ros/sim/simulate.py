@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 from collections import deque
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -16,6 +15,7 @@ from tqdm import tqdm
 
 from ..bagio.poses import write_poses_csv
 from ..bagio.writer import BagWriter
+from ..machine import usable_cpus
 from ..msgs import OUSTER_POINT_DTYPE, array_to_cloud, array_to_image, camera_to_camera_info, matrix_to_odometry
 from ..sensors.calibration import CalibratedCamera, Calibration, write_calibration
 from .planning_queries import campus_queries, write_queries
@@ -67,7 +67,7 @@ def simulate(out: Path, rig: Rig, seed: int, duration: float, fmt: str, style: s
     camera_index = {int(t): i for i, t in enumerate(camera_stamps)}
     if fmt == "ros1":
         out.mkdir(parents=True)
-    workers = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    workers = usable_cpus()
     with BagWriter(bag_dir, fmt) as bag, ThreadPoolExecutor(workers + 1, thread_name_prefix="simulate") as pool:
         (gt / "depth").mkdir(parents=True)
         # The ground truth needs only the world and the path, so it is made while the messages render.
