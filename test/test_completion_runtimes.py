@@ -75,6 +75,22 @@ def test_auto_with_only_torch_installed_falls_back_to_it(tmp_path, monkeypatch):
         runtimes.candidates("openvino")
 
 
+@pytest.mark.parametrize("native", [True, False])
+def test_bfloat16_is_offered_where_native_and_runs_on_torch_when_asked_for_anywhere(monkeypatch, native):
+    monkeypatch.setattr(runtimes, "native_bfloat16", lambda: native)
+    monkeypatch.setattr(runtimes, "available_backends", lambda: ["torch", "onnxruntime", "openvino"])
+    names = lambda pool: sorted(c.name for c in pool)  # noqa: E731
+    auto = ["onnxruntime/float32", "openvino/float32", "torch/float32"]
+    assert names(runtimes.candidates()) == sorted(auto + (["openvino/bfloat16", "torch/bfloat16"] if native else []))
+    assert names(runtimes.candidates("auto", "bfloat16")) == (["openvino/bfloat16", "torch/bfloat16"] if native
+                                                              else ["torch/bfloat16"])
+    with pytest.raises(ValueError, match="no runtime for backend 'onnxruntime' and precision 'bfloat16'"):
+        runtimes.candidates("onnxruntime", "bfloat16")
+    if not native:
+        with pytest.raises(ValueError, match="no runtime for backend 'openvino' and precision 'bfloat16'"):
+            runtimes.candidates("openvino", "bfloat16")
+
+
 def test_a_corrupt_cached_export_is_rebuilt_not_trusted(tmp_path, monkeypatch, caplog):
     monkeypatch.setenv("DCR_CACHE_DIR", str(tmp_path))
     net = trained_like("fastdepth")

@@ -15,7 +15,7 @@ from .checkpoint import load_network
 from .inputs import check_frame
 from .networks import CompletionNet
 from .prefill import RingPrior
-from .runtimes import BACKENDS, Candidate, RuntimeFactory, TorchLogits, candidates, choose
+from .runtimes import BACKENDS, Candidate, RuntimeFactory, TorchLogits, candidates, choose, native_bfloat16
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
 BUNDLED_MODELS = {"default": "fastdepth_unc.pt", "kitti": "fastdepth_kitti.pt"}
@@ -47,8 +47,7 @@ def resolve_precision(precision: str, device: torch.device) -> torch.dtype:
     if precision not in PRECISIONS:
         raise ValueError(f"unknown precision {precision!r}; choose one of {', '.join(PRECISIONS)}")
     if precision == "auto":
-        native = device.type == "cpu" and (torch.cpu._is_amx_tile_supported() or torch.cpu._is_avx512_bf16_supported())
-        return torch.bfloat16 if native else torch.float32
+        return torch.bfloat16 if device.type == "cpu" and native_bfloat16() else torch.float32
     return getattr(torch, precision)
 
 

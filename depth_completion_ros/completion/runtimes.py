@@ -43,6 +43,7 @@ def available_backends() -> list[str]:
 
 
 def native_bfloat16() -> bool:
+    """Whether this CPU computes bfloat16 natively (AMX or AVX512-BF16), where it is faster than float32."""
     return bool(torch.cpu._is_amx_tile_supported() or torch.cpu._is_avx512_bf16_supported())
 
 
@@ -128,9 +129,20 @@ class Candidate:
 
 
 def candidates(backend: str = "auto", precision: str = "auto") -> list[Candidate]:
-    """What `choose` may pick from for a CPU, given the requested backend and precision."""
-    precisions = ["float32", "bfloat16"] if native_bfloat16() else ["float32"]
-    pool = [Candidate(b, p) for b in available_backends() for p in precisions if not (b == "onnxruntime" and p == "bfloat16")]
+    """What `choose` may pick from for a CPU, given the requested backend and precision.
+
+    bfloat16 is offered where the CPU computes it natively (AMX or AVX512-BF16), on torch and
+    OpenVINO (ONNX Runtime has no bfloat16 path). Asked for by name on any other CPU it runs on
+    torch, which emulates it: slowly, but with bfloat16's rounding, so its results can be checked.
+    """
+    native = native_bfloat16()
+
+    def offered(c: Candidate) -> bool:
+        if c.precision == "float32":
+            return True
+        return c.backend != "onnxruntime" and (native or (c.backend == "torch" and precision == "bfloat16"))
+
+    pool = [c for c in (Candidate(b, p) for b in available_backends() for p in ("float32", "bfloat16")) if offered(c)]
     pool = [c for c in pool if (backend == "auto" or c.backend == backend) and (precision == "auto" or c.precision == precision)]
     if not pool:
         raise ValueError(f"no runtime for backend {backend!r} and precision {precision!r} here "
