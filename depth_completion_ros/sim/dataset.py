@@ -15,7 +15,7 @@ import numpy as np
 from numpy.lib.format import open_memmap
 from tqdm import tqdm
 
-from ..machine import usable_cpus
+from ..machine import in_order, usable_cpus
 from ..sensors.lidar import beam_mask
 from ..sensors.projection import project_to_depth
 from ..sensors.se3 import invert
@@ -48,38 +48,32 @@ def export_dataset(out: Path, rig: Rig, seeds: list[int], samples: int, style: s
     half = ACCUMULATED_SCANS // 2
     scan_period = int(1e9 / LIDAR_HZ)
     progress = tqdm(total=samples, desc=f"dataset {rig.name}", unit="sample")
-    ahead = 2 * usable_cpus()
-    with ThreadPoolExecutor(usable_cpus()) as pool:  # frames render independently, on every core
+    with ThreadPoolExecutor(usable_cpus()) as pool:  # samples render independently, on every core
         for seed, count in zip(seeds, per_seed):
             duration = (count + 1) * SAMPLE_SPACING_S + 0.1 * ACCUMULATED_SCANS
             seq = Sequence(rig, int(seed), duration, style)
             stamps = [START_NS + int((half * 0.1 + k * SAMPLE_SPACING_S) * 1e9) for k in range(int(count))]
             mounts = [rig.cameras[k % len(rig.cameras)] for k in range(int(count))]
             windows = [range(t - half * scan_period, t + half * scan_period + 1, scan_period) for t in stamps]
-            frames, scans = {}, {}
+            # Each sample renders its camera frame and the scans of its window that no earlier window holds.
+            new_scans = [[s for s in w if k == 0 or s > windows[k - 1][-1]] for k, w in enumerate(windows)]
 
-            def submit(k):
-                """Sample k's camera frame and the scans of its window no earlier sample asked for."""
-                frames[k] = pool.submit(seq.camera_frame, mounts[k], stamps[k])
-                for s in windows[k]:
-                    if s not in scans:
-                        scans[s] = pool.submit(_scan_points, seq, s)
+            def render(mount, stamp, scan_stamps):
+                return seq.camera_frame(mount, stamp), {s: _scan_points(seq, s) for s in scan_stamps}
 
-            for k in range(min(ahead, len(stamps))):
-                submit(k)
-            for k, (stamp, mount, window) in enumerate(zip(stamps, mounts, windows)):
-                if k + ahead < len(stamps):
-                    submit(k + ahead)
+            scans: dict[int, tuple] = {}
+            rendered = in_order(pool, render, zip(mounts, stamps, new_scans), ahead=2 * usable_cpus())
+            for stamp, mount, window, ((image, dense), fresh) in zip(stamps, mounts, windows, rendered):
                 if shard is None or filled == SHARD_SIZE:
                     shard = _open_shard(out, len(shards), min(SHARD_SIZE, samples - sum(s["count"] for s in shards)), camera.shape)
                     shards.append({"dir": shard["dir"], "count": 0})
                     filled = 0
-                image, dense = frames.pop(k).result()
+                scans = {s: scans[s] if s in scans else fresh[s] for s in window}
                 T_cam_world = invert(seq.trajectory.at(stamp) @ mount.T_lidar_cam)
-                points, rings = scans[stamp].result()
+                points, rings = scans[stamp]
                 T_cam_lidar = T_cam_world @ seq.trajectory.at(stamp)
                 accumulated = np.vstack([
-                    (seq.trajectory.at(s)[:3, :3] @ scans[s].result()[0].T).T + seq.trajectory.at(s)[:3, 3] for s in window
+                    (seq.trajectory.at(s)[:3, :3] @ scans[s][0].T).T + seq.trajectory.at(s)[:3, 3] for s in window
                 ])
                 row = {
                     "image": image,
@@ -93,9 +87,6 @@ def export_dataset(out: Path, rig: Rig, seeds: list[int], samples: int, style: s
                 filled += 1
                 shards[-1]["count"] = filled
                 progress.update(1)
-                if k + 1 < len(stamps):  # scans before the next window are needed by no later sample
-                    for s in [s for s in scans if s < windows[k + 1].start]:
-                        del scans[s]
     progress.close()
     manifest = {
         "version": DATASET_VERSION, "rig": rig.name, "style": style or rig.world_style,

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from collections import deque
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -15,7 +14,7 @@ from tqdm import tqdm
 
 from ..bagio.poses import write_poses_csv
 from ..bagio.writer import BagWriter
-from ..machine import usable_cpus
+from ..machine import in_order, usable_cpus
 from ..msgs import OUSTER_POINT_DTYPE, array_to_cloud, array_to_image, camera_to_camera_info, matrix_to_odometry
 from ..sensors.calibration import CalibratedCamera, Calibration, write_calibration
 from .planning_queries import campus_queries, write_queries
@@ -91,7 +90,7 @@ def simulate(out: Path, rig: Rig, seed: int, duration: float, fmt: str, style: s
                      array_to_image(image, "mono8", mount.camera.frame_id, stamp, types)),
                     (mount.info_topic, "sensor_msgs/msg/CameraInfo", camera_to_camera_info(mount.camera, stamp, types))], depth
 
-        rendered = _in_order(pool, render, events, ahead=2 * workers)
+        rendered = in_order(pool, render, events, ahead=2 * workers)
         for (stamp, kind, mount), (messages, depth) in tqdm(zip(events, rendered), total=len(events),
                                                              desc=f"simulate {rig.name} seed {seed}", unit="msg"):
             for topic, msgtype, msg in messages:
@@ -149,17 +148,6 @@ def _visible(seq: Sequence, stations: np.ndarray, pts: np.ndarray, normals: np.n
                 part_seen[todo] = seq.raycaster.distances(origin, direction) >= dist - 0.01
         seen[part] = part_seen
     return seen
-
-
-def _in_order(pool: ThreadPoolExecutor, fn, items, ahead: int):
-    """fn(*item) for every item, computed up to `ahead` items in advance on the pool, yielded in order."""
-    pending = deque()
-    for item in items:
-        pending.append(pool.submit(fn, *item))
-        if len(pending) > ahead:
-            yield pending.popleft().result()
-    while pending:
-        yield pending.popleft().result()
 
 
 def survey_stations(positions: np.ndarray, spacing: float = 1.0) -> np.ndarray:
