@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 import torch
 
-from depth_completion_ros.completion.losses import l1_loss, l2_loss, log_l1_loss, rel_loss, uncertainty_loss
+from depth_completion_ros.completion.losses import (l1_loss, l2_loss, laplace_uncertainty_loss, log_l1_loss, rel_loss,
+                                                    uncertainty_loss)
 from depth_completion_ros.completion.metrics import DepthMetrics, ause, reliability_curve, sparsification_curves
 from depth_completion_ros.sensors.sigma import linear_sigma
 
@@ -26,13 +27,39 @@ def test_losses_by_hand():
     assert l2_loss(f, y).item() == pytest.approx((1 + 1 + 0.64) / 4)
     expected_unc = (1 / 1 + math.log(1)) + (1 / 4 + math.log(4)) + (0.64 / 0.25 + math.log(0.25)) + (0 + math.log(0.01))
     assert uncertainty_loss(f, log_var, y).item() == pytest.approx(expected_unc / 4, rel=1e-5)
+    r8 = 2 * math.sqrt(2)
+    expected_laplace = ((r8 * 1 / 1 + math.log(1)) + (r8 * 1 / 2 + math.log(4)) + (r8 * 0.8 / 0.5 + math.log(0.25))
+                        + (0 + math.log(0.01)))
+    assert laplace_uncertainty_loss(f, log_var, y).item() == pytest.approx(expected_laplace / 4, rel=1e-5)
+
+
+def test_laplace_uncertainty_loss_is_least_at_the_errors_standard_deviation():
+    """For Laplace errors of standard deviation s the loss over sigma is least at sigma = s, where the
+    Gaussian L_unc, fitted to the same errors, also lands; on errors with a heavy tail (a few gross ones)
+    the Gaussian sigma follows the tail, the Laplace one much less."""
+    rng = np.random.default_rng(0)
+    y = torch.full((200_000,), 10.0)
+    sigmas = torch.linspace(0.05, 3.0, 400)
+
+    def best(loss, errors):
+        f = y + torch.tensor(errors, dtype=torch.float32)
+        return float(sigmas[torch.argmin(torch.stack([loss(f, torch.full_like(y, math.log(s ** 2)), y) for s in sigmas]))])
+
+    laplace = rng.laplace(0.0, 0.5 / math.sqrt(2), len(y))
+    assert best(laplace_uncertainty_loss, laplace) == pytest.approx(0.5, abs=0.02)
+    assert best(uncertainty_loss, laplace) == pytest.approx(0.5, abs=0.02)
+    heavy = np.where(rng.random(len(y)) < 0.02, rng.normal(0.0, 5.0, len(y)), rng.normal(0.0, 0.2, len(y)))
+    # standard deviation sqrt(0.02 * 25 + 0.98 * 0.04) = 0.73; sqrt(2) E|e| = 0.33
+    assert best(uncertainty_loss, heavy) == pytest.approx(0.73, abs=0.03)
+    assert best(laplace_uncertainty_loss, heavy) == pytest.approx(0.33, abs=0.03)
 
 
 def test_losses_have_finite_gradients_and_survive_no_valid_pixel():
     f = torch.tensor(PRED, requires_grad=True)
     log_var = torch.zeros(len(PRED), requires_grad=True)
     y = torch.tensor(GT)
-    (rel_loss(f, y) + log_l1_loss(f, y) + l1_loss(f, y) + l2_loss(f, y) + uncertainty_loss(f, log_var, y)).backward()
+    (rel_loss(f, y) + log_l1_loss(f, y) + l1_loss(f, y) + l2_loss(f, y) + uncertainty_loss(f, log_var, y)
+     + laplace_uncertainty_loss(f, log_var, y)).backward()
     assert torch.all(torch.isfinite(f.grad)) and torch.all(torch.isfinite(log_var.grad))
     assert f.grad[4] == 0 and f.grad[5] == 0, "pixels without ground truth must not pull"
     empty = rel_loss(f, torch.zeros(len(PRED)))

@@ -97,6 +97,11 @@ def test_dataset_frames_crops_and_augmentation(tmp_path):
     assert any(not torch.equal(crops[i]["gt"], epoch0[i]["gt"]) for i in range(5)), "another epoch, other crops"
 
 
+def test_train_config_refuses_an_unknown_uncertainty_loss(tiny, tmp_path):
+    with pytest.raises(ValueError, match="unknown uncertainty loss 'cauchy'; choose one of gaussian, laplace"):
+        config(tiny, tmp_path / "x.pt", stage="unc", unc_loss="cauchy")
+
+
 def test_dataset_refuses_bad_directories(tmp_path):
     with pytest.raises(FileNotFoundError, match="manifest.json"):
         CompletionDataset(tmp_path)
@@ -132,14 +137,16 @@ def test_overfit_four_samples(tmp_path):
     assert ckpt["meta"]["val_loss"] == pytest.approx(min(val_losses)) and ckpt["meta"]["stage"] == "depth"
 
 
-def test_unc_stage_trains_only_the_uncertainty_decoder(tiny, tmp_path):
+@pytest.mark.parametrize("unc_loss, loss_name", [("gaussian", "l_unc"), ("laplace", "l_unc_laplace")])
+def test_unc_stage_trains_only_the_uncertainty_decoder(tiny, tmp_path, unc_loss, loss_name):
     torch.manual_seed(5)
     start = build_network("s2d")
     init = tmp_path / "depth.pt"
     save_checkpoint(init, start, {"stage": "depth"})
-    result = train(config(tiny, tmp_path / "unc.pt", arch="s2d", stage="unc", init=str(init), epochs=2))
+    result = train(config(tiny, tmp_path / "unc.pt", arch="s2d", stage="unc", init=str(init), epochs=2, unc_loss=unc_loss))
     assert len(result["history"]) == 2
-    trained, _ = load_network(tmp_path / "unc.pt")
+    trained, ckpt = load_network(tmp_path / "unc.pt")
+    assert ckpt["meta"]["unc_loss"] == unc_loss and ckpt["meta"]["loss_name"] == loss_name
     before, after = start.state_dict(), trained.state_dict()
     unc = [k for k in before if k.startswith(UNCERTAINTY_MODULE + ".")]
     frozen = [k for k in before if k not in unc]

@@ -42,6 +42,9 @@ def register(subparsers) -> None:
                    help="depth-stage loss (default rel); logl1 = mean |log y - log f| also learns the sky")
     p.add_argument("--epochs", type=int, default=30)
     p.add_argument("--out", required=True, help="checkpoint to write (best on validation)")
+    p.add_argument("--unc-loss", default="gaussian", choices=("gaussian", "laplace"),
+                   help="uncertainty-stage likelihood (default gaussian, the paper's L_unc); laplace suits heavy-tailed "
+                        "(real) depth errors")
     p.add_argument("--init", help="start from this checkpoint's weights (e.g. the depth stage for stage unc)")
     p.add_argument("--resume", action="store_true", help="continue from OUT.last")
     p.add_argument("--batch-size", type=int, default=4)
@@ -96,7 +99,7 @@ def run_train(args) -> int:
 
     cfg = TrainConfig(
         arch=args.arch, stage=args.stage, data=[d for d in args.data.split(",") if d], val=args.val, out=args.out,
-        gt=args.gt, loss=args.loss, epochs=args.epochs, init=args.init, resume=args.resume,
+        gt=args.gt, loss=args.loss, unc_loss=args.unc_loss, epochs=args.epochs, init=args.init, resume=args.resume,
         batch_size=args.batch_size, crop=args.crop, max_steps_per_epoch=args.max_steps_per_epoch,
         lr=args.lr, lr_step=args.lr_step, seed=args.seed, num_workers=args.num_workers,
     )

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import torch
 
 
@@ -52,4 +54,14 @@ def uncertainty_loss(pred: torch.Tensor, log_var: torch.Tensor, target: torch.Te
     return _masked_mean((y - pred) ** 2 * torch.exp(-log_var) + log_var, mask)
 
 
+def laplace_uncertainty_loss(pred: torch.Tensor, log_var: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """Twice the Laplace negative log-likelihood with standard deviation sigma (scale b = sigma / sqrt 2),
+    up to a constant: mean(2 sqrt(2) |y - f| / sigma + log sigma^2). Real depth errors are heavy-tailed:
+    the Gaussian L_unc lets a few gross errors (depth edges) inflate sigma for every pixel like them,
+    the Laplace one grows only linearly with the error, so sigma can stay small where depth is good."""
+    mask, y = _scored(target)
+    return _masked_mean(2.0 * math.sqrt(2.0) * (y - pred).abs() * torch.exp(-0.5 * log_var) + log_var, mask)
+
+
 DEPTH_LOSSES = {"rel": rel_loss, "logl1": log_l1_loss, "l1": l1_loss, "l2": l2_loss}
+UNCERTAINTY_LOSSES = {"gaussian": uncertainty_loss, "laplace": laplace_uncertainty_loss}

@@ -23,7 +23,7 @@ from tqdm import tqdm
 
 from .checkpoint import load_network, read_checkpoint, save_checkpoint
 from .dataset import CompletionDataset
-from .losses import DEPTH_LOSSES, uncertainty_loss, valid_mask
+from .losses import DEPTH_LOSSES, UNCERTAINTY_LOSSES, valid_mask
 from .networks import ARCHS, UNCERTAINTY_MODULE, CompletionNet, build_network
 
 STAGES = ("depth", "unc", "joint")
@@ -39,6 +39,7 @@ class TrainConfig:
     out: str
     gt: str = "dense"
     loss: str = "rel"
+    unc_loss: str = "gaussian"
     epochs: int = 30
     init: str | None = None
     resume: bool = False
@@ -58,6 +59,8 @@ class TrainConfig:
             raise ValueError(f"unknown stage {self.stage!r}; choose one of {', '.join(STAGES)}")
         if self.loss not in DEPTH_LOSSES:
             raise ValueError(f"unknown loss {self.loss!r}; choose one of {', '.join(DEPTH_LOSSES)}")
+        if self.unc_loss not in UNCERTAINTY_LOSSES:
+            raise ValueError(f"unknown uncertainty loss {self.unc_loss!r}; choose one of {', '.join(UNCERTAINTY_LOSSES)}")
         if self.epochs < 1 or self.batch_size < 1 or self.lr <= 0:
             raise ValueError(
                 f"epochs and batch size must be >= 1 and lr > 0, got {self.epochs}, {self.batch_size}, {self.lr}"
@@ -87,8 +90,8 @@ def freeze_untrained(net: CompletionNet, stage: str) -> None:
             child.eval()
 
 
-def stage_loss(stage: str, loss: str, depth, log_var, gt) -> torch.Tensor:
-    return DEPTH_LOSSES[loss](depth, gt) if stage == "depth" else uncertainty_loss(depth, log_var, gt)
+def stage_loss(cfg: TrainConfig, depth, log_var, gt) -> torch.Tensor:
+    return DEPTH_LOSSES[cfg.loss](depth, gt) if cfg.stage == "depth" else UNCERTAINTY_LOSSES[cfg.unc_loss](depth, log_var, gt)
 
 
 def _to(batch: dict, device: torch.device) -> dict:
@@ -111,7 +114,7 @@ def validate(net: CompletionNet, loader: DataLoader, cfg: TrainConfig, device: t
             batch = _to(batch, device)
             depth, log_var = net(batch["image"], batch["sparse"])
             n = valid_mask(batch["gt"]).sum()
-            total += torch.stack([stage_loss(cfg.stage, cfg.loss, depth, log_var, batch["gt"]).double() * n, n.double()])
+            total += torch.stack([stage_loss(cfg, depth, log_var, batch["gt"]).double() * n, n.double()])
     if world > 1:
         dist.all_reduce(total)
     return float(total[0] / total[1]) if total[1] > 0 else math.nan
@@ -161,7 +164,7 @@ def _train(cfg: TrainConfig, device: torch.device, world: int, rank: int) -> dic
         start, best = last["epoch"] + 1, last["best_val"]
     train_loader = _loader(train_set, cfg, world, rank, shuffle=True)
     val_loader = _loader(val_set, cfg, world, rank, shuffle=False)
-    loss_name = cfg.loss if cfg.stage == "depth" else "l_unc"
+    loss_name = cfg.loss if cfg.stage == "depth" else {"gaussian": "l_unc", "laplace": "l_unc_laplace"}[cfg.unc_loss]
     meta = {**asdict(cfg), "loss_name": loss_name, "world_size": world, "torch": str(torch.__version__)}
     history = []
     for epoch in range(start, cfg.epochs):
@@ -177,7 +180,7 @@ def _train(cfg: TrainConfig, device: torch.device, world: int, rank: int) -> dic
                 break
             batch = _to(batch, device)
             depth, log_var = model(batch["image"], batch["sparse"])
-            loss = stage_loss(cfg.stage, cfg.loss, depth, log_var, batch["gt"])
+            loss = stage_loss(cfg, depth, log_var, batch["gt"])
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             # One frame with a near-zero ground truth can spike REL by orders of magnitude.

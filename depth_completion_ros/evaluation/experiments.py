@@ -4,7 +4,7 @@ Every number comes from a `dcr` command run as its own process, recorded with it
 line, its output kept under `--work` and reused by the next run: Table I (depth completion on the
 held-out campus test world and on the real KITTI frames 30-39), Table II (maps of the held-out
 campus bag from raw 16, raw 64, and completed depth from one and from three cameras), the rho
-ablation, RRT* through the narrow passage over 20 seeds per map, and runtimes. It writes
+ablation, the real KITTI maps (test frames, rho sweep, scored against their 64-beam map), RRT* through the narrow passage over 20 seeds per map, and runtimes. It writes
 `experiments.md` (tables, figures, the paper's claims checked, the machine, the commands) and
 `experiments.json` (every number).
 """
@@ -52,6 +52,8 @@ def register(sub):
     p.add_argument("--campus-test", type=Path, default=Path("data/campus_test"), help="made if missing")
     p.add_argument("--kitti", type=Path, default=Path("../shared/kitti_raw_sample"), help="real KITTI (skipped if absent)")
     p.add_argument("--kitti-test", type=Path, default=Path("data/kitti_real_test"), help="made from --kitti if missing")
+    p.add_argument("--kitti-bag", type=Path, default=Path("bags/kitti_real_test"),
+                   help="the KITTI test frames as a bag (imported from --kitti if missing)")
     p.add_argument("--rhos", default=",".join(f"{r:g}" for r in RHOS), help="rho values of the ablation (1000: none)")
     p.add_argument("--plan-runs", type=int, default=PLAN_RUNS, help="RRT* seeds per map")
     p.add_argument("--skip-runtime", action="store_true", help="leave out the runtime benchmarks")
@@ -101,6 +103,7 @@ def run(args) -> int:
     results["rho_ablation"] = {str(rho): map_step(steps, args.bag, gt, work / "maps" / f"rho_{rho:g}",
                                                   [*MAPS["completed_3cam"], "--rho", rho])
                                for rho in rhos}
+    results["kitti_maps"] = kitti_maps(args, steps, work / "kitti_maps", rhos)
     results["planning"] = {key: plan_step(steps, gt, work / "maps" / key, work / "plan" / key, args.plan_runs)
                            for key in MAPS}
     if not args.skip_runtime:
@@ -158,6 +161,22 @@ def map_step(steps: Steps, bag: Path, gt: Path, map_dir: Path, extra: list) -> d
             "mean_scan_s": summary["mean_scan_s"], "mean_camera_s": summary["mean_camera_s"]}
 
 
+def kitti_maps(args, steps: Steps, work: Path, rhos: list[float]) -> dict:
+    """The real test frames mapped from raw 16, raw 64 and completed depth (the kitti model, each rho),
+    every free-space class counted inside image_02's view against the raw 64 map (no survey exists)."""
+    if not (args.kitti / "calib.yaml").is_file() and not (args.kitti_bag / "metadata.yaml").is_file():
+        return {"skipped": f"no real KITTI sample at {args.kitti}"}
+    steps.dcr(["import-kitti", "--raw", args.kitti, "--frames", KITTI_TEST_FRAMES, "--out", args.kitti_bag],
+              args.kitti_bag / "metadata.yaml")
+    runs = {"raw16": ["--input", "raw16"], "raw64": ["--input", "raw64"]}
+    runs.update({f"rho_{rho:g}": ["--input", "completed", "--model", "kitti", "--rho", rho] for rho in rhos})
+    for key, extra in runs.items():
+        steps.dcr(["map", "--bag", args.kitti_bag, *extra, "--out", work / key], work / key / "summary.json")
+    return {key: read(steps.dcr(["eval-map", "--map", work / key, "--reference", work / "raw64", "--in-view", "front",
+                                 "--json", work / key / "evaluation.json"], work / key / "evaluation.json"))
+            for key in runs if key != "raw64"}
+
+
 def plan_step(steps: Steps, gt: Path, map_dir: Path, out: Path, runs: int) -> dict:
     report = read(steps.dcr(["plan", "--map", map_dir, "--query", "passage", "--gt", gt, "--z-band=-0.25,0.15",
                              "--runs", runs, "--json", f"{out}.json", "--plot", f"{out}.png"], Path(f"{out}.json"),
@@ -199,6 +218,15 @@ def claims(results: dict) -> list[dict]:
         {"claim": "... and clearly less often on raw 16 (at least 20 points less)", "value": plan["raw16"]["success_rate"],
          "holds": plan["raw16"]["success_rate"] <= plan["completed_3cam"]["success_rate"] - 0.2},
     ]
+    kitti = results["kitti_maps"]
+    if "skipped" not in kitti:
+        raw, completed = kitti["raw16"], kitti["rho_2"]
+        gain = completed["free_m3"] / raw["free_m3"]
+        out.append({"claim": "real KITTI: completed (rho 2) holds >= 1.2x the free space of raw 16 in the camera's view, "
+                             "with no larger share that raw 64 calls occupied",
+                    "value": f"{gain:.2f}x ({completed['free_m3']:.1f} vs {raw['free_m3']:.1f} m³), contradicted "
+                             f"{completed['free_contradicted_pct']:.2f} vs {raw['free_contradicted_pct']:.2f} %",
+                    "holds": gain >= 1.2 and completed["free_contradicted_pct"] <= raw["free_contradicted_pct"]})
     for data, rows in results["table_1"].items():
         if "linear" not in rows:
             continue
@@ -269,6 +297,18 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
     parts.append("## The ρ ablation (3 cameras)\n\n" + _table(["ρ", "accuracy m", "correct free m³", "incorrect free %"], [
         ["∞ (1000)" if float(rho) >= 1000 else rho, f"{r['accuracy_m']:.3f}", f"{r['correct_free_m3']:.1f}",
          f"{r['incorrect_free_pct']:.2f}"] for rho, r in results["rho_ablation"].items()]) + "\n\n![rho](rho_ablation.png)")
+    kitti = results["kitti_maps"]
+    if "skipped" in kitti:
+        parts.append(f"## Real KITTI maps\n\nSkipped: {kitti['skipped']}.")
+    else:
+        parts.append(f"## Real KITTI maps: frames {KITTI_TEST_FRAMES} at 5 Hz, inside image_02's view, against the raw 64 map\n\n"
+                     "No survey exists for real data: `dcr eval-map --reference` counts the free space the 64-beam map of the "
+                     "same frames confirms, calls occupied (certainly wrong) and never saw.\n\n" + _table(
+                         ["map", "free m³", "x raw 16", "confirmed m³", "raw 64 calls occupied", "raw 64 never saw m³"],
+                         [["raw 16 beams" if key == "raw16" else f"completed, kitti, ρ {'∞ (1000)' if key == 'rho_1000' else key[4:]}",
+                           f"{r['free_m3']:.1f}", f"{r['free_m3'] / kitti['raw16']['free_m3']:.2f}", f"{r['free_confirmed_m3']:.1f}",
+                           f"{r['free_contradicted_m3']:.2f} m³ ({r['free_contradicted_pct']:.2f} %)", f"{r['free_unseen_m3']:.1f}"]
+                          for key, r in kitti.items()]))
     parts.append(f"## Planning: RRT* through the narrow passage, {args.plan_runs} seeds per map (robot radius 0.3 m, 5 s)\n\n" + _table(
         ["map", "success", "mean length m", "checker build s", "first outcome"],
         [[MAP_LABELS[k], f"{r['success_rate']:.0%}", "-" if r["mean_length_m"] is None else f"{r['mean_length_m']:.2f}",
