@@ -84,8 +84,9 @@ runs/kitti_unc.pt: runs/kitti_depth.pt
 	$(TRAIN) --stage unc --init $< $(KITTI) --gt dense --epochs 4 --lr 1e-3 --lr-step 3 --out $@
 
 # The paper's real-data uncertainty stage ("vKITTI rel + NCD unc"): the depth from simulation frozen,
-# sigma trained on real KITTI frames 0-19 of ../shared against their accumulated lidar, the epoch
-# chosen on frames 20-29; frames 30-39 are the test nothing was trained or chosen on.
+# sigma trained on real KITTI frames 0-19 of ../shared against their held-out rings with a Laplace
+# likelihood, the epoch and this recipe chosen on frames 20-29 (see the model card); frames 30-39 are
+# the test nothing was trained or chosen on.
 KITTI_REAL := ../shared/kitti_raw_sample
 data/kitti_real_train/manifest.json data/kitti_real_val/manifest.json data/kitti_real_test/manifest.json: data/kitti_real_%/manifest.json: | $(STAMP)
 	$(DCR) dataset-kitti --raw $(KITTI_REAL) --frames $(KITTI_REAL_FRAMES_$*) --out data/kitti_real_$*
@@ -93,7 +94,7 @@ KITTI_REAL_FRAMES_train := 0-19
 KITTI_REAL_FRAMES_val := 20-29
 KITTI_REAL_FRAMES_test := 30-39
 runs/kitti_real_unc.pt: runs/kitti_unc.pt data/kitti_real_train/manifest.json data/kitti_real_val/manifest.json
-	$(TRAIN) --stage unc --init $< --data data/kitti_real_train --val data/kitti_real_val --gt accumulated --batch-size 2 --crop 375x512 --epochs 8 --lr 1e-3 --lr-step 6 --out $@
+	$(TRAIN) --stage unc --init $< --data data/kitti_real_train --val data/kitti_real_val --gt depth64 --unc-loss laplace --batch-size 2 --crop 375x512 --epochs 48 --lr 1e-3 --lr-step 36 --out $@
 
 models: runs/default_unc.pt runs/kitti_real_unc.pt
 	cp runs/default_unc.pt depth_completion_ros/models/fastdepth_unc.pt

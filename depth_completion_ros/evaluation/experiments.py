@@ -219,7 +219,7 @@ def claims(results: dict) -> list[dict]:
          "holds": plan["raw16"]["success_rate"] <= plan["completed_3cam"]["success_rate"] - 0.2},
     ]
     kitti = results["kitti_maps"]
-    if "skipped" not in kitti:
+    if "raw16" in kitti and "rho_2" in kitti:
         raw, completed = kitti["raw16"], kitti["rho_2"]
         gain = completed["free_m3"] / raw["free_m3"]
         out.append({"claim": "real KITTI: completed (rho 2) holds >= 1.2x the free space of raw 16 in the camera's view, "
