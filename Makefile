@@ -36,7 +36,7 @@ clean-demo:
 	rm -rf $(DEMO_BAG) out/demo
 
 # ---------------------------------------------------------------------------------------------
-# Retrain the bundled models from scratch (about 35 minutes on 2 CPU cores once the datasets exist),
+# Retrain the bundled models from scratch (about 50 minutes on 2 CPU cores once the datasets exist),
 # train the paper's schemes and score everything.
 # Seeds: train 11-18 (campus) and 1-8 (street) / 21-26 (kitti rig), validation 50 / 60, held-out test 100.
 TRAIN := $(DCR) train --arch fastdepth --seed 0
