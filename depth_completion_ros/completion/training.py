@@ -164,7 +164,7 @@ def _train(cfg: TrainConfig, device: torch.device, world: int, rank: int) -> dic
         start, best = last["epoch"] + 1, last["best_val"]
     train_loader = _loader(train_set, cfg, world, rank, shuffle=True)
     val_loader = _loader(val_set, cfg, world, rank, shuffle=False)
-    loss_name = cfg.loss if cfg.stage == "depth" else {"gaussian": "l_unc", "laplace": "l_unc_laplace"}[cfg.unc_loss]
+    loss_name = cfg.loss if cfg.stage == "depth" else ("l_unc" if cfg.unc_loss == "gaussian" else f"l_unc_{cfg.unc_loss}")
     meta = {**asdict(cfg), "loss_name": loss_name, "world_size": world, "torch": str(torch.__version__)}
     history = []
     for epoch in range(start, cfg.epochs):

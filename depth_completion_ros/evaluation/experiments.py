@@ -168,13 +168,13 @@ def kitti_maps(args, steps: Steps, work: Path, rhos: list[float]) -> dict:
         return {"skipped": f"no real KITTI sample at {args.kitti}"}
     steps.dcr(["import-kitti", "--raw", args.kitti, "--frames", KITTI_TEST_FRAMES, "--out", args.kitti_bag],
               args.kitti_bag / "metadata.yaml")
-    runs = {"raw16": ["--input", "raw16"], "raw64": ["--input", "raw64"]}
-    runs.update({f"rho_{rho:g}": ["--input", "completed", "--model", "kitti", "--rho", rho] for rho in rhos})
-    for key, extra in runs.items():
-        steps.dcr(["map", "--bag", args.kitti_bag, *extra, "--out", work / key], work / key / "summary.json")
-    return {key: read(steps.dcr(["eval-map", "--map", work / key, "--reference", work / "raw64", "--in-view", "front",
-                                 "--json", work / key / "evaluation.json"], work / key / "evaluation.json"))
-            for key in runs if key != "raw64"}
+    runs = {"raw16": ("raw16", ["--input", "raw16"]), "raw64": ("raw64", ["--input", "raw64"])}
+    runs.update({str(rho): (f"rho_{rho:g}", ["--input", "completed", "--model", "kitti", "--rho", rho]) for rho in rhos})
+    for name, extra in runs.values():
+        steps.dcr(["map", "--bag", args.kitti_bag, *extra, "--out", work / name], work / name / "summary.json")
+    return {key: read(steps.dcr(["eval-map", "--map", work / name, "--reference", work / "raw64", "--in-view", "front",
+                                 "--json", work / name / "evaluation.json"], work / name / "evaluation.json"))
+            for key, (name, _) in runs.items() if key != "raw64"}
 
 
 def plan_step(steps: Steps, gt: Path, map_dir: Path, out: Path, runs: int) -> dict:
@@ -219,8 +219,8 @@ def claims(results: dict) -> list[dict]:
          "holds": plan["raw16"]["success_rate"] <= plan["completed_3cam"]["success_rate"] - 0.2},
     ]
     kitti = results["kitti_maps"]
-    if "raw16" in kitti and "rho_2" in kitti:
-        raw, completed = kitti["raw16"], kitti["rho_2"]
+    if "raw16" in kitti and "2.0" in kitti:
+        raw, completed = kitti["raw16"], kitti["2.0"]
         gain = completed["free_m3"] / raw["free_m3"]
         out.append({"claim": "real KITTI: completed (rho 2) holds >= 1.2x the free space of raw 16 in the camera's view, "
                              "with no larger share that raw 64 calls occupied",
@@ -270,6 +270,10 @@ def _table(header: list[str], rows: list[list[str]]) -> str:
     return "\n".join(["| " + " | ".join(header) + " |", "|" + "---|" * len(header)] + ["| " + " | ".join(r) + " |" for r in rows])
 
 
+def _rho_cell(rho: str) -> str:
+    return "∞ (1000)" if float(rho) >= 1000 else rho
+
+
 def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
     m = results["machine"]
     parts = [f"# Experiments: the paper's tables on held-out data\n\nWritten by `dcr experiments --out {args.out}`; this "
@@ -295,7 +299,7 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
         [[MAP_LABELS[k], f"{r['accuracy_m']:.3f}", f"{r['completeness_m3']:.1f}", f"{r['correct_free_m3']:.1f}",
           f"{r['incorrect_free_pct']:.2f}", f"{r['correct_free_m3'] / t2['raw16']['correct_free_m3']:.2f}"] for k, r in t2.items()]))
     parts.append("## The ρ ablation (3 cameras)\n\n" + _table(["ρ", "accuracy m", "correct free m³", "incorrect free %"], [
-        ["∞ (1000)" if float(rho) >= 1000 else rho, f"{r['accuracy_m']:.3f}", f"{r['correct_free_m3']:.1f}",
+        [_rho_cell(rho), f"{r['accuracy_m']:.3f}", f"{r['correct_free_m3']:.1f}",
          f"{r['incorrect_free_pct']:.2f}"] for rho, r in results["rho_ablation"].items()]) + "\n\n![rho](rho_ablation.png)")
     kitti = results["kitti_maps"]
     if "skipped" in kitti:
@@ -305,7 +309,7 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
                      "No survey exists for real data: `dcr eval-map --reference` counts the free space the 64-beam map of the "
                      "same frames confirms, calls occupied (certainly wrong) and never saw.\n\n" + _table(
                          ["map", "free m³", "x raw 16", "confirmed m³", "raw 64 calls occupied", "raw 64 never saw m³"],
-                         [["raw 16 beams" if key == "raw16" else f"completed, kitti, ρ {'∞ (1000)' if key == 'rho_1000' else key[4:]}",
+                         [["raw 16 beams" if key == "raw16" else f"completed, kitti, ρ {_rho_cell(key)}",
                            f"{r['free_m3']:.1f}", f"{r['free_m3'] / kitti['raw16']['free_m3']:.2f}", f"{r['free_confirmed_m3']:.1f}",
                            f"{r['free_contradicted_m3']:.2f} m³ ({r['free_contradicted_pct']:.2f} %)", f"{r['free_unseen_m3']:.1f}"]
                           for key, r in kitti.items()]))
