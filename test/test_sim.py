@@ -308,6 +308,43 @@ def test_seeds_change_the_layout():
         get_rig("drone")
 
 
+def test_park_opens_the_campus_onto_a_far_field():
+    """The park is the campus's layout and route plus parkland: from the route's start, rays from
+    the horizon to 10 degrees up find almost nothing beyond 30 m in the closed campus and a tenth
+    of their returns 30-80 m out in the park, with most of them still hitting something."""
+    azimuth, elevation = np.meshgrid(np.deg2rad(np.arange(0, 360, 1.0)), np.deg2rad(np.arange(0, 12, 2.0)))
+    directions = np.c_[(np.cos(elevation) * np.cos(azimuth)).ravel(), (np.cos(elevation) * np.sin(azimuth)).ravel(),
+                       np.sin(elevation).ravel()]
+    for seed in (0, 5):
+        campus, park = make_world(seed), make_world(seed, "park")
+        assert park.style == "campus" and np.array_equal(park.route, campus.route)
+        origin = np.r_[campus.route[0], campus.ground_height(campus.route[:1])[0] + 1.4]
+        far = {}
+        for name, world in (("campus", campus), ("park", park)):
+            reach = Raycaster(world.mesh).distances(np.broadcast_to(origin, directions.shape), directions)
+            far[name] = np.mean((reach > 30) & (reach < 80))
+            assert np.mean(np.isfinite(reach)) > 0.95
+        assert far["campus"] < 0.03 and far["park"] > 0.08
+
+
+def test_car_wobbles_no_more_than_the_real_kitti_car(kitti_sample_dir):
+    """The simulated car's roll/pitch wobble and bob against the real sample's lidar poses (10 Hz,
+    4 s): each within a factor two of the real half-range about a smooth (quadratic) trend."""
+    from scipy.spatial.transform import Rotation
+
+    rows = np.loadtxt(kitti_sample_dir / "poses_kissicp.csv", delimiter=",", comments="#")
+    t = np.arange(len(rows))
+
+    def half_range(values):
+        return np.ptp(values - np.polyval(np.polyfit(t, values, 2), t)) / 2
+
+    zyx = Rotation.from_quat(rows[:, 4:8]).as_euler("ZYX", degrees=True)
+    real_tilt, real_bob = max(half_range(zyx[:, 1]), half_range(zyx[:, 2])), half_range(rows[:, 3])
+    car = get_rig("kitti").platform
+    assert real_tilt / 2 <= car.tilt_deg <= 2 * real_tilt
+    assert real_bob / 2 <= car.bob <= 2 * real_bob
+
+
 def test_same_seed_renders_identical_bytes_and_matches_the_bag(simulated_bags, bag_messages):
     sim = simulated_bags["sqlite3"]
     first, second = (Sequence(get_rig(sim.rig), sim.seed, sim.duration) for _ in range(2))

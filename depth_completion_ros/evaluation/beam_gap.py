@@ -30,6 +30,7 @@ def register(sub: argparse._SubParsersAction):
     source.add_argument("--kitti-raw", type=Path, help="a real KITTI raw drive (the sample's layout or *_sync)")
     p.add_argument("--poses", type=Path, help="with --kitti-raw: lidar poses CSV (default: the drive's own)")
     p.add_argument("--seed", type=int, default=0, help="simulated world and trajectory")
+    p.add_argument("--style", help="simulated world style: campus | park | street (default: the rig's)")
     p.add_argument("--duration", type=float, default=12.0, help="seconds of the simulated sequence")
     p.add_argument("--speed", type=float, help="simulated platform speed in m/s (default: the rig's)")
     p.add_argument("--still", action="store_true", help="no bob and no wobble on the simulated platform")
@@ -66,7 +67,8 @@ def free_volume_by_distance(occ_map, positions: np.ndarray, edges=BANDS_M) -> np
     return np.bincount(band[inside], weights=volume[inside], minlength=len(edges) - 1)
 
 
-def simulated_scans(rig_name: str, seed: int, duration: float, speed: float | None, still: bool, every: int):
+def simulated_scans(rig_name: str, seed: int, duration: float, speed: float | None, still: bool, every: int,
+                    style: str | None = None):
     """(lidar, frame count, (range image, T_world_lidar) per frame) of a simulated sequence, every
     `every`-th 10 Hz scan, with the bag's noise and dropouts."""
     from ..sim.rigs import get_rig
@@ -78,7 +80,7 @@ def simulated_scans(rig_name: str, seed: int, duration: float, speed: float | No
         platform = replace(platform, speed=(speed, speed))
     if still:
         platform = replace(platform, bob=0.0, tilt_deg=0.0)
-    seq = Sequence(replace(rig, platform=platform), seed, duration)
+    seq = Sequence(replace(rig, platform=platform), seed, duration, style)
     stamps = seq.stamps(LIDAR_HZ)[::every]
 
     def frames():
@@ -173,8 +175,12 @@ def _beam_gap(args) -> int:
         lidar, n, frames = kitti_scans(args.kitti_raw, args.poses, args.every)
         title = f"KITTI {args.kitti_raw.name}"
     else:
-        lidar, n, frames = simulated_scans(args.rig, args.seed, args.duration, args.speed, args.still, args.every)
-        title = f"simulated {args.rig}, seed {args.seed}" + (f", {args.speed:g} m/s" if args.speed is not None else "")
+        lidar, n, frames = simulated_scans(args.rig, args.seed, args.duration, args.speed, args.still, args.every,
+                                           args.style)
+        from ..sim.rigs import get_rig
+
+        style = args.style or get_rig(args.rig).world_style
+        title = f"simulated {args.rig}, {style} seed {args.seed}" + (f", {args.speed:g} m/s" if args.speed is not None else "")
     result = beam_gap(lidar, n, frames, args.voxel, args.checkpoints)
     result["source"] = title
     bands = result["bands_m"]

@@ -43,7 +43,10 @@ class Platform:
 
 HANDHELD = Platform("handheld", (1.2, 1.5), (1.2, 1.6), 0.03, 1.8, 2.0)
 LEGGED = Platform("legged", (0.55, 0.65), (0.68, 0.72), 0.01, 2.5, 1.0)
-CAR = Platform("car", (5.0, 8.0), (1.73, 1.73), 0.005, 1.0, 0.3)
+# The car's wobble as the real KITTI sample's lidar poses show it (../shared/kitti_raw_sample,
+# KISS-ICP, 4 s): pitch and roll stay within +-0.013 deg and height within +-4 mm of a smooth trend
+# (test_sim checks it). A larger wobble sweeps the 16 kept rings over the gaps between them.
+CAR = Platform("car", (5.0, 8.0), (1.73, 1.73), 0.004, 1.0, 0.013)
 
 
 @dataclass(frozen=True)

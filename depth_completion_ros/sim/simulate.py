@@ -203,6 +203,6 @@ def write_ground_truth(gt: Path, seq: Sequence, lidar_stamps: np.ndarray, survey
                       seed=seq.seed, world_style=seq.style,
                       dense_depth={"sky_m": 256.0, "files": {m.name: f"depth/{m.name}.npy" for m in rig.cameras},
                                    "stamps": "depth/stamps_ns.npy"})
-    if seq.style == "campus":
+    if seq.world.style == "campus":  # campus and park: the same layout, the same queries
         route = make_trajectory(seq.world, rig.platform, seq.seed, QUERY_HORIZON_S, START_NS)
         write_queries(gt, campus_queries(seq.world.route, route))

@@ -1,5 +1,6 @@
-"""Procedural worlds: an NCD-style campus (courtyards, arches, a narrow garden passage) and a
-street domain (Virtual KITTI-like) for synthetic pre-training. Deterministic for a seed.
+"""Procedural worlds: an NCD-style campus (courtyards, arches, a narrow garden passage), the same
+campus opening onto parkland with distant structure (`park`), and a street domain (Virtual
+KITTI-like) for synthetic pre-training. Deterministic for a seed.
 
 A world is one triangle mesh with a material per face and the route a sensor rig follows.
 """
@@ -178,7 +179,29 @@ def _split(rng, x0, x1, min_len=8.0):
     return cuts + [x1]
 
 
-def make_campus(seed: int) -> World:
+def _parkland(b: _Builder, rng, west, g, dw, ds, dn, hc, east) -> float:
+    """Park west of the first courtyard (to `west`) and south of the garden: trees, lamp posts, a
+    bench, and buildings along its far edges. Returns the park's south limit."""
+    south = -ds - rng.uniform(40, 50)
+    park_trees = [(rng.uniform(-west + 4, -dw - 3), rng.uniform(-ds - 6, hc + dn)) for _ in range(int(rng.integers(8, 14)))]
+    park_trees += [(rng.uniform(g - 10, east + 10), rng.uniform(south + 4, -ds - 26)) for _ in range(int(rng.integers(5, 9)))]
+    for x, y in park_trees:
+        b.tree(x, y)
+    b.building(-west - rng.uniform(10, 16), -west, hc + rng.uniform(2, 6), hc + dn + 10, rng.uniform(8, 20))
+    cuts = _split(rng, -west, east + 20, min_len=14.0)
+    for x0, x1 in zip(cuts[:-1], cuts[1:]):
+        if rng.random() < 0.75:
+            b.building(x0 + rng.uniform(0, 4), x1, south - rng.uniform(10, 16), south, rng.uniform(8, 20))
+    for y in np.arange(rng.uniform(1, 5), hc, rng.uniform(7, 10)):
+        b.pole(-rng.uniform(6, 12), y, height=rng.uniform(3.5, 5.0))
+    b.bench(-rng.uniform(4, 8), rng.uniform(2, hc - 2), along_x=False)
+    return south
+
+
+def make_campus(seed: int, parkland: bool = False) -> World:
+    """Courtyards, an arched block and the narrow passage to a garden. With `parkland` the first
+    courtyard's west side and the garden's south end open onto a park with scattered trees and
+    buildings 25-60 m out: the far field where 16 beams fall furthest behind 64."""
     rng = np.random.default_rng(seed)
     b = _Builder(rng, _slopes(rng))
     wc0, wc1, hc = rng.uniform(18, 26), rng.uniform(16, 24), rng.uniform(18, 26)
@@ -194,7 +217,9 @@ def make_campus(seed: int) -> World:
     cuts = _split(rng, -dw, x_total + de)
     for x0, x1 in zip(cuts[:-1], cuts[1:]):
         b.building(x0, x1, hc, hc + dn, height())
-    b.building(-dw, 0, -ds, hc, height())
+    # The west row closes the first courtyard; with parkland it stands at the park's far side.
+    west = np.random.default_rng([seed, 1]).uniform(45, 60) if parkland else 0.0
+    b.building(-dw - west, -west, -ds, hc, height())
     b.building(x_total, x_total + de, -ds, hc, height())
 
     # South row with the narrow garden passage: down through a gap, a tight corner, then east.
@@ -221,13 +246,18 @@ def make_campus(seed: int) -> World:
         b.hedge(hx, hx + rng.uniform(3, 5), hc * 0.5 - 0.4, hc * 0.5 + 0.4)
     b.wall(wc0 + sep + 2, wc0 + sep + 6, 1.5, 1.8, 0.9)
 
-    # Garden south of the row: trees, hedges and benches on grass, a wall at its end.
+    # Garden south of the row: trees, hedges and benches on grass, a wall at its end (or parkland).
     for _ in range(int(rng.integers(3, 6))):
         b.tree(rng.uniform(garden_x + 3, x_total + de), rng.uniform(-ds - 22, -ds - 4))
     b.hedge(garden_x + 1, garden_x + 1.8, -ds - 14, -ds - 6)
     b.bench(garden_x + 6, -ds - 11, along_x=True)
     b.pole(garden_x + 3, -ds - 2.5)
-    b.wall(garden_x, x_total + de, -ds - 26, -ds - 25.6)
+    ground_x0, ground_y0 = -dw - 30, -ds - 40
+    if parkland:
+        south = _parkland(b, rng, west, g, dw, ds, dn, hc, x_total + de)
+        ground_x0, ground_y0 = -west - 30, south - 30
+    else:
+        b.wall(garden_x, x_total + de, -ds - 26, -ds - 25.6)
 
     grass = b.material("grass", 0.25)
     paving = b.material("paving", 0.5, slab=rng.uniform(0.4, 0.8))
@@ -239,7 +269,7 @@ def make_campus(seed: int) -> World:
         path = (y < -ds) & (y > -ds - 2.5) & (x > g - 1) & (x < garden_x + 12)
         return np.where(courtyard, paving, np.where(path, gravel, grass))
 
-    b.ground(-dw - 30, x_total + de + 30, -ds - 40, hc + dn + 30, ground_kind)
+    b.ground(ground_x0, x_total + de + 30, ground_y0, hc + dn + 30, ground_kind)
 
     yc = -ds - w / 2
     route = [
@@ -297,10 +327,11 @@ def make_street(seed: int) -> World:
     return b.build("street", seed, route)
 
 
-WORLD_STYLES = {"campus": make_campus, "street": make_street}
+WORLD_STYLES = {"campus": make_campus, "park": lambda seed: make_campus(seed, parkland=True), "street": make_street}
 
 
 def make_world(seed: int, style: str = "campus") -> World:
+    """A world of `style`; `park` is the campus with parkland, its World.style "campus" (the layout)."""
     if style not in WORLD_STYLES:
         raise ValueError(f"unknown world style {style!r}; choose from {sorted(WORLD_STYLES)}")
     return WORLD_STYLES[style](int(seed))
