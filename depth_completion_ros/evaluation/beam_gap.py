@@ -175,11 +175,10 @@ def _beam_gap(args) -> int:
         lidar, n, frames = kitti_scans(args.kitti_raw, args.poses, args.every)
         title = f"KITTI {args.kitti_raw.name}"
     else:
-        lidar, n, frames = simulated_scans(args.rig, args.seed, args.duration, args.speed, args.still, args.every,
-                                           args.style)
         from ..sim.rigs import get_rig
 
         style = args.style or get_rig(args.rig).world_style
+        lidar, n, frames = simulated_scans(args.rig, args.seed, args.duration, args.speed, args.still, args.every, style)
         title = f"simulated {args.rig}, {style} seed {args.seed}" + (f", {args.speed:g} m/s" if args.speed is not None else "")
     result = beam_gap(lidar, n, frames, args.voxel, args.checkpoints)
     result["source"] = title

@@ -8,6 +8,7 @@ A world is one triangle mesh with a material per face and the route a sensor rig
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import partial
 
 import numpy as np
 import trimesh
@@ -179,9 +180,10 @@ def _split(rng, x0, x1, min_len=8.0):
     return cuts + [x1]
 
 
-def _parkland(b: _Builder, rng, west, g, dw, ds, dn, hc, east) -> float:
+def _parkland(b: _Builder, west, g, dw, ds, dn, hc, east) -> float:
     """Park west of the first courtyard (to `west`) and south of the garden: trees, lamp posts, a
     bench, and buildings along its far edges. Returns the park's south limit."""
+    rng = b.rng
     south = -ds - rng.uniform(40, 50)
     park_trees = [(rng.uniform(-west + 4, -dw - 3), rng.uniform(-ds - 6, hc + dn)) for _ in range(int(rng.integers(8, 14)))]
     park_trees += [(rng.uniform(g - 10, east + 10), rng.uniform(south + 4, -ds - 26)) for _ in range(int(rng.integers(5, 9)))]
@@ -254,7 +256,7 @@ def make_campus(seed: int, parkland: bool = False) -> World:
     b.pole(garden_x + 3, -ds - 2.5)
     ground_x0, ground_y0 = -dw - 30, -ds - 40
     if parkland:
-        south = _parkland(b, rng, west, g, dw, ds, dn, hc, x_total + de)
+        south = _parkland(b, west, g, dw, ds, dn, hc, x_total + de)
         ground_x0, ground_y0 = -west - 30, south - 30
     else:
         b.wall(garden_x, x_total + de, -ds - 26, -ds - 25.6)
@@ -327,7 +329,7 @@ def make_street(seed: int) -> World:
     return b.build("street", seed, route)
 
 
-WORLD_STYLES = {"campus": make_campus, "park": lambda seed: make_campus(seed, parkland=True), "street": make_street}
+WORLD_STYLES = {"campus": make_campus, "park": partial(make_campus, parkland=True), "street": make_street}
 
 
 def make_world(seed: int, style: str = "campus") -> World:
