@@ -219,7 +219,8 @@ def make_campus(seed: int, parkland: bool = False) -> World:
     cuts = _split(rng, -dw, x_total + de)
     for x0, x1 in zip(cuts[:-1], cuts[1:]):
         b.building(x0, x1, hc, hc + dn, height())
-    # The west row closes the first courtyard; with parkland it stands at the park's far side.
+    # The west row closes the first courtyard; with parkland it stands at the park's far side. Its
+    # distance comes from a generator of its own, so the rest of the layout is the seed's campus.
     west = np.random.default_rng([seed, 1]).uniform(45, 60) if parkland else 0.0
     b.building(-dw - west, -west, -ds, hc, height())
     b.building(x_total, x_total + de, -ds, hc, height())
