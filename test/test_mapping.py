@@ -292,6 +292,34 @@ def test_sixteen_beams_leave_the_gaps_between_beams_unknown():
     assert np.all(value[coarse] < 0) and np.sum(sizes[coarse] ** 3) > 0.3 * dense_map.free_volume()
 
 
+def test_integration_stats_count_the_cells_the_dense_reference_updates():
+    # Inside the room every block is of the finest scale and straddles the dropped rings, so a
+    # 16-beam scan frees no node whole: each of its updates is a cell update, one per voxel the
+    # reference fuses. A 64-beam scan frees part of the room as whole nodes, which are no cell updates.
+    T = LIDAR_POSES[0]
+    ranges = render_ranges(T)
+    reach = MapConfig().tau_max + RES  # the occupied band behind the walls lies outside the room
+    for keep_every in (4, 1):
+        scan = np.where(beam_mask(np.arange(OS1_64.rings), keep_every)[:, None], ranges, 0.0)
+        occ_map = OccupancyMap()
+        assert occ_map.last_integration is None
+        occ_map.integrate_scan(scan, OS1_64, T)
+        grid = DenseGrid(ROOM[0] - reach, ROOM[1] + reach, MapConfig())
+        grid.add_scan(scan, T)
+        stats = occ_map.last_integration
+        reference = np.sum(grid.weight > 0)
+        assert reference > 200_000
+        if keep_every == 4:
+            assert stats.cells_updated == pytest.approx(reference, rel=1e-3)
+            assert stats.cells_updated < stats.cells_tested / 4
+        else:
+            assert 0.5 * reference < stats.cells_updated < 0.95 * reference
+        assert stats.cells_tested == 512 * stats.blocks
+        assert min(stats.carve_s, stats.update_s, stats.release_s) > 0
+        occ_map.integrate_scan(np.zeros_like(scan), OS1_64, T)  # casts no ray: the last frame that did stays
+        assert occ_map.last_integration is stats
+
+
 def test_unobserved_pixels_and_bad_depth_are_ignored():
     T = CAMERA_POSES[1]
     depth = render_depth(T)
@@ -484,8 +512,10 @@ def test_bench_map_command_writes_the_comparison(tmp_path):
     assert main(["bench-map", "--scans", "1", "--json", str(out)]) == 0
     result = json.loads(out.read_text())
     for key in ("scan64_s", "scan64_octomap_s", "scan64_speedup", "scan16_s", "scan16_octomap_s", "scan16_speedup",
-                "depth_image_s", "memory_mb", "octomap_memory_mb", "free_volume_ratio"):
+                "depth_image_s", "memory_mb", "octomap_memory_mb", "free_volume_ratio", "scan16_to_scan64",
+                "scan64_carve_s", "scan64_update_s", "scan16_cells_updated", "scan16_cells_tested"):
         assert np.isfinite(result[key]) and result[key] > 0, key
+    assert result["scan16_cells_updated"] < result["scan64_cells_updated"] < result["scan64_cells_tested"]
     assert result["scan64_speedup"] > 1 and result["memory_mb"] < result["octomap_memory_mb"]
 
 

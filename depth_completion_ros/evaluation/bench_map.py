@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from dataclasses import astuple, fields
 from pathlib import Path
 
 from ..results import write_json
@@ -34,7 +35,7 @@ def _bench_map(args: argparse.Namespace) -> int:
     from ..sim.rigs import get_rig
     from ..sim.sequence import Sequence
     from ..mapping.config import MapConfig
-    from ..mapping.octree import OccupancyMap
+    from ..mapping.octree import IntegrationStats, OccupancyMap
     from ..mapping.sensor_model import linear_sigma
 
     if args.scans < 1 or not 1 <= args.octomap_scans <= args.scans:
@@ -56,12 +57,14 @@ def _bench_map(args: argparse.Namespace) -> int:
     results = {}
     for mode, ranges in modes.items():
         ours = OccupancyMap(config)
-        elapsed, cpu = [], []
+        elapsed, cpu, phases = [], [], []
         for r, T in zip(ranges, poses):
             t0, c0 = time.perf_counter(), time.process_time()
             ours.integrate_scan(r, lidar, T)
             elapsed.append(time.perf_counter() - t0)
             cpu.append(time.process_time() - c0)
+            phases.append(astuple(ours.last_integration))
+        phases = dict(zip((f.name for f in fields(IntegrationStats)), np.mean(phases, axis=0)))
         same = OccupancyMap(config)  # exactly the scans OctoMap gets, for memory and free space
         for r, T in zip(ranges[: args.octomap_scans], poses):
             same.integrate_scan(r, lidar, T)
@@ -90,6 +93,7 @@ def _bench_map(args: argparse.Namespace) -> int:
             f"{mode}_octomap_free_volume_m3": octo_free,
             f"{mode}_free_volume_ratio": free / octo_free,
             f"{mode}_octomap_free_also_ours": shared / octo_free,
+            **{f"{mode}_{name}": float(value) for name, value in phases.items()},
         })
         r = {k[len(mode) + 1:]: v for k, v in results.items() if k.startswith(mode)}
         print(f"{mode}: ours {r['s']:.3f} s/scan ({r['cpu_s']:.3f} s CPU), OctoMap {r['octomap_s']:.2f} s/scan "
@@ -97,6 +101,14 @@ def _bench_map(args: argparse.Namespace) -> int:
               f"{r['octomap_memory_mb']:.1f} MB, free {free:.0f} m^3 vs {octo_free:.0f} m^3 (ratio "
               f"{r['free_volume_ratio']:.2f}; {100 * r['octomap_free_also_ours']:.0f}% of OctoMap's free space is free "
               f"in ours)")
+        print(f"  per scan: carve {1e3 * r['carve_s']:.1f} ms, cell updates {1e3 * r['update_s']:.1f} ms, release "
+              f"{1e3 * r['release_s']:.1f} ms; {r['blocks']:.0f} blocks listed, {r['cells_tested'] / 1e6:.2f} M cells "
+              f"tested, {r['cells_updated'] / 1e6:.2f} M updated")
+    fixed = (results["scan16_carve_s"] + results["scan16_release_s"]) / results["scan64_s"]
+    results["scan16_to_scan64"] = results["scan16_s"] / results["scan64_s"]
+    print(f"a 16-beam scan costs {results['scan16_to_scan64']:.2f} of a 64-beam one and updates "
+          f"{results['scan16_cells_updated'] / results['scan64_cells_updated']:.2f} of its cells; its carve and "
+          f"release alone cost {fixed:.2f} of a 64-beam scan")
 
     ours = OccupancyMap(config)
     elapsed, cpu = [], []

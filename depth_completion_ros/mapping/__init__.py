@@ -7,6 +7,7 @@ pay for numba.
 from .. import lazy_exports
 
 _EXPORTS = {
+    "IntegrationStats": ".octree",
     "MapConfig": ".config",
     "OccupancyMap": ".octree",
     "inverse_sensor_model": ".sensor_model",

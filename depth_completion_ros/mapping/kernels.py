@@ -511,13 +511,15 @@ def update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean
     Each block goes in passes with no data-dependent branch, the first ones vectorised: the cell
     centres are projected, the cells whose pixel casts a ray are listed, and only those are
     updated. A 16-beam scan stored as 64 rings lists one cell in four. (numpy's error model: a
-    cell at the sensor's centre divides to NaN and is not listed.)
+    cell at the sensor's centre divides to NaN and is not listed.) Returns how many cells a ray
+    updated.
     """
     rot = (T_sw[0, 0], T_sw[0, 1], T_sw[0, 2], T_sw[1, 0], T_sw[1, 1], T_sw[1, 2], T_sw[2, 0], T_sw[2, 1],
            T_sw[2, 2])
     scratch = np.empty((3, 512))
     cells = np.empty(512, np.int64)
     pixels = np.empty(512, np.int64)
+    updated = 0
     for j in range(lo, hi):
         b = jobs[j]
         s = block_scale[b]
@@ -536,7 +538,9 @@ def update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean
         ranges = scratch[0]
         for k in range(count):
             c = cells[k]
-            _update_cell(cell_mean, cell_weight, off + c, ranges[c], pixels[k], meas, sigma, tau, l_min, cap)
+            updated += _update_cell(cell_mean, cell_weight, off + c, ranges[c], pixels[k], meas, sigma, tau, l_min,
+                                    cap)
+    return updated
 
 
 @njit(cache=True, nogil=True, inline="always")
@@ -614,7 +618,7 @@ def _spherical_cells(s, origin, rot, step, sp, sin_edges, ring_lut, row_rays, sc
 def _update_cell(cell_mean, cell_weight, i, m, pix, meas, sigma, tau, l_min, cap):
     """Fuse the inverse sensor model of pixel pix into cell i, m along the pixel's ray. The fused
     value is computed wherever the cell lies on the ray and stored only in front of the band's
-    end, so the choice is a select, not a mispredicted branch."""
+    end, so the choice is a select, not a mispredicted branch. Returns 1 if it stored, else 0."""
     delta = m - meas[pix]
     thickness = tau[pix]
     w = cell_weight[i]
@@ -623,6 +627,7 @@ def _update_cell(cell_mean, cell_weight, i, m, pix, meas, sigma, tau, l_min, cap
     update = delta < thickness  # False for NaN: that pixel casts no ray
     cell_mean[i] = fused if update else cell_mean[i]
     cell_weight[i] = min(w + 1, cap) if update else w
+    return np.int64(update)
 
 
 @njit(cache=True, nogil=True)

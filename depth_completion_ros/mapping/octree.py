@@ -8,8 +8,9 @@ by root cubes of 2^ROOT_SCALE voxels allocated on demand, so the map grows witho
 from __future__ import annotations
 
 import json
+import time
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -25,6 +26,18 @@ _ARRAYS = ("node_child", "node_mean", "node_weight", "block_offset", "block_scal
 _DTYPES = (np.int32, np.float32, np.uint8, np.int64, np.int8, np.int16, np.uint8)
 _ROOT_VOXELS = 1 << kernels.ROOT_SCALE
 _KEY_OFFSET = 1 << 20  # root coordinates within +-2^20 roots (about 70,000 km) fit 21 bits each
+
+
+@dataclass(frozen=True)
+class IntegrationStats:
+    """Where one frame's integration went: the three kernel phases (wall seconds) and their work."""
+
+    carve_s: float  # the tree against the image pyramid: free whole nodes, split, list near-surface blocks
+    update_s: float  # the sensor model at the cells of the listed blocks, on config.threads threads
+    release_s: float  # blocks that no longer need their cells folded back into leaves
+    blocks: int  # blocks listed
+    cells_tested: int  # their cells, each projected into the image
+    cells_updated: int  # of those, the cells a ray updated
 
 
 def _encode_roots(keys: np.ndarray) -> np.ndarray:
@@ -107,6 +120,7 @@ class OccupancyMap:
         config = MapConfig() if config is None else config
         self.config = replace(config, **overrides) if overrides else config
         self._executor = None
+        self.last_integration: IntegrationStats | None = None  # of the last frame that cast a ray
         self.reset()
 
     # ----------------------------------------------------------------- state
@@ -210,32 +224,39 @@ class OccupancyMap:
         res, l_min, cap = self.config.resolution, self.config.l_min, self.config.weight_cap
         sensor = (kind, sp, sin_edges, T_sw, res, pm.measurement, pm.sigma, pm.tau)
         first_block, first_cell = int(self._counts[1]), int(self._counts[2])
+        t_carve = time.perf_counter()
         *arrays, jobs, job_node, job_corner = kernels.carve(*self._arrays, self._counts, roots, corners, *sensor,
                                                             fp, bp, offsets, l_min, cap)
         self._arrays = arrays
         row_rays = valid.reshape(height, width).any(axis=1).astype(np.uint8)
-        self._update_blocks(jobs, job_corner, sensor[:3] + (ring_lut,) + sensor[3:] + (l_min, cap, row_rays))
+        t_update = time.perf_counter()
+        cells = np.cumsum((8 >> self._arrays[4][jobs].astype(np.int64)) ** 3)
+        updated = self._update_blocks(jobs, job_corner, cells,
+                                      sensor[:3] + (ring_lut,) + sensor[3:] + (l_min, cap, row_rays))
+        t_release = time.perf_counter()
         kernels.release_blocks(jobs, job_node, *self._arrays, self._counts, first_block, first_cell, l_min)
+        self.last_integration = IntegrationStats(t_update - t_carve, t_release - t_update,
+                                                 time.perf_counter() - t_release, len(jobs),
+                                                 int(cells[-1]) if len(cells) else 0, updated)
         self._compact_if_wasteful()
 
-    def _update_blocks(self, jobs: np.ndarray, job_corner: np.ndarray, args: tuple):
+    def _update_blocks(self, jobs: np.ndarray, job_corner: np.ndarray, cells: np.ndarray, args: tuple) -> int:
+        """update_blocks on config.threads threads; `cells` counts the jobs' cells cumulatively. Returns
+        the number of cells updated."""
         block_offset, block_scale, cell_mean, cell_weight = self._arrays[3:7]
         threads = min(self.config.threads, max(1, len(jobs) // 256))
         if threads == 1:
-            kernels.update_blocks(jobs, job_corner, 0, len(jobs), block_offset, block_scale, cell_mean,
-                                  cell_weight, *args)
-            return
+            return kernels.update_blocks(jobs, job_corner, 0, len(jobs), block_offset, block_scale, cell_mean,
+                                         cell_weight, *args)
         # Split the jobs into runs of equal work (cells per block vary 512:1 with scale).
-        cost = np.cumsum((8 >> block_scale[jobs].astype(np.int64)) ** 3)
-        bounds = np.searchsorted(cost, np.linspace(0, cost[-1], threads + 1)[1:-1])
+        bounds = np.searchsorted(cells, np.linspace(0, cells[-1], threads + 1)[1:-1])
         bounds = np.concatenate([[0], bounds, [len(jobs)]])
         if self._executor is None:
             self._executor = ThreadPoolExecutor(max_workers=self.config.threads, thread_name_prefix="occupancy")
         futures = [self._executor.submit(kernels.update_blocks, jobs, job_corner, int(lo), int(hi), block_offset,
                                          block_scale, cell_mean, cell_weight, *args)
                    for lo, hi in zip(bounds[:-1], bounds[1:])]
-        for f in futures:
-            f.result()
+        return sum(f.result() for f in futures)
 
     def _roots_around(self, origin: np.ndarray, reach: float) -> tuple[np.ndarray, np.ndarray]:
         """Root nodes (allocated if new) and their min-corner voxels for the cube origin +- reach."""
