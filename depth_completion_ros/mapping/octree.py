@@ -230,26 +230,27 @@ class OccupancyMap:
         self._arrays = arrays
         row_rays = valid.reshape(height, width).any(axis=1).astype(np.uint8)
         t_update = time.perf_counter()
-        cells = np.cumsum((8 >> self._arrays[4][jobs].astype(np.int64)) ** 3)
-        updated = self._update_blocks(jobs, job_corner, cells,
+        cumulative_cells = np.cumsum((8 >> self._arrays[4][jobs].astype(np.int64)) ** 3)
+        updated = self._update_blocks(jobs, job_corner, cumulative_cells,
                                       sensor[:3] + (ring_lut,) + sensor[3:] + (l_min, cap, row_rays))
         t_release = time.perf_counter()
         kernels.release_blocks(jobs, job_node, *self._arrays, self._counts, first_block, first_cell, l_min)
         self.last_integration = IntegrationStats(t_update - t_carve, t_release - t_update,
                                                  time.perf_counter() - t_release, len(jobs),
-                                                 int(cells[-1]) if len(cells) else 0, updated)
+                                                 int(cumulative_cells[-1]) if len(jobs) else 0, updated)
         self._compact_if_wasteful()
 
-    def _update_blocks(self, jobs: np.ndarray, job_corner: np.ndarray, cells: np.ndarray, args: tuple) -> int:
-        """update_blocks on config.threads threads; `cells` counts the jobs' cells cumulatively. Returns
-        the number of cells updated."""
+    def _update_blocks(self, jobs: np.ndarray, job_corner: np.ndarray, cumulative_cells: np.ndarray,
+                       args: tuple) -> int:
+        """update_blocks on config.threads threads, split into runs of equal cell counts. Returns the
+        number of cells updated."""
         block_offset, block_scale, cell_mean, cell_weight = self._arrays[3:7]
         threads = min(self.config.threads, max(1, len(jobs) // 256))
         if threads == 1:
             return kernels.update_blocks(jobs, job_corner, 0, len(jobs), block_offset, block_scale, cell_mean,
                                          cell_weight, *args)
         # Split the jobs into runs of equal work (cells per block vary 512:1 with scale).
-        bounds = np.searchsorted(cells, np.linspace(0, cells[-1], threads + 1)[1:-1])
+        bounds = np.searchsorted(cumulative_cells, np.linspace(0, cumulative_cells[-1], threads + 1)[1:-1])
         bounds = np.concatenate([[0], bounds, [len(jobs)]])
         if self._executor is None:
             self._executor = ThreadPoolExecutor(max_workers=self.config.threads, thread_name_prefix="occupancy")
