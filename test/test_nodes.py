@@ -233,6 +233,7 @@ def test_completion_node_batches_the_cameras_of_a_stamp_and_counts_what_it_drops
 
     from depth_completion_ros.completion.inference import DepthCompleter
     from depth_completion_ros.msgs import RclpyTypes, array_to_image, image_to_array
+    from depth_completion_ros.nodes.common import RELAY_QOS
     from depth_completion_ros.nodes.depth_completion import DepthCompletion
 
     types = RclpyTypes()
@@ -242,7 +243,7 @@ def test_completion_node_batches_the_cameras_of_a_stamp_and_counts_what_it_drops
     image = rng.integers(0, 255, (48, 64), dtype=np.uint8)
     sparse = np.where(rng.random((48, 64)) < 0.05, rng.uniform(2, 8, (48, 64)), 0).astype(np.float32)
     with graph(ros, node) as (tester, executor):
-        pubs = {(ns, kind): tester.create_publisher(Image, f"{ns}/{kind}", 10)
+        pubs = {(ns, kind): tester.create_publisher(Image, f"{ns}/{kind}", RELAY_QOS)
                 for ns in ("/a", "/b") for kind in ("image_sync", "sparse_depth")}
         outs = {(ns, kind): inbox(tester, Image, f"{ns}/{kind}") for ns in ("/a", "/b") for kind in ("depth", "depth_uncertainty")}
         spin_until(executor, lambda: all(p.get_subscription_count() for p in pubs.values()))
@@ -302,7 +303,7 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
     from depth_completion_ros.mapping import MapConfig, OccupancyMap
     from depth_completion_ros.msgs import (RclpyTypes, array_to_cloud, array_to_image, camera_to_camera_info,
                                            cloud_to_array, cloud_to_leaves, matrix_to_odometry)
-    from depth_completion_ros.nodes.common import LATCHED_QOS
+    from depth_completion_ros.nodes.common import LATCHED_QOS, RELAY_QOS
     from depth_completion_ros.nodes.occupancy_mapper import OccupancyMapper
     from depth_completion_ros.pipeline import PipelineConfig, ReconstructionPipeline
     from depth_completion_ros.sensors.lidar import OS1_64
@@ -318,11 +319,11 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
     depth = np.full((48, 64), 4.5, np.float32)
     sigma = np.full((48, 64), 0.05, np.float32)
     with graph(ros, node) as (tester, executor):
-        scans = tester.create_publisher(PointCloud2, "lidar_kept", 10)
+        scans = tester.create_publisher(PointCloud2, "lidar_kept", RELAY_QOS)
         odom = tester.create_publisher(Odometry, "/odom", 100)
         infos = tester.create_publisher(CameraInfo, "/front/camera_info", 10)
-        depths = tester.create_publisher(Image, "/front/depth", 10)
-        sigmas = tester.create_publisher(Image, "/front/depth_uncertainty", 10)
+        depths = tester.create_publisher(Image, "/front/depth", RELAY_QOS)
+        sigmas = tester.create_publisher(Image, "/front/depth_uncertainty", RELAY_QOS)
         integrated = inbox(tester, Header, "integrated")
         outs = {name: inbox(tester, kind, name, LATCHED_QOS) for name, kind in (
             ("occupied_cells", PointCloud2), ("map_voxels", PointCloud2), ("occupied_cells_vis_array", MarkerArray),
@@ -397,3 +398,47 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
         call(executor, spin_until, tester.create_client(Empty, "/occupancy_mapper/reset"), Empty.Request())
         spin_until(executor, lambda: len(cloud_to_leaves(outs["map_voxels"][-1])[1]) == 0)
         assert node.pipeline.map.free_volume() == 0
+
+
+def test_a_frame_relayed_before_its_taker_matched_still_arrives(ros, spin_until):
+    """DDS matches each writer to each reader on its own time, seconds apart on a loaded computer. The
+    graph's relayed frames keep their last few for late readers: a mapper that matches after the sync
+    node has kept a scan still fuses it, and a reader of `integrated` that matches after the ack went
+    out (the bag player's, the demo's) still hears it. Volatile, both were lost: in lockstep, a frame
+    missing from the map and a lockstep_timeout wait (a CI run saw 1 of 3 scans fused)."""
+    from nav_msgs.msg import Odometry
+    from rclpy.parameter import Parameter
+    from sensor_msgs.msg import PointCloud2
+    from std_msgs.msg import Header
+
+    from depth_completion_ros.msgs import RclpyTypes, array_to_cloud, matrix_to_odometry
+    from depth_completion_ros.nodes.common import RELAY_QOS
+    from depth_completion_ros.nodes.lidar_camera_sync import LidarCameraSync
+    from depth_completion_ros.nodes.occupancy_mapper import OccupancyMapper
+
+    types = RclpyTypes()
+    rig = [Parameter("input", value="raw16"), Parameter("odometry_topic", value="/odom")]
+    sync = LidarCameraSync(context=ros, parameter_overrides=[*rig, Parameter("lidar_topic", value="/points")])
+    with graph(ros, sync) as (tester, executor):
+        scans = tester.create_publisher(PointCloud2, "/points", 10)
+        odom = tester.create_publisher(Odometry, "/odom", 100)
+        spin_until(executor, lambda: scans.get_subscription_count() == 1)
+        scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + 100 * MS, types))
+        spin_until(executor, lambda: sync.diagnostics.counts["scans_out"] == 1)
+        assert tester.count_subscribers("lidar_kept") == 0  # kept with no taker yet
+
+        mapper = OccupancyMapper(context=ros, parameter_overrides=rig)
+        executor.add_node(mapper)
+        try:
+            spin_until(executor, lambda: odom.get_subscription_count() == 2)
+            for t in range(0, 1000, 20):
+                odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
+            spin_until(executor, lambda: mapper.diagnostics.counts["scans_fused"] == 1)
+            assert mapper.pipeline.map.occupied_voxels().size > 0
+
+            acks = inbox(tester, Header, "integrated", RELAY_QOS)  # after the ack was published
+            spin_until(executor, lambda: len(acks) == 1)
+            assert acks[0].stamp.sec * 10**9 + acks[0].stamp.nanosec == T0 + 100 * MS
+        finally:
+            executor.remove_node(mapper)
+            mapper.destroy_node()

@@ -30,7 +30,7 @@ from std_msgs.msg import Header
 from ..bagio.poses import read_poses_csv
 from ..bagio.reader import open_bag
 from ..msgs import RclpyTypes, matrix_to_odometry, ns_to_stamp, stamp_to_ns
-from .common import RIG_PARAMETERS, Diagnostics, declare_parameters, spin_forever, use_graph_transport
+from .common import RELAY_QOS, RIG_PARAMETERS, Diagnostics, declare_parameters, spin_forever, use_graph_transport
 
 PARAMETERS = {
     "bag": ("", "the bag: a ROS 2 bag directory, a .bag/.mcap/.db3 file, or a folder with one .bag"),
@@ -91,7 +91,7 @@ class BagPlayer(Node):
         self.clock_publisher = self.create_publisher(Clock, "/clock", 10)
         self.acked_ns = -1
         self.ack = threading.Condition()
-        self.ack_subscription = self.create_subscription(Header, "integrated", self.on_integrated, 10)
+        self.ack_subscription = self.create_subscription(Header, "integrated", self.on_integrated, RELAY_QOS)
         self.ack_topic = self.ack_subscription.topic_name
         self.finished = threading.Event()
         self.failed: str | None = None

@@ -23,6 +23,13 @@ from ..sensors.calibration import load_calibration
 SENSOR_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)
 # Poses come at 50 Hz and are interpolated over: keep a second of them.
 POSE_QOS = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)
+# Frames the graph's nodes hand to one another (kept scans, synced images, completed depth, the
+# `integrated` acks), durable for the last few: DDS matches each writer and reader on its own time,
+# seconds apart on a loaded computer, and a frame sent before its taker matched would be lost (in
+# lockstep, a frame missing from the map and a wait of lockstep_timeout). Publishers and subscribers
+# of these topics both use it; a volatile subscriber (a viewer) still connects, without the history.
+RELAY_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
+                       durability=DurabilityPolicy.TRANSIENT_LOCAL)
 # Map outputs are latched: a subscriber that joins late gets the latest map at once.
 LATCHED_QOS = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)

@@ -17,7 +17,7 @@ from sensor_msgs.msg import Image
 
 from ..msgs import RclpyTypes, array_to_image, image_to_array, stamp_to_ns
 from ..msgs.sync import ExactPairs
-from .common import RIG_PARAMETERS, SENSOR_QOS, Diagnostics, declare_parameters, spin
+from .common import RELAY_QOS, RIG_PARAMETERS, Diagnostics, declare_parameters, spin
 
 PARAMETERS = {
     "camera_namespaces": RIG_PARAMETERS["camera_namespaces"],
@@ -44,12 +44,12 @@ class DepthCompletion(Node):
         self.newest = {}  # ns -> (stamp, image msg, sparse array, arrived_s): the next pair to complete
         self.condition = threading.Condition()
         self.running = True
-        self.publishers_ = {ns: (self.create_publisher(Image, f"{ns}/depth", SENSOR_QOS),
-                                 self.create_publisher(Image, f"{ns}/depth_uncertainty", SENSOR_QOS))
+        self.publishers_ = {ns: (self.create_publisher(Image, f"{ns}/depth", RELAY_QOS),
+                                 self.create_publisher(Image, f"{ns}/depth_uncertainty", RELAY_QOS))
                             for ns in self.namespaces}
         for ns in self.namespaces:
-            self.create_subscription(Image, f"{ns}/image_sync", lambda m, ns=ns: self.on_half(ns, 0, m), SENSOR_QOS)
-            self.create_subscription(Image, f"{ns}/sparse_depth", lambda m, ns=ns: self.on_half(ns, 1, m), SENSOR_QOS)
+            self.create_subscription(Image, f"{ns}/image_sync", lambda m, ns=ns: self.on_half(ns, 0, m), RELAY_QOS)
+            self.create_subscription(Image, f"{ns}/sparse_depth", lambda m, ns=ns: self.on_half(ns, 1, m), RELAY_QOS)
         self.worker = threading.Thread(target=self.complete_loop, name="depth_completion", daemon=True)
         self.worker.start()
         self.get_logger().info(f"completing {self.namespaces} with {self.p['model']!r}")

@@ -35,6 +35,8 @@ RECORDED_TYPES = {"/integrated": "std_msgs/msg/Header", "/planned_path": "nav_ms
                   "/occupied_cells_vis_array": "visualization_msgs/msg/MarkerArray",
                   **{f"/camera/infra1/{name}": "sensor_msgs/msg/Image"
                      for name in ("image_sync", "sparse_depth", "depth", "depth_uncertainty")}}
+RELAYED = ("/integrated", "/lidar_kept", *(f"/camera/infra1/{name}" for name in
+                                          ("image_sync", "sparse_depth", "depth", "depth_uncertainty")))  # RELAY_QOS
 STAMPED = ("sensor_msgs/msg/Image", "sensor_msgs/msg/PointCloud2", "std_msgs/msg/Header", "nav_msgs/msg/Odometry",
            "nav_msgs/msg/Path")  # types that begin with a std_msgs/Header
 
@@ -95,13 +97,15 @@ class GraphListener:
         from diagnostic_msgs.msg import DiagnosticArray
         from std_msgs.msg import Header
 
+        from .common import RELAY_QOS
+
         self.integrated_at: list[float] = []  # time.monotonic() of each /integrated message
         self.diagnostics: dict[str, dict[str, str]] = {}
         self.context = rclpy.Context()
         rclpy.init(context=self.context)
         self.node = rclpy.create_node(name, context=self.context)
         self.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diagnostics, 100)
-        self.node.create_subscription(Header, "/integrated", lambda _: self.integrated_at.append(time.monotonic()), 100)
+        self.node.create_subscription(Header, "/integrated", lambda _: self.integrated_at.append(time.monotonic()), RELAY_QOS)
         self.executor = rclpy.executors.MultiThreadedExecutor(num_threads=2, context=self.context)
         self.executor.add_node(self.node)
         self.spinner = threading.Thread(target=self.executor.spin, daemon=True)
@@ -170,14 +174,18 @@ class GraphSession:
 
     def _subscribe_recorded(self):
         """Subscribe (serialised, no decoding) to every recorded topic, before the graph starts."""
-        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+        from rclpy.qos import QoSProfile, ReliabilityPolicy
 
         from ..msgs import RclpyTypes
+        from .common import LATCHED_QOS, RELAY_QOS
 
         for topic, msgtype in RECORDED_TYPES.items():
-            latched = topic in FINAL_ONLY or topic == "/planned_path"
-            qos = QoSProfile(depth=1 if latched else 50, reliability=ReliabilityPolicy.RELIABLE,
-                             durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
+            if topic in FINAL_ONLY or topic == "/planned_path":
+                qos = LATCHED_QOS
+            elif topic in RELAYED:
+                qos = RELAY_QOS
+            else:  # the bag's and the nodes' volatile topics
+                qos = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE)
             self.listener.node.create_subscription(
                 RclpyTypes.message_class(msgtype), topic,
                 lambda cdr, topic=topic, msgtype=msgtype: self.recorder.add(topic, msgtype, cdr), qos, raw=True)

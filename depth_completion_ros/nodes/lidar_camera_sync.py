@@ -27,7 +27,7 @@ from ..msgs.sync import ApproximateTimeSynchronizer
 from ..pipeline import PipelineConfig
 from ..sensors.projection import project_to_depth
 from ..sensors.se3 import PoseBuffer, invert
-from .common import POSE_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics, declare_parameters, spin
+from .common import POSE_QOS, RELAY_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics, declare_parameters, spin
 
 PARAMETERS = {
     **RIG_PARAMETERS,
@@ -55,7 +55,7 @@ class LidarCameraSync(Node):
         self.cameras = {}
         self.poses = PoseBuffer()
         self.waiting: deque = deque()  # (arrived_s, ns, scan stamp, points, image msg) until posed
-        self.kept_publisher = self.create_publisher(PointCloud2, "lidar_kept", SENSOR_QOS)
+        self.kept_publisher = self.create_publisher(PointCloud2, "lidar_kept", RELAY_QOS)
         self.create_subscription(PointCloud2, self.p["lidar_topic"], self.on_scan, SENSOR_QOS)
         self.synchronisers = {}
         for ns in namespaces:
@@ -63,8 +63,8 @@ class LidarCameraSync(Node):
                 2, self.p["sync_queue_size"], self.p["sync_slop"], lambda scan, image, ns=ns: self.on_pair(ns, scan, image))
             self.create_subscription(Image, f"{ns}/image_rect_raw", lambda m, ns=ns: self.on_image(ns, m), SENSOR_QOS)
             self.create_subscription(CameraInfo, f"{ns}/camera_info", lambda m, ns=ns: self.on_info(ns, m), SENSOR_QOS)
-        self.sparse_publishers = {ns: self.create_publisher(Image, f"{ns}/sparse_depth", SENSOR_QOS) for ns in namespaces}
-        self.image_publishers = {ns: self.create_publisher(Image, f"{ns}/image_sync", SENSOR_QOS) for ns in namespaces}
+        self.sparse_publishers = {ns: self.create_publisher(Image, f"{ns}/sparse_depth", RELAY_QOS) for ns in namespaces}
+        self.image_publishers = {ns: self.create_publisher(Image, f"{ns}/image_sync", RELAY_QOS) for ns in namespaces}
         self.create_subscription(Odometry, self.p["odometry_topic"], self.on_odom, POSE_QOS)
         self.create_timer(0.1, self.project_waiting)
         self.get_logger().info(f"input {self.config.input}: every {self.p['every_nth_scan']} scan(s) of "

@@ -37,7 +37,7 @@ from ..msgs.sync import ExactPairs, ScanAssembler
 from ..pipeline import PipelineConfig, ReconstructionPipeline
 from ..sensors.lidar import LIDARS
 from ..sensors.se3 import PoseBuffer
-from .common import (LATCHED_QOS, POSE_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics,
+from .common import (LATCHED_QOS, POSE_QOS, RELAY_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics,
                      declare_parameters, run_in_background, spin)
 
 MAX_BACKLOG = 3  # ready scans beyond which the older are fused without their views (above lockstep's window)
@@ -86,15 +86,15 @@ class OccupancyMapper(Node):
         self.running = True
         self.stopping = threading.Event()
 
-        self.integrated_publisher = self.create_publisher(Header, "integrated", 10)
+        self.integrated_publisher = self.create_publisher(Header, "integrated", RELAY_QOS)
         self.map_publishers = {name: self.create_publisher(kind, name, LATCHED_QOS) for name, kind in (
             ("occupied_cells", PointCloud2), ("occupied_cells_vis_array", MarkerArray), ("map_voxels", PointCloud2),
             *((("free_cells_vis_array", MarkerArray),) if p["publish_free_cells"] else ()))}
-        self.create_subscription(PointCloud2, "lidar_kept", self.on_scan, SENSOR_QOS)
+        self.create_subscription(PointCloud2, "lidar_kept", self.on_scan, RELAY_QOS)
         self.create_subscription(Odometry, p["odometry_topic"], self.on_odom, POSE_QOS)
         for ns in self.namespaces:
-            self.create_subscription(Image, f"{ns}/depth", lambda m, ns=ns: self.on_half(ns, 0, m), SENSOR_QOS)
-            self.create_subscription(Image, f"{ns}/depth_uncertainty", lambda m, ns=ns: self.on_half(ns, 1, m), SENSOR_QOS)
+            self.create_subscription(Image, f"{ns}/depth", lambda m, ns=ns: self.on_half(ns, 0, m), RELAY_QOS)
+            self.create_subscription(Image, f"{ns}/depth_uncertainty", lambda m, ns=ns: self.on_half(ns, 1, m), RELAY_QOS)
             self.create_subscription(CameraInfo, f"{ns}/camera_info", lambda m, ns=ns: self.on_info(ns, m), SENSOR_QOS)
         self.create_service(Trigger, "~/save_map", self.on_save)
         self.create_service(Empty, "~/reset", self.on_reset)
