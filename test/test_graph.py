@@ -287,7 +287,8 @@ def test_dcr_demo_runs_the_graph_plans_through_the_service_records_and_reuses(si
         assert isinstance(row["plan_found"], bool) and (row["plan_length_m"] is None) == (not row["plan_found"])
         assert row["correct_free_m3"] > 0 and (out / f"topdown_{kind}.png").stat().st_size > 10_000
         run = json.loads((out / kind / "run.json").read_text())
-        assert run["frames_integrated"] == 3 and run["lockstep_timeouts"] == 0 and run["graph_frames_per_s"] > 0
+        assert run["frames_integrated"] == 3 and run["lockstep_timeouts"] == 0 and run["graph_frames_per_s"] > 0, run
+        assert run["diagnostics"]["occupancy_mapper"]["scans_fused"] == 3
     assert (out / "fig5_frames.png").stat().st_size > 10_000 and "correct free" in (out / "report.md").read_text()
     assert OccupancyMap.load(out / "completed_map.npz").free_volume() > OccupancyMap.load(out / "raw16" / "map.npz").free_volume()
     with open_bag(out / "graph_completed") as reader:

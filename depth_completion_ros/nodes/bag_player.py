@@ -133,10 +133,10 @@ class BagPlayer(Node):
                                           f"{self.p['lockstep_timeout']} s; going on")
 
     def graph_ready(self) -> bool:
-        """Someone takes the lidar and every wait_for_topics topic, the lidar publisher has matched every
-        subscriber the graph knows of (else the first scans are lost), and for lockstep the acks arrive
-        and the odometry the player publishes has its subscriber matched too (else the first poses are
-        lost, the mapper cannot place the first scan, and lockstep waits out its timeout)."""
+        """Someone takes the lidar and every wait_for_topics topic, every publisher of the player has
+        matched each subscriber the graph knows of (a volatile reader misses what was sent before its
+        writer matched it: the first scans, images or poses, and lockstep waits out its timeout), and
+        for lockstep the acks arrive and the mapper takes the odometry the player publishes."""
         lockstep = self.p["pacing"] == "lockstep"
         matched = {self.remaps.get(topic, topic): pub for topic, pub in self.publishers_.items()}  # by topic published
         if self.poses is not None:
@@ -147,7 +147,7 @@ class BagPlayer(Node):
         checked = [lidar] + ([odometry] if lockstep and odometry in matched else [])
         if any(self.count_subscribers(t) == 0 for t in checked + list(self.p["wait_for_topics"] or [])):
             return False
-        if any(t in matched and matched[t].get_subscription_count() < self.count_subscribers(t) for t in checked):
+        if any(pub.get_subscription_count() < self.count_subscribers(t) for t, pub in matched.items()):
             return False
         if not lockstep:
             return True

@@ -131,12 +131,13 @@ def graph_run(args, kind: str, query: dict) -> dict:
         graph.save_map()
         frames = graph.integrated
         timeouts = graph.value("bag_player", "lockstep_timeouts") or 0  # each: a frame lost on its way to the map
+        diagnostics = graph.listener.numbers()  # every node's counters as the map was final
     length = float(np.linalg.norm(np.diff(waypoints, axis=0), axis=1).sum()) if len(waypoints) > 1 else None
     said = [line.split("plan_path: ", 1)[1] for line in (run_dir / "graph.log").read_text().splitlines() if "plan_path: " in line]
     result = {"input": kind, "frames_integrated": frames, "lockstep_timeouts": timeouts, "graph_s": round(mapped_s, 1),
               "graph_frames_per_s": round(frames / mapped_s, 3), "plan_found": bool(len(waypoints)),
               "plan_length_m": length, "planner_said": said[-1] if said else "", "waypoints": waypoints.round(4).tolist(),
-              "recorded": getattr(graph, "recorded", {})}
+              "recorded": getattr(graph, "recorded", {}), "diagnostics": diagnostics}
     saved.write_text(json.dumps(result, indent=1))
     print(f"demo: {kind}: {frames} scans in {mapped_s:.0f} s; passage "
           f"{'found, %.2f m' % length if length else 'not found'}", flush=True)

@@ -110,7 +110,8 @@ def plan_graph(args) -> tuple[list[str], list[str], bool]:
         if args.rate:
             overrides["rate"] = args.rate
         overrides.update(calibration_overrides(args.bag.resolve() / "ground_truth" / "calibration.yaml", params))
-        wait = [ns + "/image_sync" for ns in params.get("camera_namespaces", [])] if "depth_completion" in nodes else []
+        cameras = overrides.get("camera_namespaces", params.get("camera_namespaces", [])) if "depth_completion" in nodes else []
+        wait = [ns + topic for ns in cameras for topic in ("/image_rect_raw", "/camera_info", "/image_sync")]
         if paced:  # the mapper takes the kept scans before the first is played (lockstep cannot lose one)
             wait.append("lidar_kept")
         if wait:  # and the network has loaded
