@@ -25,7 +25,6 @@ LABELS = {"raw16": "raw 16 beams", "raw64": "raw 64 beams", "completed": "16 bea
 MAP_KEYS = ("accuracy_m", "completeness_m3", "correct_free_m3", "incorrect_free_pct", "free_m3", "gt_free_m3",
             "gt_occupied_m3", "map_memory_mb")
 Z_BAND_M = (-0.25, 0.15)  # the robot's centre from below the lower to above the higher of start and goal
-FIG5_CAMERA = "/camera/infra1"
 
 
 def register(sub):
@@ -186,8 +185,9 @@ def frames_figure(args, gt_dir: Path):
     from ..bagio.reader import open_bag, read_messages
     from ..completion.figure import write_frames_figure
     from ..msgs import image_to_array, stamp_to_ns
+    from .graph_session import CAMERA_TOPICS
 
-    topics = {f"{FIG5_CAMERA}/{name}": name for name in ("image_sync", "sparse_depth", "depth", "depth_uncertainty")}
+    topics = {topic: topic.rsplit("/", 1)[1] for topic in CAMERA_TOPICS}  # the front camera's, as recorded
     by_stamp: dict[int, dict] = {}
     with open_bag(args.out / "graph_completed") as reader:
         for topic, _, _, msg in read_messages(reader, list(topics)):

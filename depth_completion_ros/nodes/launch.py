@@ -109,8 +109,10 @@ def plan_graph(args) -> tuple[list[str], list[str], bool]:
             overrides["camera_timeout"] = params.get("lockstep_timeout", 60.0)
         if args.rate:
             overrides["rate"] = args.rate
-        overrides.update(calibration_overrides(args.bag.resolve() / "ground_truth" / "calibration.yaml", params))
-        cameras = overrides.get("camera_namespaces", params.get("camera_namespaces", [])) if "depth_completion" in nodes else []
+        from_bag = calibration_overrides(args.bag.resolve() / "ground_truth" / "calibration.yaml", params)
+        params.update(from_bag)
+        overrides.update(from_bag)
+        cameras = params.get("camera_namespaces", []) if "depth_completion" in nodes else []
         wait = [ns + topic for ns in cameras for topic in ("/image_rect_raw", "/camera_info", "/image_sync")]
         if paced:  # the mapper takes the kept scans before the first is played (lockstep cannot lose one)
             wait.append("lidar_kept")
