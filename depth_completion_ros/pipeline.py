@@ -5,6 +5,11 @@
    dense depth and sigma, and the map fuses the completion, rejecting pixels whose sigma is more than
    rho times the sensor model's.
 
+Two protocols share these steps. The robot's (raw16, raw64, completed) fuses every scan as a 360-degree
+range image, and completed adds the cameras' completed depth on top. The paper's Table II (sparse16,
+sparse64, completed_only) fuses depth images in the cameras' view only: the kept returns projected into
+each camera as a sparse depth image with the linear sigma model, or the completed images alone.
+
 Arrays in, arrays out, no ROS: `dcr map` drives it from a bag, the mapper node from topics.
 """
 
@@ -20,13 +25,14 @@ from .sensors.lidar import SphericalLidar, beam_mask, range_image_from_points
 from .sensors.projection import project_to_depth
 from .sensors.se3 import check_rigid, invert
 
-INPUTS = ("raw16", "raw64", "completed")
+INPUTS = ("raw16", "raw64", "completed", "sparse16", "sparse64", "completed_only")
+FULL_BEAM_INPUTS = ("raw64", "sparse64")  # the inputs that keep all 64 beams
 LIDAR_RATE_HZ = 5.0  # the paper integrates lidar at 5 Hz
 
 
 @dataclass(frozen=True)
 class PipelineConfig:
-    input: str = "completed"  # raw16 | raw64 | completed (16 beams + completed camera depth)
+    input: str = "completed"  # one of INPUTS (see the module docstring for the two protocols)
     keep_every_nth_ring: int = 4  # 64 -> 16 beams
 
     def __post_init__(self):
@@ -35,15 +41,34 @@ class PipelineConfig:
         if self.keep_every_nth_ring < 1:
             raise ValueError(f"keep_every_nth_ring must be >= 1, got {self.keep_every_nth_ring}")
 
+    @property
+    def fuses_scan(self) -> bool:
+        """The 360-degree scan is fused with the spherical lidar model (the robot's protocol)."""
+        return self.input in ("raw16", "raw64", "completed")
+
+    @property
+    def projects_scan(self) -> bool:
+        """The kept returns are fused as sparse depth images in the cameras' view (the paper's raw rows)."""
+        return self.input in ("sparse16", "sparse64")
+
+    @property
+    def completes(self) -> bool:
+        """Each camera's sparse depth is completed and fused with its sigma, rho-gated."""
+        return self.input in ("completed", "completed_only")
+
+    @property
+    def uses_cameras(self) -> bool:
+        return self.projects_scan or self.completes
+
     def kept_returns(self, xyz: np.ndarray, rings: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Finite returns of the beams this input keeps (all 64 for raw64): N x 3 points and their rings.
+        """Finite returns of the beams this input keeps (all 64 for raw64 and sparse64): N x 3 points and their rings.
 
         Keeping is idempotent (kept rings keep their indices), so a cloud already thinned by the sync
         node passes through unchanged."""
         xyz = np.asarray(xyz, dtype=np.float32).reshape(-1, 3)
         rings = np.asarray(rings).reshape(-1)
         valid = np.all(np.isfinite(xyz), axis=1) & (np.einsum("ij,ij->i", xyz, xyz) > 0)
-        if self.input != "raw64":
+        if self.input not in FULL_BEAM_INPUTS:
             valid &= beam_mask(rings, self.keep_every_nth_ring)
         return xyz[valid], rings[valid]
 
@@ -61,15 +86,23 @@ class ReconstructionPipeline:
 
     @property
     def uses_cameras(self) -> bool:
-        return self.config.input == "completed"
+        return self.config.uses_cameras
 
-    def integrate_scan(self, xyz: np.ndarray, rings: np.ndarray, T_world_lidar: np.ndarray) -> int:
-        """Fuse one scan (organised or not) of the kept beams; returns the number of returns used."""
+    def integrate_scan(self, xyz: np.ndarray, rings: np.ndarray, T_world_lidar: np.ndarray, cameras=()) -> int:
+        """Fuse one scan (organised or not) of the kept beams as the input says: as a 360-degree range
+        image, or projected into each of `cameras` [(camera, T_lidar_cam)] as a sparse depth image.
+        The completing inputs fuse their cameras in integrate_cameras. Returns the returns used."""
         points, kept_rings = self.config.kept_returns(xyz, rings)
         if np.any(kept_rings >= self.lidar.rings) or np.any(kept_rings < 0):
             raise ValueError(f"ring indices must lie in [0, {self.lidar.rings}) for lidar {self.lidar.name!r}")
-        ranges = range_image_from_points(points, self.lidar, kept_rings)
-        self.map.integrate_scan(ranges, self.lidar, T_world_lidar)
+        T_world_lidar = check_rigid(T_world_lidar, "T_world_lidar")
+        if self.config.fuses_scan:
+            self.map.integrate_scan(range_image_from_points(points, self.lidar, kept_rings), self.lidar, T_world_lidar)
+        if self.config.projects_scan:
+            for camera, T_lidar_cam in cameras:
+                T_lidar_cam = check_rigid(T_lidar_cam, "T_lidar_cam")
+                sparse = project_to_depth(points, invert(T_lidar_cam), camera, max_range=self.map.config.max_range)
+                self.map.integrate_depth(sparse, None, camera, T_world_lidar @ T_lidar_cam)
         return len(points)
 
     def fuse_completion(self, depth: np.ndarray, sigma: np.ndarray, camera: PinholeCamera, T_world_cam: np.ndarray):

@@ -105,6 +105,20 @@ def test_completed_input_adds_camera_depth(simulated_bags, raw_maps, tmp_path):
     assert summary["free_volume_m3"] > maps["raw16"][1]["free_volume_m3"]
 
 
+def test_dcr_map_in_the_paper_protocol_stays_in_the_cameras_view(simulated_bags, raw_maps, tmp_path):
+    bag, maps = raw_maps
+    sparse16 = build_map(bag.root, tmp_path / "sparse16", "sparse16", cameras="all")
+    sparse64 = build_map(bag.root, tmp_path / "sparse64", "sparse64", cameras="all")
+    front = build_map(bag.root, tmp_path / "front", "sparse16", cameras="front")
+    assert sparse16["camera_frames"] == 3 * sparse16["scans"] and front["camera_frames"] == front["scans"]
+    assert sparse16["model"] is None and sparse16["cameras"] == ["front", "left", "right"]
+    assert 0 < front["free_volume_m3"] < sparse16["free_volume_m3"] < sparse64["free_volume_m3"]
+    assert sparse16["free_volume_m3"] < maps["raw16"][1]["free_volume_m3"]
+    only = build_map(bag.root, tmp_path / "completed_only", "completed_only", cameras="all", model="linear")
+    both = build_map(bag.root, tmp_path / "completed", "completed", cameras="all", model="linear")
+    assert 0 < only["free_volume_m3"] < both["free_volume_m3"] and only["camera_frames"] == both["camera_frames"]
+
+
 def test_map_refuses_an_unknown_camera(simulated_bags, tmp_path):
     with pytest.raises(ValueError, match="no camera 'rear'"):
         build_map(simulated_bags["mcap"].root, tmp_path / "m", "completed", cameras="rear", model="linear")

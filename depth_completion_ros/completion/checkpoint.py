@@ -1,4 +1,5 @@
-"""Checkpoints: a plain dict (arch, config, state_dict, meta) readable with weights_only=True."""
+"""Checkpoints: a plain dict (arch, config, state_dict, meta, and optionally the sigma_calibration that
+`dcr calibrate-sigma` fitted) readable with weights_only=True."""
 
 from __future__ import annotations
 
@@ -17,10 +18,14 @@ def save_checkpoint(path, model: CompletionNet, meta: dict, **extra) -> None:
 
     `extra` holds training state (optimizer, scheduler, epoch) for resumable `.last` files.
     """
+    state = {k: v.detach().cpu() for k, v in model.state_dict().items()}
+    write_checkpoint(path, {"arch": model.arch, "config": model.config, "state_dict": state, "meta": dict(meta), **extra})
+
+
+def write_checkpoint(path, payload: dict) -> None:
+    """Write a checkpoint dict atomically (temporary file + rename)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    state = {k: v.detach().cpu() for k, v in model.state_dict().items()}
-    payload = {"arch": model.arch, "config": model.config, "state_dict": state, "meta": dict(meta), **extra}
     tmp = path.with_name(path.name + ".tmp")
     torch.save(payload, tmp)
     os.replace(tmp, path)

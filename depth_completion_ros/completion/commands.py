@@ -79,7 +79,27 @@ def register(subparsers) -> None:
                    help="network compute precision (default auto: measured, bfloat16 where the CPU has it natively)")
     p.add_argument("--backend", default="auto", choices=("auto", "torch", "onnxruntime", "openvino"),
                    help="network runtime (auto: the fastest measured here that matches torch)")
+    p.add_argument("--uncalibrated", action="store_true", help="score the network's raw sigma, not the checkpoint's "
+                                                               "calibrated one")
+    p.add_argument("--rho", type=float, default=2.0, help="the map's rejection ratio for the pass share per band")
     p.set_defaults(func=run_eval_depth)
+
+    p = subparsers.add_parser(
+        "calibrate-sigma", help="fit a network's sigma calibration on validation data and store it with the checkpoint",
+        description="Complete every validation frame with the raw sigma, fit per band of predicted depth (0-5, 5-10, "
+        "10-20, 20-50 m) a monotone map from predicted sigma to the LEVEL quantile of |error|, and write the checkpoint "
+        "with it to OUT. DepthCompleter applies it on every runtime. Fit on validation frames only, never on test data.",
+    )
+    p.add_argument("--model", required=True, help="checkpoint path, default or kitti")
+    source = p.add_mutually_exclusive_group(required=True)
+    source.add_argument("--data", help="validation dataset directory written by `dcr dataset` or `dcr dataset-kitti`")
+    source.add_argument("--kitti", help="KITTI raw sample directory: 16 rings in, the other 48 as truth")
+    p.add_argument("--gt", default="dense", choices=("dense", "accumulated", "depth64"), help="ground truth for --data")
+    p.add_argument("--level", type=float, default=0.6827,
+                   help="the quantile of |error| that sigma is made to cover (default 0.6827: a Gaussian's 1 sigma)")
+    p.add_argument("--out", required=True, help="checkpoint to write (the input's weights, with the calibration)")
+    p.add_argument("--json", help="the fit and the per-band shares before and after, on the fitting data")
+    p.set_defaults(func=run_calibrate_sigma)
 
     p = subparsers.add_parser(
         "bench-net", help="inference rate and peak memory of the networks",
@@ -116,33 +136,52 @@ METRIC_COLUMNS = (
 )
 
 
+def _frames(args):
+    from .dataset import CompletionDataset
+    from .kitti_sample import KittiSample
+
+    return KittiSample(args.kitti) if args.kitti else CompletionDataset(args.data, gt=args.gt)
+
+
+def print_band_table(title: str, bands: dict) -> None:
+    print(f"{title}\n{'band':>9} {'pixels %':>9} {'<1sig %':>8} {'<2sig %':>8} {'<3sig %':>8} {'pass rho %':>10}")
+    for label, r in bands.items():
+        cells = [r[k] for k in ("within_1sigma", "within_2sigma", "within_3sigma", "pass_rho")]
+        print(f"{label:>9} {r['share_pct']:9.1f} " + " ".join("       -" if v is None else f"{v:8.1f}" for v in cells[:3])
+              + ("          -" if cells[3] is None else f" {cells[3]:10.1f}"))
+
+
 def run_eval_depth(args) -> int:
     import numpy as np
     from tqdm import tqdm
 
-    from .dataset import CompletionDataset
+    from .calibration import BandStats
     from .inference import make_completer
-    from .kitti_sample import KittiSample
     from .metrics import DepthMetrics
 
-    frames = KittiSample(args.kitti) if args.kitti else CompletionDataset(args.data, gt=args.gt)
-    completer = make_completer(args.model, args.device, args.precision, args.backend)
+    frames = _frames(args)
+    completer = make_completer(args.model, args.device, args.precision, args.backend, calibrated=not args.uncalibrated)
     n = len(frames) if args.max_frames is None else min(len(frames), args.max_frames)
     save_dir = Path(args.save_predictions) if args.save_predictions else None
     if save_dir:
         save_dir.mkdir(parents=True, exist_ok=True)
     metrics = DepthMetrics()
+    bands = BandStats(rho=args.rho)
     shown = None
     for i in tqdm(range(n), desc=f"eval {args.model}", leave=False):
         image, sparse, gt = frames.frame(i)
         depth, sigma = completer.complete(image, sparse)
         metrics.add(depth, sigma, gt)
+        scored = metrics.scored(gt)
+        bands.add(depth[scored], sigma[scored], depth[scored] - gt[scored])
         if i == n // 2:
             shown = (image, sparse, depth, sigma, gt)
         if save_dir:
             np.savez_compressed(save_dir / f"{i:06d}.npz", depth=depth, sigma=sigma, gt=gt, sparse=sparse)
     result = {"model": args.model, "data": args.kitti or args.data, "gt": "kitti_48_rings" if args.kitti else args.gt,
-              "runtime": getattr(completer, "chosen", None), **metrics.result()}
+              "runtime": getattr(completer, "chosen", None),
+              "sigma_calibrated": getattr(completer, "calibration", None) is not None, **metrics.result(),
+              "rho": args.rho, "bands": bands.result()}
     widths = [max(len(title), 7) for _, title, _ in METRIC_COLUMNS]
     titles = " ".join(f"{title:>{w}}" for (_, title, _), w in zip(METRIC_COLUMNS, widths))
     print(f"{'model':<16} {'frames':>6} {titles}  sky>50m")
@@ -150,6 +189,8 @@ def run_eval_depth(args) -> int:
     print(f"{Path(args.model).stem:<16} {result['n_frames']:>6} "
           + " ".join(f"{'-' if result[k] is None else fmt.format(result[k]):>{w}}" for (k, _, fmt), w in zip(METRIC_COLUMNS, widths))
           + ("       -" if sky is None else f"  {100 * sky:6.1f}%"))
+    print_band_table(f"by band of predicted depth ({'calibrated' if result['sigma_calibrated'] else 'raw'} sigma; "
+                     f"pass: sigma <= {args.rho:g} sigma(d))", result["bands"])
     write_json(args.json, result)
     if args.plot and shown is not None:
         from .figure import write_evaluation_figure
@@ -158,6 +199,46 @@ def run_eval_depth(args) -> int:
                  f"delta<1.05 {result['delta_1_05']:.1f} %, AUSE {result['ause']:.3f}")
         figure = write_evaluation_figure(Path(args.plot), title, *shown, metrics.curves(), metrics.reliability())
         print(f"figure: {figure}")
+    return 0
+
+
+def run_calibrate_sigma(args) -> int:
+    import numpy as np
+    from tqdm import tqdm
+
+    from .calibration import BandStats, fit_calibration
+    from .checkpoint import read_checkpoint, write_checkpoint
+    from .inference import DepthCompleter, resolve_checkpoint
+    from .metrics import DepthMetrics
+
+    frames = _frames(args)
+    completer = DepthCompleter(args.model, calibrated=False)
+    rng = np.random.default_rng(0)
+    pooled, per_frame = [], 200_000
+    for i in tqdm(range(len(frames)), desc=f"calibrate {args.model}", leave=False):
+        image, sparse, gt = frames.frame(i)
+        depth, sigma = completer.complete(image, sparse)
+        scored = DepthMetrics().scored(gt) & (depth <= 50.0)
+        d, s, e = depth[scored], sigma[scored], depth[scored] - gt[scored]
+        pick = rng.choice(d.size, per_frame, replace=False) if d.size > per_frame else slice(None)
+        pooled.append((d[pick], s[pick], e[pick]))
+    if not pooled:
+        raise ValueError(f"no frames in {args.kitti or args.data}")
+    depth, sigma, error = (np.concatenate(parts) for parts in zip(*pooled))
+    source = f"{args.kitti or args.data} (gt {'kitti_48_rings' if args.kitti else args.gt}, {len(frames)} frames)"
+    calibration = fit_calibration(depth, sigma, error, fitted_on=source, level=args.level)
+    before, after = BandStats(), BandStats()
+    before.add(depth, sigma, error)
+    after.add(depth, calibration.apply(depth, sigma), error)
+    print_band_table(f"{args.model} on {source}, raw sigma", before.result())
+    print_band_table("calibrated (in-sample)", after.result())
+    ckpt = read_checkpoint(resolve_checkpoint(args.model))
+    ckpt["sigma_calibration"] = calibration.to_dict()
+    write_checkpoint(args.out, ckpt)
+    print(f"wrote {args.out} with its sigma calibration (level {args.level:g}, fitted on {source})")
+    if args.json:
+        write_json(args.json, {"model": args.model, "calibration": calibration.to_dict(), "raw": before.result(),
+                               "calibrated": after.result()})
     return 0
 
 

@@ -11,6 +11,7 @@ from torch import nn
 from torch.nn.utils.fusion import fuse_conv_bn_eval
 
 from .baselines import IPBasic, LinearInterpolation
+from .calibration import SigmaCalibration
 from .checkpoint import load_network
 from .inputs import check_frame
 from .networks import CompletionNet
@@ -74,16 +75,24 @@ class DepthCompleter:
     of each size and keeps the fastest that matches torch float32 (a cached choice is reused);
     "torch", "onnxruntime" or "openvino" force one. `precision` "auto" lets the choice include
     bfloat16 where the CPU computes it natively; "float32" or "bfloat16" fix it. CUDA runs torch.
+    A checkpoint's sigma calibration (see calibration.py) is applied to every runtime's sigma unless
+    `calibrated` is False (the raw sigma, e.g. to fit a calibration).
     """
 
     def __init__(self, model: str | Path | CompletionNet = "default", device: str = "auto", precision: str = "auto",
-                 backend: str = "auto"):
+                 backend: str = "auto", calibrated: bool = True):
+        self.calibration = None
         if isinstance(model, CompletionNet):
             net, self.name = model, model.arch
         else:
             path = resolve_checkpoint(model)
-            net, _ = load_network(path)
+            net, ckpt = load_network(path)
             self.name = str(model)
+            if calibrated and ckpt.get("sigma_calibration") is not None:
+                try:
+                    self.calibration = SigmaCalibration.from_dict(ckpt["sigma_calibration"])
+                except ValueError as exc:
+                    raise ValueError(f"checkpoint {path}: {exc}") from exc
         if backend not in ("auto", *BACKENDS):
             raise ValueError(f"unknown backend {backend!r}; choose auto or one of {', '.join(BACKENDS)}")
         self.arch = net.arch
@@ -126,6 +135,8 @@ class DepthCompleter:
             depth, log_var = self.net.finish(*runner(*self.net.prepare(x, d)), d)
             sigma = torch.exp(0.5 * log_var)
         depth, sigma = depth[:, 0].float().cpu().numpy(), sigma[:, 0].float().cpu().numpy()
+        if self.calibration is not None:
+            sigma = self.calibration.apply(depth, sigma)
         return list(zip(depth, sigma))
 
     @property
@@ -134,9 +145,10 @@ class DepthCompleter:
         return {f"{w}x{h}": candidate.name for (h, w), (candidate, _) in self.runtimes.items()}
 
 
-def make_completer(name: str, device: str = "auto", precision: str = "auto", backend: str = "auto"):
+def make_completer(name: str, device: str = "auto", precision: str = "auto", backend: str = "auto",
+                   calibrated: bool = True):
     """Anything with `.complete(image, sparse) -> (depth, sigma)` by name: "linear", "ipbasic",
     "prior" (the lidar ring prior the networks refine), a bundled network ("default", "kitti") or a
     checkpoint path."""
     baselines = {cls.name: cls for cls in (LinearInterpolation, IPBasic, RingPrior)}
-    return baselines[name]() if name in baselines else DepthCompleter(name, device, precision, backend)
+    return baselines[name]() if name in baselines else DepthCompleter(name, device, precision, backend, calibrated)

@@ -81,15 +81,20 @@ class DepthMetrics:
         self._errors: list[np.ndarray] = []
         self._sigmas: list[np.ndarray] = []
 
+    def scored(self, gt: np.ndarray) -> np.ndarray:
+        """The pixels scored: ground truth finite, > 0 and within max_depth."""
+        gt = np.asarray(gt)
+        with np.errstate(invalid="ignore"):
+            return np.isfinite(gt) & (gt > 0) & (gt <= self.max_depth)
+
     def add(self, pred: np.ndarray, sigma: np.ndarray, gt: np.ndarray) -> None:
         """Add one frame: predicted depth and sigma (metres) and ground truth (0 / NaN = none)."""
         pred, sigma, gt = (np.asarray(a, dtype=np.float64) for a in (pred, sigma, gt))
         if not pred.shape == sigma.shape == gt.shape:
             raise ValueError(f"pred, sigma and gt shapes differ: {pred.shape}, {sigma.shape}, {gt.shape}")
+        scored = self.scored(gt)
         with np.errstate(invalid="ignore"):
-            valid = np.isfinite(gt) & (gt > 0)
-            scored = valid & (gt <= self.max_depth)
-            sky = valid & (gt >= SKY_DEPTH)
+            sky = np.isfinite(gt) & (gt >= SKY_DEPTH)
         f, s, y = pred[scored], sigma[scored], gt[scored]
         if not (np.all(np.isfinite(f)) and np.all(f > 0)):
             raise ValueError("predicted depth must be finite and > 0 wherever ground truth is scored")

@@ -6,13 +6,17 @@ import argparse
 import json
 from pathlib import Path
 
+from ..pipeline import INPUTS
 from ..results import write_json
 
 
 def register(sub: argparse._SubParsersAction):
     p = sub.add_parser("map", help="build an occupancy map from a bag offline (lidar at 5 Hz, completed depth)")
     p.add_argument("--bag", type=Path, required=True, help="bag directory (with ground_truth/ beside the bag files)")
-    p.add_argument("--input", choices=("raw16", "raw64", "completed"), default="completed")
+    p.add_argument("--input", choices=INPUTS, default="completed",
+                   help="the robot's 360-degree protocol: raw16, raw64, completed (16 beams + completed depth); the "
+                        "paper's camera-view protocol: sparse16, sparse64 (kept returns as sparse depth images), "
+                        "completed_only (the completed images alone)")
     p.add_argument("--cameras", default="front", help="front | left | right | all")
     p.add_argument("--model", default="default", help="checkpoint, default, kitti, or a baseline: linear, ipbasic, prior")
     p.add_argument("--rho", type=float, default=2.0, help="reject completed pixels with sigma > rho * sigma(d)")

@@ -31,14 +31,15 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
         raise ValueError(f"no camera {cameras!r} in the calibration (have {[c.name for c in calib.cameras]})")
     config = PipelineConfig(input=input_kind)
     completer = None
-    if config.input == "completed":
+    if config.completes:
         from ..completion.inference import make_completer
 
         completer = make_completer(model, backend=backend)
     occupancy = OccupancyMap(map_config or MapConfig(rejection_ratio=rho))
     pipeline = ReconstructionPipeline(occupancy, calib.lidar, config, completer)
     trajectory = read_poses_csv(poses) if poses else read_odometry(bag, calib.odometry_topic)
-    camera_topics = {c.name: (c.image_topic, c.info_topic) for c in selected} if pipeline.uses_cameras else {}
+    camera_topics = {c.name: (c.image_topic, c.info_topic) for c in selected} if config.completes else {}
+    projected = [(c.camera, c.T_lidar_cam) for c in selected] if config.projects_scan else []
     extrinsics = {c.name: c.T_lidar_cam for c in selected}
     every = max(1, round(SCAN_RATE_HZ / LIDAR_RATE_HZ))
     timings = {"scan_s": [], "camera_s": [], "camera_frames": 0}
@@ -53,8 +54,9 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
             continue
         T_world_lidar = trajectory.at(frame.stamp_ns)
         t0 = time.perf_counter()
-        pipeline.integrate_scan(frame.xyz, frame.rings, T_world_lidar)
+        pipeline.integrate_scan(frame.xyz, frame.rings, T_world_lidar, projected)
         timings["scan_s"].append(time.perf_counter() - t0)
+        timings["camera_frames"] += len(projected)
         views = [(image, camera, trajectory.at(stamp) @ extrinsics[name])
                  for name, (stamp, image, camera) in frame.images.items() if trajectory.covers(stamp)]
         if views:
@@ -72,7 +74,7 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     occupancy.write_mesh(out / "mesh.ply")
     summary = {
         "bag": str(bag), "poses": str(poses) if poses else calib.odometry_topic, "input": input_kind, "cameras": [c.name for c in selected] if pipeline.uses_cameras else [],
-        "model": model if pipeline.uses_cameras else None,
+        "model": model if config.completes else None,
         "runtime": getattr(completer, "chosen", None), "rho": rho, "until_s": until_s, "scans": frames,
         "camera_frames": timings["camera_frames"], "loop_s": loop_s,
         "mean_scan_s": float(np.mean(timings["scan_s"])),

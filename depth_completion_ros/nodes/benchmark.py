@@ -18,6 +18,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from ..pipeline import INPUTS
 from .graph_session import GraphListener
 from .launch import NODES
 
@@ -26,7 +27,7 @@ def register(sub):
     p = sub.add_parser("bench-graph", help="the node graph's throughput (against dcr map) or memory over a long replay")
     p.add_argument("--bag", type=Path, required=True)
     p.add_argument("--config", type=Path, default=Path("config/sim_campus.yaml"))
-    p.add_argument("--input", default="completed", choices=("raw16", "raw64", "completed"))
+    p.add_argument("--input", default="completed", choices=INPUTS)
     p.add_argument("--until", type=float, help="seconds of the bag to use (default: all)")
     p.add_argument("--realtime", action="store_true", help="measure memory and drops in a looping realtime replay")
     p.add_argument("--rate", type=float, default=1.0, help="realtime playback speed")

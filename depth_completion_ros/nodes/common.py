@@ -37,7 +37,8 @@ LATCHED_QOS = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=R
 
 # Parameters the nodes of one rig share (the `/**` section of a config file); defaults in one place.
 RIG_PARAMETERS = {  # name: (default, description)
-    "input": ("completed", "what the map fuses: raw16 | raw64 | completed (16 beams + completed camera depth)"),
+    "input": ("completed", "what the map fuses: raw16 | raw64 | completed (16 beams + completed camera depth), "
+                       "or in the cameras' view only: sparse16 | sparse64 | completed_only"),
     "lidar_topic": ("/os1_cloud_node/points", "the lidar's PointCloud2 topic"),
     "odometry_topic": ("/ground_truth/odom", "nav_msgs/Odometry of the lidar in the map frame"),
     "map_frame": ("map", "frame of the map, the poses and the paths"),

@@ -99,7 +99,10 @@ def plan_graph(args) -> tuple[list[str], list[str], bool]:
             raise ValueError(f"-p {item!r} must read NAME:=VALUE")
         name, value = item.split(":=", 1)
         params[name] = overrides[name] = yaml.safe_load(value)
-    nodes = [n for n in NODES if (n != "bag_player" or args.bag) and (n != "depth_completion" or params.get("input", "completed") == "completed")]
+    from ..pipeline import PipelineConfig
+
+    pipeline = PipelineConfig(input=params.get("input", "completed"))
+    nodes = [n for n in NODES if (n != "bag_player" or args.bag) and (n != "depth_completion" or pipeline.completes)]
     paced = bool(args.bag) and (args.pacing or params.get("pacing")) == "lockstep"
     if args.bag:
         overrides.update(bag=str(args.bag.resolve()), exit_on_end=bool(args.exit_on_bag_end))
@@ -114,6 +117,8 @@ def plan_graph(args) -> tuple[list[str], list[str], bool]:
         overrides.update(from_bag)
         cameras = params.get("camera_namespaces", []) if "depth_completion" in nodes else []
         wait = [ns + topic for ns in cameras for topic in ("/image_rect_raw", "/camera_info", "/image_sync")]
+        if pipeline.projects_scan:  # the mapper projects each scan with the cameras' camera_info
+            wait += [ns + "/camera_info" for ns in params.get("camera_namespaces", [])]
         if paced:  # the mapper takes the kept scans before the first is played (lockstep cannot lose one)
             wait.append("lidar_kept")
         if wait:  # and the network has loaded

@@ -1,9 +1,9 @@
 """lidar_camera_sync: every kept scan, thinned to the sparse beams, projected into every camera.
 
 Keeps every `every_nth_scan`-th scan of `lidar_topic` and, of it, the beams the `input` keeps
-(every `keep_every_nth_ring`-th ring; all for raw64), and publishes them on `lidar_kept` for the
-mapper. Per camera namespace, an approximate-time synchroniser (message_filters' rules) pairs the
-kept scan with `<ns>/image_rect_raw`; the scan is projected with the camera's `<ns>/camera_info`
+(every `keep_every_nth_ring`-th ring; all for raw64 and sparse64), and publishes them on `lidar_kept`
+for the mapper. For the completing inputs (completed, completed_only), per camera namespace, an
+approximate-time synchroniser (message_filters' rules) pairs the kept scan with `<ns>/image_rect_raw`; the scan is projected with the camera's `<ns>/camera_info`
 and extrinsics into `<ns>/sparse_depth` (32FC1, metres, 0 = none), published with the image on
 `<ns>/image_sync`, both stamped like the image. When the odometry reaches both stamps, the
 projection accounts for the motion between scan and image (as `dcr map` does); a pair waits for
@@ -45,7 +45,7 @@ class LidarCameraSync(Node):
         if self.p["every_nth_scan"] < 1 or not self.p["max_range"] > 0:
             raise ValueError(f"every_nth_scan must be >= 1 and max_range > 0, got {self.p['every_nth_scan']}, "
                              f"{self.p['max_range']}")
-        namespaces = self.p["camera_namespaces"] if self.config.input == "completed" else []
+        namespaces = self.p["camera_namespaces"] if self.config.completes else []
         self.T_cam_lidar = {ns: invert(T) for ns, T in camera_extrinsics(
             namespaces, self.p["camera_extrinsics"], self.p["calibration_file"]).items()} if namespaces else {}
         self.types = RclpyTypes()

@@ -1,8 +1,10 @@
 """occupancy_mapper: the multi-resolution occupancy map, fused from kept scans and completed depth.
 
-Fuses every scan on `lidar_kept` (raw16 / raw64) and, for `input: completed`, the `<ns>/depth` and
-`<ns>/depth_uncertainty` of every camera for it (rho rejection in the map), each at the pose
-interpolated from the odometry and the static extrinsics. A scan and its views are fused together,
+Fuses every scan on `lidar_kept` as a 360-degree scan (raw16, raw64, completed) or, in the paper's
+camera-view protocol (sparse16, sparse64), projected into every camera of `<ns>/camera_info` as a
+sparse depth image; for the completing inputs (completed, completed_only) it fuses the `<ns>/depth`
+and `<ns>/depth_uncertainty` of every camera for it (rho rejection in the map). Each is fused at the
+pose interpolated from the odometry and the static extrinsics. A scan and its views are fused together,
 in stamp order, on a worker thread (the map is not thread-safe, so one fuses at a time); after each
 the stamp goes out on `integrated`. Every `publish_period` seconds, if the map changed and someone
 listens, a publisher thread takes a copy of the map (the only moment it holds up fusion) and
@@ -70,6 +72,7 @@ class OccupancyMapper(Node):
         self.pipeline = ReconstructionPipeline(OccupancyMap(config), LIDARS[p["lidar_model"]],
                                                PipelineConfig(p["input"], p["keep_every_nth_ring"]))
         self.namespaces = list(p["camera_namespaces"]) if self.pipeline.uses_cameras else []
+        self.view_namespaces = self.namespaces if self.pipeline.config.completes else []  # completed depth comes in
         self.T_lidar_cam = camera_extrinsics(self.namespaces, p["camera_extrinsics"], p["calibration_file"]) \
             if self.namespaces else {}
         self.types = RclpyTypes()
@@ -77,9 +80,9 @@ class OccupancyMapper(Node):
         self.lock = threading.Condition()  # inputs: poses, assembler, camera models
         self.map_lock = threading.Lock()  # the map: one integrate, reset, save or snapshot at a time
         self.poses = PoseBuffer()
-        self.assembler = ScanAssembler(self.namespaces, p["sync_slop"], p["camera_timeout"])
+        self.assembler = ScanAssembler(self.view_namespaces, p["sync_slop"], p["camera_timeout"])
         self.cameras = {}
-        self.pairs = {ns: ExactPairs() for ns in self.namespaces}  # depth + depth_uncertainty
+        self.pairs = {ns: ExactPairs() for ns in self.view_namespaces}  # depth + depth_uncertainty
         self.last_scan_ns: int | None = None
         self.version = 0
         self.published = {}  # topic -> map version it last carried (none until the first frame)
@@ -92,9 +95,10 @@ class OccupancyMapper(Node):
             *((("free_cells_vis_array", MarkerArray),) if p["publish_free_cells"] else ()))}
         self.create_subscription(PointCloud2, "lidar_kept", self.on_scan, RELAY_QOS)
         self.create_subscription(Odometry, p["odometry_topic"], self.on_odom, POSE_QOS)
-        for ns in self.namespaces:
+        for ns in self.view_namespaces:
             self.create_subscription(Image, f"{ns}/depth", lambda m, ns=ns: self.on_half(ns, 0, m), RELAY_QOS)
             self.create_subscription(Image, f"{ns}/depth_uncertainty", lambda m, ns=ns: self.on_half(ns, 1, m), RELAY_QOS)
+        for ns in self.namespaces:
             self.create_subscription(CameraInfo, f"{ns}/camera_info", lambda m, ns=ns: self.on_info(ns, m), SENSOR_QOS)
         self.create_service(Trigger, "~/save_map", self.on_save)
         self.create_service(Empty, "~/reset", self.on_reset)
@@ -211,10 +215,11 @@ class OccupancyMapper(Node):
     def fuse(self, frame, T_world_lidar, T_world_cams):
         t0 = time.perf_counter()
         xyz, rings = frame.scan
+        projected = self.projected_cameras() if self.pipeline.config.projects_scan else []
         try:
             with self.map_lock:
-                self.pipeline.integrate_scan(xyz, rings, T_world_lidar)
-                for ns in self.namespaces:
+                self.pipeline.integrate_scan(xyz, rings, T_world_lidar, projected)
+                for ns in self.view_namespaces:
                     if ns in T_world_cams:
                         depth, sigma, camera = frame.views[ns][1]
                         self.pipeline.fuse_completion(depth, sigma, camera, T_world_cams[ns])
@@ -225,11 +230,22 @@ class OccupancyMapper(Node):
             self.diagnostics.malformed("frame", exc)
             return
         self.diagnostics.count("scans_fused")
-        self.diagnostics.count("views_fused", len(T_world_cams))
-        self.diagnostics.count("scans_without_cameras", int(bool(self.namespaces) and not T_world_cams))
+        self.diagnostics.count("views_fused", len(T_world_cams) + len(projected))
+        self.diagnostics.count("scans_without_cameras", int(bool(self.namespaces) and not (T_world_cams or projected)))
         self.diagnostics.latency(time.perf_counter() - t0)
         if self.context.ok():
             self.integrated_publisher.publish(make_header(self.p["map_frame"], frame.stamp_ns, self.types))
+
+    def projected_cameras(self) -> list:
+        """[(camera, T_lidar_cam)] of the cameras a scan is projected into; one without camera_info yet is
+        left out and counted."""
+        with self.lock:
+            cameras = dict(self.cameras)
+        missing = [ns for ns in self.namespaces if ns not in cameras]
+        if missing:
+            self.diagnostics.malformed("no_camera_info", f"no camera_info on {', '.join(missing)} yet; the scan is "
+                                                         "projected into the other cameras")
+        return [(cameras[ns], self.T_lidar_cam[ns]) for ns in self.namespaces if ns in cameras]
 
     # ------------------------------------------------------------------ outputs (publisher thread)
     def snapshot(self) -> tuple[int, OccupancyMap]:

@@ -1,0 +1,154 @@
+"""Sigma calibration: the network's sigma made the spread of its depth errors, fitted on validation data.
+
+A network trained with L_unc ranks its errors well but need not size them: the bundled models' sigma
+held 95-97 % of the errors within 1 sigma, so the map's rho gate (sigma_p <= rho sigma(d)) rejected
+good pixels, most of all at range. The errors are heavy-tailed and their spread depends on depth, so
+one scale cannot fit them. Per band of predicted depth, a monotone piecewise-linear map takes the
+predicted sigma to the `level` quantile of |error| of the validation pixels with that sigma (the
+quantile a Gaussian's 1 sigma holds: 68.3 %). Monotone keeps the network's ranking within a band.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from ..sensors.sigma import linear_sigma
+
+BAND_EDGES_M = (0.0, 5.0, 10.0, 20.0, 50.0)  # the bands eval-depth reports; beyond 50 m the last band's map
+GAUSSIAN_1SIGMA = 0.6827
+BINS_PER_BAND = 12
+MIN_PIXELS_PER_BIN = 200
+
+
+def band_labels(edges=BAND_EDGES_M) -> list[str]:
+    return [f"{a:g}-{b:g} m" for a, b in zip(edges[:-1], edges[1:])]
+
+
+def band_index(depth: np.ndarray, edges=BAND_EDGES_M) -> np.ndarray:
+    """The band of each predicted depth; depths beyond the last edge fall in the last band."""
+    return np.clip(np.searchsorted(np.asarray(edges[1:-1]), depth, side="right"), 0, len(edges) - 2)
+
+
+@dataclass(frozen=True)
+class SigmaCalibration:
+    """Per depth band, knots (predicted sigma -> calibrated sigma), both increasing; applied by
+    interpolation in log sigma, constant ratio beyond the end knots."""
+
+    band_edges: tuple
+    sigma_knots: tuple  # per band: predicted sigma at the knots (metres)
+    calibrated_knots: tuple  # per band: calibrated sigma at the knots (metres)
+    level: float
+    fitted_on: str
+
+    def __post_init__(self):
+        if len(self.sigma_knots) != len(self.band_edges) - 1 or len(self.calibrated_knots) != len(self.sigma_knots):
+            raise ValueError(f"sigma calibration needs one knot list per band ({len(self.band_edges) - 1}), "
+                             f"got {len(self.sigma_knots)} and {len(self.calibrated_knots)}")
+        for x, y in zip(self.sigma_knots, self.calibrated_knots):
+            x, y = np.asarray(x), np.asarray(y)
+            if x.size == 0 or x.shape != y.shape or not (np.all(x > 0) and np.all(y > 0)):
+                raise ValueError("sigma calibration knots must be positive and paired")
+            if np.any(np.diff(x) <= 0) or np.any(np.diff(y) < 0):
+                raise ValueError("sigma calibration knots must increase")
+
+    def apply(self, depth: np.ndarray, sigma: np.ndarray) -> np.ndarray:
+        """Calibrated sigma (float32, the shape of `sigma`) for predicted depth and sigma."""
+        depth, sigma = np.asarray(depth), np.asarray(sigma, dtype=np.float32)
+        bands = band_index(depth, self.band_edges)
+        log_sigma = np.log(np.maximum(sigma, 1e-6))
+        out = np.empty_like(sigma)
+        for b, (x, y) in enumerate(zip(self.sigma_knots, self.calibrated_knots)):
+            sel = bands == b
+            lx, ly = np.log(x), np.log(y)
+            ratio = np.interp(log_sigma[sel], lx, ly - lx)  # log(calibrated / predicted), flat beyond the knots
+            out[sel] = np.exp(log_sigma[sel] + ratio)
+        return out
+
+    def to_dict(self) -> dict:
+        return {k: (list(map(list, v)) if k.endswith("knots") else list(v) if k == "band_edges" else v)
+                for k, v in asdict(self).items()}
+
+    @classmethod
+    def from_dict(cls, values: dict) -> "SigmaCalibration":
+        try:
+            return cls(tuple(float(e) for e in values["band_edges"]),
+                       tuple(tuple(float(v) for v in knots) for knots in values["sigma_knots"]),
+                       tuple(tuple(float(v) for v in knots) for knots in values["calibrated_knots"]),
+                       float(values["level"]), str(values["fitted_on"]))
+        except (KeyError, TypeError) as exc:
+            raise ValueError(f"malformed sigma calibration: {exc!r}") from exc
+
+
+def fit_calibration(depth: np.ndarray, sigma: np.ndarray, error: np.ndarray, fitted_on: str,
+                    level: float = GAUSSIAN_1SIGMA, edges=BAND_EDGES_M) -> SigmaCalibration:
+    """Fit on pooled validation pixels: predicted depth and sigma, and |error| against the truth.
+
+    Per band the pixels are split into bins of equal count by predicted sigma; each bin's knot maps its
+    median sigma to the `level` quantile of its |error|, made monotone by isotonic regression (weighted
+    by bin size). A band with too few pixels for two bins takes one scale fitted on all the pixels."""
+    from scipy.optimize import isotonic_regression
+
+    if not 0.0 < level < 1.0:
+        raise ValueError(f"level must lie in (0, 1), got {level}")
+    depth, sigma, error = (np.asarray(a, dtype=np.float64).ravel() for a in (depth, sigma, error))
+    if not depth.size == sigma.size == error.size or depth.size < MIN_PIXELS_PER_BIN:
+        raise ValueError(f"fitting a sigma calibration needs at least {MIN_PIXELS_PER_BIN} paired pixels, "
+                         f"got {depth.size}, {sigma.size}, {error.size}")
+    error = np.abs(error)
+    overall_scale = np.quantile(error / sigma, level)
+    bands = band_index(depth, edges)
+    xs, ys = [], []
+    for b in range(len(edges) - 1):
+        s, e = sigma[bands == b], error[bands == b]
+        n_bins = min(BINS_PER_BAND, s.size // MIN_PIXELS_PER_BIN)
+        if n_bins < 2:
+            scale = np.quantile(e / s, level) if s.size >= MIN_PIXELS_PER_BIN else overall_scale
+            xs.append((1.0,))
+            ys.append((float(scale),))
+            continue
+        order = np.argsort(s, kind="stable")
+        chunks = np.array_split(order, n_bins)
+        x = np.array([np.median(s[c]) for c in chunks])
+        y = np.array([np.quantile(e[c], level) for c in chunks])
+        y = isotonic_regression(y, weights=np.array([len(c) for c in chunks], dtype=np.float64)).x
+        keep = np.concatenate([[True], np.diff(x) > 0])  # tied medians (a clamped sigma) share one knot
+        xs.append(tuple(float(v) for v in x[keep]))
+        ys.append(tuple(float(max(v, 1e-4)) for v in y[keep]))
+    return SigmaCalibration(tuple(float(e) for e in edges), tuple(xs), tuple(ys), float(level), fitted_on)
+
+
+class BandStats:
+    """Per band of predicted depth: the share of pixels, the share within 1, 2 and 3 sigma and the share
+    that passes the map's rho gate (sigma <= rho sigma(d), the linear model of the map's defaults)."""
+
+    def __init__(self, rho: float = 2.0, max_range: float = 50.0, edges=BAND_EDGES_M):
+        self.rho, self.max_range, self.edges = float(rho), float(max_range), edges
+        n = len(edges) - 1
+        self.pixels = np.zeros(n, np.int64)
+        self.within = np.zeros((3, n), np.int64)
+        self.passing = np.zeros(n, np.int64)
+
+    def add(self, depth: np.ndarray, sigma: np.ndarray, error: np.ndarray) -> None:
+        depth, sigma, error = (np.asarray(a, dtype=np.float64).ravel() for a in (depth, sigma, error))
+        inside = depth <= self.max_range
+        depth, sigma, error = depth[inside], sigma[inside], np.abs(error[inside])
+        bands = band_index(depth, self.edges)
+        n = len(self.edges) - 1
+        self.pixels += np.bincount(bands, minlength=n)
+        for k in range(3):
+            self.within[k] += np.bincount(bands, weights=error <= (k + 1) * sigma, minlength=n).astype(np.int64)
+        gate = sigma <= self.rho * linear_sigma(depth)
+        self.passing += np.bincount(bands, weights=gate, minlength=n).astype(np.int64)
+
+    def result(self) -> dict:
+        total = max(int(self.pixels.sum()), 1)
+        rows = {}
+        for b, label in enumerate(band_labels(self.edges)):
+            n = int(self.pixels[b])
+            share = (lambda count: None if n == 0 else float(100.0 * count / n))
+            rows[label] = {"pixels": n, "share_pct": float(100.0 * n / total),
+                           "within_1sigma": share(self.within[0, b]), "within_2sigma": share(self.within[1, b]),
+                           "within_3sigma": share(self.within[2, b]), "pass_rho": share(self.passing[b])}
+        return rows
