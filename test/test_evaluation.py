@@ -218,20 +218,26 @@ def test_dcr_experiments_writes_every_table_from_dcr_commands_and_reuses_them(si
             "--kitti-test", str(tmp_path / "no_kitti_test"), "--kitti-bag", str(tmp_path / "no_kitti_bag"), "--rhos", "2,1000", "--plan-runs", "2", "--skip-runtime"]
     assert main(args) == 0
     results = json.loads((tmp_path / "reports" / "experiments.json").read_text())
-    assert set(results["table_1"]["campus"]) >= {"linear", "ipbasic", "default"}
+    assert set(results["table_1"]["campus"]) >= {"linear", "ipbasic", "default", "default_raw_sigma"}
     assert results["table_1"]["campus"]["default"]["n_frames"] == 2 and "skipped" in results["table_1"]["kitti_real"]
     assert "skipped" in results["kitti_maps"]
     maps = results["table_2"]
-    assert set(maps) == {"raw16", "raw64", "completed_mono", "completed_3cam"}
-    assert maps["completed_3cam"]["camera_frames"] == 3 * maps["completed_mono"]["camera_frames"] > 0
-    # The rho = 2 map of the ablation is built apart from Table II's and comes out the same.
-    assert results["rho_ablation"]["2.0"]["correct_free_m3"] == pytest.approx(maps["completed_3cam"]["correct_free_m3"], rel=1e-9)
+    assert set(maps) == {"sparse16", "sparse64", "completed_only_mono", "completed_only_3cam", "raw16", "raw64", "completed_3cam"}
+    assert maps["completed_only_3cam"]["camera_frames"] == 3 * maps["completed_only_mono"]["camera_frames"] > 0
+    assert maps["sparse16"]["camera_frames"] == maps["completed_only_3cam"]["camera_frames"]
+    bands = maps["completed_only_3cam"]["completed_pixels_by_band"]
+    assert sum(b["pixels"] for b in bands.values()) > 0 and maps["sparse16"]["completed_pixels_by_band"] is None
+    # The rho = 2 map of the ablation is Table II's; no rejection frees at least as much.
+    assert results["rho_ablation"]["2.0"] == maps["completed_only_3cam"]
     assert results["rho_ablation"]["1000.0"]["free_m3"] >= results["rho_ablation"]["2.0"]["free_m3"]
+    campus = results["table_1"]["campus"]
+    assert campus["default"]["bands"] != campus["default_raw_sigma"]["bands"]
+    assert campus["default_raw_sigma"]["sigma_calibrated"] is False and campus["default"]["sigma_calibrated"] is True
     assert all(0 <= p["success_rate"] <= 1 and p["runs"] == 2 for p in results["planning"].values())
-    assert all(isinstance(c["holds"], bool) for c in results["claims"]) and len(results["claims"]) >= 7
+    assert all(isinstance(c["holds"], bool) for c in results["claims"]) and len(results["claims"]) >= 9
     assert any(c.startswith("dcr map --bag") for c in results["commands"])
     text = (tmp_path / "reports" / "experiments.md").read_text()
-    assert "Table II" in text and "rho_ablation.png" in text and (tmp_path / "reports" / "rho_ablation.png").is_file()
+    assert "Table II" in text and "The paper's protocol" in text and "rho_ablation.png" in text and (tmp_path / "reports" / "rho_ablation.png").is_file()
     logs = sorted((tmp_path / "work" / "logs").iterdir())
     assert main(args) == 0  # every step's output is there: nothing runs again
     assert sorted((tmp_path / "work" / "logs").iterdir()) == logs

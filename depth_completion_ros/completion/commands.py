@@ -212,7 +212,7 @@ def run_calibrate_sigma(args) -> int:
     from .metrics import DepthMetrics
 
     frames = _frames(args)
-    completer = DepthCompleter(args.model, calibrated=False)
+    completer = DepthCompleter(args.model, precision="float32", calibrated=False)  # fitted on the reference precision
     rng = np.random.default_rng(0)
     pooled, per_frame = [], 200_000
     for i in tqdm(range(len(frames)), desc=f"calibrate {args.model}", leave=False):

@@ -2,10 +2,13 @@
 
 Every number comes from a `dcr` command run as its own process, recorded with its exact command
 line, its output kept under `--work` and reused by the next run: Table I (depth completion on the
-held-out campus test world and on the real KITTI frames 30-39), Table II (maps of the held-out
-campus bag from raw 16, raw 64, and completed depth from one and from three cameras), the rho
-ablation, the real KITTI maps (test frames, rho sweep, scored against their 64-beam map), RRT* through the narrow passage over 20 seeds per map, and runtimes. It writes
-`experiments.md` (tables, figures, the paper's claims checked, the machine, the commands) and
+held-out campus test world and on the real KITTI frames 30-39, with sigma calibrated and raw, and
+sigma's calibration and rho pass share per depth band), Table II in both protocols (the paper's:
+depth images in the cameras' view, sparse 16 and 64 beams and completed depth alone from one and
+three cameras; the robot's: 360-degree raw 16, raw 64 and 16 beams + completed depth), the rho
+ablation in the paper's protocol, the real KITTI maps (test frames, both protocols, rho sweep, scored
+against their 64-beam map), RRT* through the narrow passage over 20 seeds per map, and runtimes. It
+writes `experiments.md` (tables, figures, the paper's claims checked, the machine, the commands) and
 `experiments.json` (every number).
 """
 
@@ -27,14 +30,24 @@ RHOS = (1.0, 1.5, 2.0, 3.0, 4.0, 1000.0)  # 1000: no rejection (rho must stay fi
 HELD_OUT_BAG = ["--rig", "maths3cam", "--seed", "201", "--duration", "40", "--camera-rate", "5"]
 CAMPUS_TEST = ["--rig", "ncd", "--seeds", "100", "--samples", "48"]  # the Makefile's test split
 KITTI_TEST_FRAMES = "30-39"  # frames 0-19 trained the real uncertainty stage, 20-29 chose it
-MAPS = {  # Table II
+PAPER_MAPS = {  # Table II as the paper measures it: depth images in the cameras' view
+    "sparse16": ["--input", "sparse16", "--cameras", "all"],
+    "sparse64": ["--input", "sparse64", "--cameras", "all"],
+    "completed_only_mono": ["--input", "completed_only", "--cameras", "front"],
+    "completed_only_3cam": ["--input", "completed_only", "--cameras", "all"],
+}
+ROBOT_MAPS = {  # the robot's protocol: every scan fused as a 360-degree range image
     "raw16": ["--input", "raw16"],
     "raw64": ["--input", "raw64"],
-    "completed_mono": ["--input", "completed", "--cameras", "front"],
     "completed_3cam": ["--input", "completed", "--cameras", "all"],
 }
-MAP_LABELS = {"raw16": "raw 16 beams (5 Hz)", "raw64": "raw 64 beams", "completed_mono": "16 beams + completed, 1 camera",
-              "completed_3cam": "16 beams + completed, 3 cameras"}
+MAPS = {**PAPER_MAPS, **ROBOT_MAPS}
+MAP_LABELS = {"sparse16": "sparse 16 beams, 3 cameras", "sparse64": "sparse 64 beams, 3 cameras",
+              "completed_only_mono": "completed only, 1 camera", "completed_only_3cam": "completed only, 3 cameras",
+              "raw16": "360° raw 16 beams", "raw64": "360° raw 64 beams",
+              "completed_3cam": "360° raw 16 + completed, 3 cameras"}
+ABLATED = "completed_only_3cam"  # the rho ablation's map (its rho = 2 map is Table II's)
+RAW_SIGMA = "_raw_sigma"  # Table I rows of a network scored with its uncalibrated sigma
 PLAN_RUNS = 20
 DEPTH_COLUMNS = (("rmse", "RMSE m", "{:.3f}"), ("mae", "MAE m", "{:.3f}"), ("rel", "REL %", "{:.2f}"),
                  ("imae", "iMAE 1/km", "{:.2f}"), ("delta_1_05", "δ<1.05 %", "{:.1f}"), ("delta_1_10", "δ<1.10 %", "{:.1f}"),
@@ -98,14 +111,15 @@ def run(args) -> int:
     steps.dcr(["simulate", "--out", args.bag, *HELD_OUT_BAG, "--no-contact-sheet"], args.bag / "metadata.yaml")
     gt = args.bag / "ground_truth"
     results["table_1"] = table_1(args, steps, work)
-    results["table_2"] = {key: map_step(steps, args.bag, gt, work / "maps" / key, extra) for key, extra in MAPS.items()}
+    maps = {key: work / "maps" / key for key in MAPS}
+    results["table_2"] = {key: map_step(steps, args.bag, gt, maps[key], extra) for key, extra in MAPS.items()}
     rhos = [float(r) for r in args.rhos.split(",")]
-    results["rho_ablation"] = {str(rho): map_step(steps, args.bag, gt, work / "maps" / f"rho_{rho:g}",
-                                                  [*MAPS["completed_3cam"], "--rho", rho])
-                               for rho in rhos}
+    for rho in rhos:  # the rho = 2 map of the ablation is Table II's
+        maps.setdefault(f"{ABLATED}_rho_{rho:g}", maps[ABLATED] if rho == 2.0 else work / "maps" / f"{ABLATED}_rho_{rho:g}")
+    results["rho_ablation"] = {str(rho): map_step(steps, args.bag, gt, maps[f"{ABLATED}_rho_{rho:g}"],
+                                                  [*MAPS[ABLATED], "--rho", rho]) for rho in rhos}
     results["kitti_maps"] = kitti_maps(args, steps, work / "kitti_maps", rhos)
-    results["planning"] = {key: plan_step(steps, gt, work / "maps" / key, work / "plan" / key, args.plan_runs)
-                           for key in MAPS}
+    results["planning"] = {key: plan_step(steps, gt, maps[key], work / "plan" / key, args.plan_runs) for key in MAPS}
     if not args.skip_runtime:
         results["runtime"] = runtime(steps, args.bag, work, results["table_2"])
     results["claims"] = claims(results)
@@ -128,27 +142,29 @@ def machine() -> dict:
 
 
 def table_1(args, steps: Steps, work: Path) -> dict:
-    """Depth metrics per model on the campus test world and on real KITTI frames 30-39."""
+    """Depth metrics per model on the campus test world and on real KITTI frames 30-39; the networks
+    with their calibrated sigma and, as `NAME_raw_sigma`, with the sigma the network predicts."""
     steps.dcr(["dataset", "--out", args.campus_test, *CAMPUS_TEST], args.campus_test / "manifest.json")
     trained = [p for p in ("runs/street_rel_campus_unc.pt", "runs/campus_rel_campus_unc.pt") if Path(p).is_file()]
     table = {"campus": {}, "kitti_real": {}}
-    for model in ["linear", "ipbasic", "default", *trained]:
-        name = Path(model).stem
+    for model, raw in [("linear", False), ("ipbasic", False), ("default", False), ("default", True), *((m, False) for m in trained)]:
+        name = Path(model).stem + (RAW_SIGMA if raw else "")
         table["campus"][name] = read(steps.dcr(
             ["eval-depth", "--model", model, "--data", args.campus_test, "--json", work / "depth" / f"campus_{name}.json",
-             "--plot", work / "depth" / f"campus_{name}.png"], work / "depth" / f"campus_{name}.json"))
+             "--plot", work / "depth" / f"campus_{name}.png", *(["--uncalibrated"] if raw else [])],
+            work / "depth" / f"campus_{name}.json"))
     if not (args.kitti / "calib.yaml").is_file() and not (args.kitti_test / "manifest.json").is_file():
         table["kitti_real"] = {"skipped": f"no real KITTI sample at {args.kitti}"}
         return table
     steps.dcr(["dataset-kitti", "--raw", args.kitti, "--frames", KITTI_TEST_FRAMES, "--out", args.kitti_test],
               args.kitti_test / "manifest.json")
-    before = ["runs/kitti_unc.pt"] if Path("runs/kitti_unc.pt").is_file() else []  # the kitti model before the real stage
-    for model in ["linear", "ipbasic", "default", *before, "kitti"]:
-        name = Path(model).stem
+    before = [("runs/kitti_unc.pt", False)] if Path("runs/kitti_unc.pt").is_file() else []  # before the real stage
+    for model, raw in [("linear", False), ("ipbasic", False), ("default", False), *before, ("kitti", False), ("kitti", True)]:
+        name = Path(model).stem + (RAW_SIGMA if raw else "")
         table["kitti_real"][name] = read(steps.dcr(
             ["eval-depth", "--model", model, "--data", args.kitti_test, "--gt", "depth64",
-             "--json", work / "depth" / f"kitti_{name}.json", "--plot", work / "depth" / f"kitti_{name}.png"],
-            work / "depth" / f"kitti_{name}.json"))
+             "--json", work / "depth" / f"kitti_{name}.json", "--plot", work / "depth" / f"kitti_{name}.png",
+             *(["--uncalibrated"] if raw else [])], work / "depth" / f"kitti_{name}.json"))
     return table
 
 
@@ -158,23 +174,25 @@ def map_step(steps: Steps, bag: Path, gt: Path, map_dir: Path, extra: list) -> d
                              map_dir / "evaluation.json"))
     summary = read(map_dir / "summary.json")
     return {**metrics, "scans": summary["scans"], "camera_frames": summary["camera_frames"],
-            "mean_scan_s": summary["mean_scan_s"], "mean_camera_s": summary["mean_camera_s"]}
+            "mean_scan_s": summary["mean_scan_s"], "mean_camera_s": summary["mean_camera_s"],
+            "completed_pixels_by_band": summary.get("completed_pixels_by_band")}
 
 
 def kitti_maps(args, steps: Steps, work: Path, rhos: list[float]) -> dict:
-    """The real test frames mapped from raw 16, raw 64 and completed depth (the kitti model, each rho),
-    every free-space class counted inside image_02's view against the raw 64 map (no survey exists)."""
+    """The real test frames mapped in both protocols (the kitti model; completed_only at each rho), every
+    free-space class counted inside image_02's view against the 360-degree raw 64 map (no survey exists)."""
     if not (args.kitti / "calib.yaml").is_file() and not (args.kitti_bag / "metadata.yaml").is_file():
         return {"skipped": f"no real KITTI sample at {args.kitti}"}
     steps.dcr(["import-kitti", "--raw", args.kitti, "--frames", KITTI_TEST_FRAMES, "--out", args.kitti_bag],
               args.kitti_bag / "metadata.yaml")
-    runs = {"raw16": ("raw16", ["--input", "raw16"]), "raw64": ("raw64", ["--input", "raw64"])}
-    runs.update({str(rho): (f"rho_{rho:g}", ["--input", "completed", "--model", "kitti", "--rho", rho]) for rho in rhos})
-    for name, extra in runs.values():
+    runs = {"raw16": ["--input", "raw16"], "raw64": ["--input", "raw64"], "sparse16": ["--input", "sparse16"],
+            "sparse64": ["--input", "sparse64"], "completed": ["--input", "completed", "--model", "kitti"]}
+    runs.update({f"completed_only_rho_{rho:g}": ["--input", "completed_only", "--model", "kitti", "--rho", rho] for rho in rhos})
+    for name, extra in runs.items():
         steps.dcr(["map", "--bag", args.kitti_bag, *extra, "--out", work / name], work / name / "summary.json")
-    return {key: read(steps.dcr(["eval-map", "--map", work / name, "--reference", work / "raw64", "--in-view", "front",
-                                 "--json", work / name / "evaluation.json"], work / name / "evaluation.json"))
-            for key, (name, _) in runs.items() if key != "raw64"}
+    return {name: read(steps.dcr(["eval-map", "--map", work / name, "--reference", work / "raw64", "--in-view", "front",
+                                  "--json", work / name / "evaluation.json"], work / name / "evaluation.json"))
+            for name in runs if name != "raw64"}
 
 
 def plan_step(steps: Steps, gt: Path, map_dir: Path, out: Path, runs: int) -> dict:
@@ -203,35 +221,60 @@ def read(path: Path) -> dict:
 
 
 def claims(results: dict) -> list[dict]:
-    """The paper's claims as the issue states them, each with the numbers that decide it."""
+    """The paper's claims as the issues state them, each with the numbers that decide it: in the paper's
+    protocol (depth images in the cameras' view), then the robot's 360-degree one."""
     t2, plan = results["table_2"], results["planning"]
-    c16, c3, c1 = (t2[k]["correct_free_m3"] for k in ("raw16", "completed_3cam", "completed_mono"))
+    free = {k: r["correct_free_m3"] for k, r in t2.items()}
+    c3 = t2["completed_only_3cam"]
     out = [
-        {"claim": "completed 3-camera correct free space >= 1.4x raw 16", "value": round(c3 / c16, 3), "holds": c3 / c16 >= 1.4},
-        {"claim": "completed 3-camera incorrect free space <= 2.5 %", "value": round(t2["completed_3cam"]["incorrect_free_pct"], 2),
-         "holds": t2["completed_3cam"]["incorrect_free_pct"] <= 2.5},
-        {"claim": "completed 3-camera accuracy < 0.2 m", "value": round(t2["completed_3cam"]["accuracy_m"], 3),
-         "holds": t2["completed_3cam"]["accuracy_m"] < 0.2},
-        {"claim": "three cameras >= 1.5x the correct free space of one", "value": round(c3 / c1, 3), "holds": c3 / c1 >= 1.5},
-        {"claim": "RRT* through the passage in >= 90 % of seeds on the completed 3-camera map",
-         "value": plan["completed_3cam"]["success_rate"], "holds": plan["completed_3cam"]["success_rate"] >= 0.9},
-        {"claim": "... and clearly less often on raw 16 (at least 20 points less)", "value": plan["raw16"]["success_rate"],
-         "holds": plan["raw16"]["success_rate"] <= plan["completed_3cam"]["success_rate"] - 0.2},
+        {"claim": "completed only, 3 cameras: correct free space >= 1.4x sparse 16",
+         "value": f"{free['completed_only_3cam'] / free['sparse16']:.2f}x ({free['completed_only_3cam']:.0f} vs {free['sparse16']:.0f} m³)",
+         "holds": free["completed_only_3cam"] / free["sparse16"] >= 1.4},
+        {"claim": "completed only, 3 cameras: incorrect free space <= 2.5 %", "value": f"{c3['incorrect_free_pct']:.2f} %",
+         "holds": c3["incorrect_free_pct"] <= 2.5},
+        {"claim": "completed only, 3 cameras: accuracy < 0.2 m", "value": f"{c3['accuracy_m']:.3f} m", "holds": c3["accuracy_m"] < 0.2},
+        {"claim": "beyond the paper: completed only, 3 cameras holds as much correct free space as sparse 64",
+         "value": f"{free['completed_only_3cam'] / free['sparse64']:.2f}x sparse 64",
+         "holds": free["completed_only_3cam"] >= free["sparse64"]},
+        {"claim": "three cameras >= 1.5x the correct free space of one (completed only)",
+         "value": f"{free['completed_only_3cam'] / free['completed_only_mono']:.2f}x",
+         "holds": free["completed_only_3cam"] / free["completed_only_mono"] >= 1.5},
+        {"claim": "RRT* through the passage in >= 90 % of seeds on completed only, 3 cameras",
+         "value": f"{plan['completed_only_3cam']['success_rate']:.0%}", "holds": plan["completed_only_3cam"]["success_rate"] >= 0.9},
+        {"claim": "... and in at least 20 points fewer on sparse 16", "value": f"{plan['sparse16']['success_rate']:.0%}",
+         "holds": plan["sparse16"]["success_rate"] <= plan["completed_only_3cam"]["success_rate"] - 0.2},
     ]
     kitti = results["kitti_maps"]
-    if "raw16" in kitti and "2.0" in kitti:
-        raw, completed = kitti["raw16"], kitti["2.0"]
-        gain = completed["free_m3"] / raw["free_m3"]
-        out.append({"claim": "real KITTI: completed (rho 2) holds >= 1.2x the free space of raw 16 in the camera's view, "
+    if "sparse16" in kitti and "completed_only_rho_2" in kitti:
+        sparse, completed = kitti["sparse16"], kitti["completed_only_rho_2"]
+        gain = completed["free_confirmed_m3"] / max(sparse["free_confirmed_m3"], 1e-9)
+        out.append({"claim": "real KITTI: completed only (ρ 2) >= 1.5x the free space of sparse 16 that raw 64 confirms, "
                              "with no larger share that raw 64 calls occupied",
-                    "value": f"{gain:.2f}x ({completed['free_m3']:.1f} vs {raw['free_m3']:.1f} m³), contradicted "
-                             f"{completed['free_contradicted_pct']:.2f} vs {raw['free_contradicted_pct']:.2f} %",
-                    "holds": gain >= 1.2 and completed["free_contradicted_pct"] <= raw["free_contradicted_pct"]})
+                    "value": f"{gain:.2f}x ({completed['free_confirmed_m3']:.1f} vs {sparse['free_confirmed_m3']:.1f} m³), contradicted "
+                             f"{completed['free_contradicted_pct']:.2f} vs {sparse['free_contradicted_pct']:.2f} %",
+                    "holds": gain >= 1.5 and completed["free_contradicted_pct"] <= sparse["free_contradicted_pct"]})
+    robot = t2["completed_3cam"]
+    out.append({"claim": "robot's protocol: 360° raw 16 + completed holds >= 1.1x the correct free space of raw 16, "
+                         "incorrect free space <= 2.5 %",
+                "value": f"{free['completed_3cam'] / free['raw16']:.2f}x, {robot['incorrect_free_pct']:.2f} % "
+                         f"(raw 16: {t2['raw16']['incorrect_free_pct']:.2f} %)",
+                "holds": free["completed_3cam"] / free["raw16"] >= 1.1 and robot["incorrect_free_pct"] <= 2.5})
+    for data, rows in results["table_1"].items():
+        for name in ("default", "kitti"):
+            if name not in rows or name + RAW_SIGMA not in rows:
+                continue
+            r, raw = rows[name], rows[name + RAW_SIGMA]
+            crowded = {band: b["within_1sigma"] for band, b in r["bands"].items() if b["share_pct"] >= 1 and b["within_1sigma"] is not None}
+            out.append({"claim": f"{name}'s calibrated sigma ({data}): 60-76 % of the errors within 1σ in every band with >= 1 % "
+                                 "of the pixels, AUSE no worse than the raw sigma's",
+                        "value": ", ".join(f"{band} {v:.1f} %" for band, v in crowded.items())
+                                 + f"; AUSE {r['ause']:.3f} vs {raw['ause']:.3f}",
+                        "holds": all(60 <= v <= 76 for v in crowded.values()) and r["ause"] <= raw["ause"] + 0.005})
     for data, rows in results["table_1"].items():
         if "linear" not in rows:
             continue
         for name, r in rows.items():
-            if name in ("linear", "ipbasic"):
+            if name in ("linear", "ipbasic") or name.endswith(RAW_SIGMA):
                 continue
             better = r["rel"] < rows["linear"]["rel"] and r["delta_1_05"] > rows["linear"]["delta_1_05"]
             out.append({"claim": f"{name} beats linear interpolation on REL and δ<1.05 ({data})",
@@ -242,8 +285,8 @@ def claims(results: dict) -> list[dict]:
 
 def copy_figures(work: Path, out: Path) -> list[Path]:
     figures = []
-    for source in [*sorted((work / "plan").glob("*.png")), *sorted((work / "depth").glob("*_default.png")),
-                   *sorted((work / "depth").glob("kitti_kitti.png"))]:
+    for source in [*sorted((work / "plan").glob("*.png")), *sorted((work / "depth").glob("*_default*.png")),
+                   *sorted((work / "depth").glob("kitti_kitti*.png"))]:
         target = out / f"{source.parent.name}_{source.name}"
         shutil.copy2(source, target)
         figures.append(target)
@@ -263,7 +306,7 @@ def rho_figure(ablation: dict, path: Path) -> Path:
         ax.set_xlabel("ρ (reject sigma_p > ρ sigma(d))")
         ax.set_title(title, fontsize=10)
         ax.grid(alpha=0.3)
-    return save_figure(fig, path, "the ρ ablation: 16 beams + completed depth, 3 cameras, held-out campus bag")
+    return save_figure(fig, path, "the ρ ablation: completed depth alone, 3 cameras (the paper's protocol), held-out campus bag")
 
 
 def _table(header: list[str], rows: list[list[str]]) -> str:
@@ -274,6 +317,12 @@ def _rho_cell(rho: str) -> str:
     return "∞ (1000)" if float(rho) >= 1000 else rho
 
 
+def _band_rows(label: str, bands: dict) -> list[list[str]]:
+    cell = (lambda v: "-" if v is None else f"{v:.1f}")
+    return [[label, band, f"{b['share_pct']:.1f}", cell(b.get("within_1sigma")), cell(b.get("within_2sigma")),
+             cell(b.get("within_3sigma")), cell(b["pass_rho"])] for band, b in bands.items()]
+
+
 def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
     m = results["machine"]
     parts = [f"# Experiments: the paper's tables on held-out data\n\nWritten by `dcr experiments --out {args.out}`; this "
@@ -282,7 +331,15 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
              f"{m['memory_gb']} GiB, Python {m['python']}, {m['gpu']}.\n\nHeld-out data: the campus bag `{args.bag}` "
              f"(`dcr simulate {shlex.join(HELD_OUT_BAG)}`; seed 201 was never used for training, tuning or tests), the campus "
              f"test world (seed 100, `dcr dataset {shlex.join(CAMPUS_TEST)}`) and the real KITTI frames {KITTI_TEST_FRAMES} "
-             "(16 rings in, the other 48 scored; the real uncertainty stage trained on frames 0-19 and was chosen on 20-29)."]
+             "(16 rings in, the other 48 scored; the real uncertainty stage trained on frames 0-19, and it and the sigma "
+             "calibration were chosen or fitted on 20-29). The default model's sigma calibration was fitted on the campus "
+             "validation world (seed 50) and its rule (68.3 % of |error| within 1σ per depth band) chosen on a validation "
+             "bag (maths3cam, seed 251), before any map of the held-out bag was built.\n\n"
+             "Two protocols. **The paper's** (Table II as Tao et al. measure it): depth images in the cameras' view; a "
+             "voxel is updated only where a camera pixel holds depth. Sparse 16 / 64 are each scan's kept returns projected "
+             "into the cameras with the linear σ model; completed only is the completed depth and its σ alone, ρ-gated. "
+             "**The robot's**: every scan fused as a 360° range image, and completed adds the completed depth on top. "
+             "It is the stronger baseline and the one a robot runs: the lidar sees all round, where the cameras see 270°."]
     parts.append("## The paper's claims\n\n" + _table(["claim", "measured", "holds"], [
         [c["claim"], str(c["value"]), "yes" if c["holds"] else "**no**"] for c in results["claims"]]))
     for data, rows in results["table_1"].items():
@@ -291,26 +348,45 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
         if "skipped" in rows:
             parts.append(f"## Table I: {title}\n\nSkipped: {rows['skipped']}.")
             continue
-        parts.append(f"## Table I: {title}\n\n" + _table(["model", *(t for _, t, _ in DEPTH_COLUMNS)], [
-            [name, *("-" if r.get(k) is None else f.format(r[k]) for k, _, f in DEPTH_COLUMNS)] for name, r in rows.items()]))
+        parts.append(f"## Table I: {title}\n\n`NAME{RAW_SIGMA}`: the same network scored with the σ it predicts, before "
+                     "calibration.\n\n" + _table(["model", *(t for _, t, _ in DEPTH_COLUMNS)], [
+                         [name, *("-" if r.get(k) is None else f.format(r[k]) for k, _, f in DEPTH_COLUMNS)] for name, r in rows.items()]))
+    band_rows = [row for data, rows in results["table_1"].items() if "skipped" not in rows
+                 for name in ("default", "kitti") if name in rows and name + RAW_SIGMA in rows
+                 for label, key in ((f"{name}, {data}, calibrated", name), (f"{name}, {data}, raw σ", name + RAW_SIGMA))
+                 for row in _band_rows(label, rows[key]["bands"])]
     t2 = results["table_2"]
-    parts.append("## Table II: maps of the held-out campus bag (ρ = 2)\n\n" + _table(
-        ["map", "accuracy m", "completeness m³", "correct free m³", "incorrect free %", "x raw 16"],
-        [[MAP_LABELS[k], f"{r['accuracy_m']:.3f}", f"{r['completeness_m3']:.1f}", f"{r['correct_free_m3']:.1f}",
-          f"{r['incorrect_free_pct']:.2f}", f"{r['correct_free_m3'] / t2['raw16']['correct_free_m3']:.2f}"] for k, r in t2.items()]))
-    parts.append("## The ρ ablation (3 cameras)\n\n" + _table(["ρ", "accuracy m", "correct free m³", "incorrect free %"], [
-        [_rho_cell(rho), f"{r['accuracy_m']:.3f}", f"{r['correct_free_m3']:.1f}",
-         f"{r['incorrect_free_pct']:.2f}"] for rho, r in results["rho_ablation"].items()]) + "\n\n![rho](rho_ablation.png)")
+    band_rows += _band_rows("completed pixels of the held-out bag, 3 cameras", t2[ABLATED]["completed_pixels_by_band"])
+    parts.append("## σ by band of predicted depth, and the share that passes ρ = 2\n\nA calibrated σ holds 68.3 / 95.4 / "
+                 "99.7 % of the errors within 1 / 2 / 3σ. The last rows are every completed pixel of Table II's completed-only "
+                 "3-camera map (no truth per pixel there).\n\n" + _table(
+                     ["σ", "band", "pixels %", "1σ %", "2σ %", "3σ %", "pass ρ = 2 %"], band_rows))
+
+    def map_rows(keys, reference):
+        return [[MAP_LABELS[k], f"{t2[k]['accuracy_m']:.3f}", f"{t2[k]['completeness_m3']:.1f}", f"{t2[k]['correct_free_m3']:.1f}",
+                 f"{t2[k]['incorrect_free_pct']:.2f}", f"{t2[k]['correct_free_m3'] / t2[reference]['correct_free_m3']:.2f}"] for k in keys]
+
+    header = ["map", "accuracy m", "completeness m³", "correct free m³", "incorrect free %"]
+    parts.append("## Table II: maps of the held-out campus bag (ρ = 2)\n\n### The paper's protocol: depth images in the "
+                 "cameras' view\n\n" + _table([*header, "x sparse 16"], map_rows(PAPER_MAPS, "sparse16"))
+                 + "\n\n### The robot's protocol: 360° scans\n\n" + _table([*header, "x raw 16"], map_rows(ROBOT_MAPS, "raw16")))
+    parts.append("## The ρ ablation (completed only, 3 cameras: the paper's protocol)\n\n" + _table(
+        ["ρ", "accuracy m", "correct free m³", "incorrect free %"], [
+            [_rho_cell(rho), f"{r['accuracy_m']:.3f}", f"{r['correct_free_m3']:.1f}", f"{r['incorrect_free_pct']:.2f}"]
+            for rho, r in results["rho_ablation"].items()]) + "\n\n![rho](rho_ablation.png)")
     kitti = results["kitti_maps"]
     if "skipped" in kitti:
         parts.append(f"## Real KITTI maps\n\nSkipped: {kitti['skipped']}.")
     else:
-        parts.append(f"## Real KITTI maps: frames {KITTI_TEST_FRAMES} at 5 Hz, inside image_02's view, against the raw 64 map\n\n"
+        labels = {"raw16": "360° raw 16 beams", "sparse16": "sparse 16 beams (image_02's view)", "sparse64": "sparse 64 beams",
+                  "completed": "360° raw 16 + completed, ρ 2"}
+        parts.append(f"## Real KITTI maps: frames {KITTI_TEST_FRAMES} at 5 Hz, inside image_02's view, against the 360° raw 64 map\n\n"
                      "No survey exists for real data: `dcr eval-map --reference` counts the free space the 64-beam map of the "
-                     "same frames confirms, calls occupied (certainly wrong) and never saw.\n\n" + _table(
-                         ["map", "free m³", "x raw 16", "confirmed m³", "raw 64 calls occupied", "raw 64 never saw m³"],
-                         [["raw 16 beams" if key == "raw16" else f"completed, kitti, ρ {_rho_cell(key)}",
-                           f"{r['free_m3']:.1f}", f"{r['free_m3'] / kitti['raw16']['free_m3']:.2f}", f"{r['free_confirmed_m3']:.1f}",
+                     "same frames confirms, calls occupied (certainly wrong) and never saw. The kitti model.\n\n" + _table(
+                         ["map", "free m³", "confirmed m³", "x sparse 16 confirmed", "raw 64 calls occupied", "raw 64 never saw m³"],
+                         [[labels.get(key) or f"completed only, ρ {_rho_cell(key.rsplit('_', 1)[1])}",
+                           f"{r['free_m3']:.1f}", f"{r['free_confirmed_m3']:.1f}",
+                           f"{r['free_confirmed_m3'] / max(kitti['sparse16']['free_confirmed_m3'], 1e-9):.2f}",
                            f"{r['free_contradicted_m3']:.2f} m³ ({r['free_contradicted_pct']:.2f} %)", f"{r['free_unseen_m3']:.1f}"]
                           for key, r in kitti.items()]))
     parts.append(f"## Planning: RRT* through the narrow passage, {args.plan_runs} seeds per map (robot radius 0.3 m, 5 s)\n\n" + _table(

@@ -12,6 +12,7 @@ from ..bagio.frames import read_odometry, scan_frames
 from ..bagio.poses import read_poses_csv
 from ..results import write_json
 from ..mapping import MapConfig, OccupancyMap
+from ..mapping.sensor_model import linear_sigma
 from ..pipeline import LIDAR_RATE_HZ, PipelineConfig, ReconstructionPipeline
 from ..sensors.calibration import load_calibration
 
@@ -30,12 +31,17 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     if not selected:
         raise ValueError(f"no camera {cameras!r} in the calibration (have {[c.name for c in calib.cameras]})")
     config = PipelineConfig(input=input_kind)
-    completer = None
+    completer, gate = None, None
     if config.completes:
         from ..completion.inference import make_completer
 
         completer = make_completer(model, backend=backend)
     occupancy = OccupancyMap(map_config or MapConfig(rejection_ratio=rho))
+    if config.completes:
+        from ..completion.calibration import BandStats
+
+        gate = BandStats(occupancy.config.rejection_ratio, occupancy.config.max_range,
+                         sigma_model=lambda d: linear_sigma(d, occupancy.config))
     pipeline = ReconstructionPipeline(occupancy, calib.lidar, config, completer)
     trajectory = read_poses_csv(poses) if poses else read_odometry(bag, calib.odometry_topic)
     camera_topics = {c.name: (c.image_topic, c.info_topic) for c in selected} if config.completes else {}
@@ -61,7 +67,8 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
                  for name, (stamp, image, camera) in frame.images.items() if trajectory.covers(stamp)]
         if views:
             t0 = time.perf_counter()
-            pipeline.integrate_cameras(views, frame.xyz, frame.rings, T_world_lidar)
+            for _, depth, sigma in pipeline.integrate_cameras(views, frame.xyz, frame.rings, T_world_lidar):
+                gate.add(depth, sigma)
             timings["camera_s"].append((time.perf_counter() - t0) / len(views))
             timings["camera_frames"] += len(views)
         frames += 1
@@ -81,6 +88,7 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
         "mean_camera_s": float(np.mean(timings["camera_s"])) if timings["camera_s"] else None,
         "free_volume_m3": occupancy.free_volume(), "occupied_volume_m3": occupancy.occupied_volume(),
         "memory_mb": occupancy.memory_bytes() / 2**20, "map_config": occupancy.config.to_dict(),
+        "completed_pixels_by_band": gate.result() if gate else None,
     }
     write_json(out / "summary.json", summary)
     return summary
