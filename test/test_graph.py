@@ -77,6 +77,68 @@ def test_player_refuses_an_unreadable_bag_with_the_reason(ros, tmp_path):
         BagPlayer(context=ros, parameter_overrides=[Parameter("bag", value=str(corrupt)), Parameter("pacing", value="fast")])
 
 
+def test_player_refuses_poses_csv_on_a_topic_the_bag_carries_unless_told_which_wins(ros, simulated_bags):
+    from rclpy.parameter import Parameter
+
+    from depth_completion_ros.nodes.bag_player import BagPlayer
+
+    bag = simulated_bags["ros1"]  # it carries /ground_truth/odom, and its registered_poses.csv holds the same poses
+    both = [Parameter("bag", value=str(bag.bag)), Parameter("odometry_topic", value="/ground_truth/odom"),
+            Parameter("poses_csv", value=str(bag.ground_truth / "registered_poses.csv")), Parameter("exit_on_end", value=False),
+            Parameter("wait_for_graph", value=0.0)]
+    with pytest.raises(ValueError, match="would publish on /ground_truth/odom, which the bag carries too"):
+        BagPlayer(context=ros, parameter_overrides=both)
+    with pytest.raises(ValueError, match="odometry_source must be"):
+        BagPlayer(context=ros, parameter_overrides=[*both, Parameter("odometry_source", value="both")])
+    csv = BagPlayer(context=ros, parameter_overrides=[*both, Parameter("odometry_source", value="csv")])
+    bag_wins = BagPlayer(context=ros, parameter_overrides=[*both, Parameter("odometry_source", value="bag")])
+    try:
+        assert csv.poses is not None and "/ground_truth/odom" not in csv.publishers_
+        assert bag_wins.poses is None and "/ground_truth/odom" in bag_wins.publishers_
+    finally:
+        for player in (csv, bag_wins):
+            player.finished.wait(30)
+            player.destroy_node()
+
+
+def test_lockstep_stops_with_the_cause_when_scans_in_a_row_cannot_be_integrated(ros, spin_until, simulated_bags):
+    """The graph listens for poses where none come: the mapper says why each scan was not integrated,
+    and the player stops after lockstep_max_failures of them, seconds in, instead of a timeout per scan."""
+    import time
+
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.parameter import Parameter
+
+    from depth_completion_ros.nodes.bag_player import BagPlayer
+    from depth_completion_ros.nodes.lidar_camera_sync import LidarCameraSync
+    from depth_completion_ros.nodes.occupancy_mapper import OccupancyMapper
+
+    bag = simulated_bags["ros1"]
+    rig = [Parameter("input", value="raw16"), Parameter("odometry_topic", value="/no_odometry_here")]
+    nodes = [LidarCameraSync(context=ros, parameter_overrides=rig),
+             OccupancyMapper(context=ros, parameter_overrides=[*rig, Parameter("camera_timeout", value=0.3)])]
+    executor = SingleThreadedExecutor(context=ros)
+    for node in nodes:
+        executor.add_node(node)
+    spin_until(executor, lambda: nodes[0].kept_publisher.get_subscription_count() > 0)
+    player = BagPlayer(context=ros, parameter_overrides=[
+        Parameter("bag", value=str(bag.bag)), Parameter("pacing", value="lockstep"), *rig[1:],
+        Parameter("lockstep_max_failures", value=2), Parameter("lockstep_timeout", value=60.0)])
+    executor.add_node(player)
+    t0 = time.monotonic()
+    try:
+        spin_until(executor, player.finished.is_set, timeout_s=40)
+        assert time.monotonic() - t0 < 30
+        assert player.failed.startswith("lockstep stopped: 2 scans in a row were not integrated; the last: no_pose: "
+                                        "no odometry on /no_odometry_here"), player.failed
+        assert nodes[1].diagnostics.counts["malformed_no_pose"] >= 2 and nodes[1].diagnostics.counts["scans_fused"] == 0
+        assert player.diagnostics.counts["lockstep_timeouts"] == 0
+    finally:
+        executor.shutdown()
+        for node in (*nodes, player):
+            node.destroy_node()
+
+
 def launch_args(config, bag, *params, pacing="lockstep", single_process=True):
     from argparse import Namespace
 

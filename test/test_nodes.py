@@ -290,7 +290,7 @@ def call(executor, spin_until, client, request):
     return future.result()
 
 
-@pytest.mark.parametrize("input_kind", ["raw16", "completed"])
+@pytest.mark.parametrize("input_kind", ["raw16", "completed", "sparse16", "completed_only"])
 def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros, spin_until, tmp_path, input_kind):
     from nav_msgs.msg import Odometry
     from rclpy.parameter import Parameter
@@ -318,6 +318,8 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
     core = ReconstructionPipeline(OccupancyMap(MapConfig()), OS1_64, PipelineConfig(input_kind))
     depth = np.full((48, 64), 4.5, np.float32)
     sigma = np.full((48, 64), 0.05, np.float32)
+    completing = input_kind in ("completed", "completed_only")
+    projected = [(camera, front_extrinsics())] if input_kind == "sparse16" else []  # the paper's protocol
     with graph(ros, node) as (tester, executor):
         scans = tester.create_publisher(PointCloud2, "lidar_kept", RELAY_QOS)
         odom = tester.create_publisher(Odometry, "/odom", 100)
@@ -328,7 +330,7 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
         outs = {name: inbox(tester, kind, name, LATCHED_QOS) for name, kind in (
             ("occupied_cells", PointCloud2), ("map_voxels", PointCloud2), ("occupied_cells_vis_array", MarkerArray),
             ("free_cells_vis_array", MarkerArray))}
-        publishers = (scans, odom) + ((infos, depths, sigmas) if input_kind == "completed" else ())
+        publishers = (scans, odom) + ((infos, depths, sigmas) if completing else (infos,) if projected else ())
         spin_until(executor, lambda: all(p.get_subscription_count() for p in publishers))
         counts = node.diagnostics.counts
 
@@ -342,14 +344,15 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
 
         scan_ns, image_ns = T0 + 100 * MS, T0 + 104 * MS
         scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", scan_ns, types))
-        core.integrate_scan(*scan_arrays(array_to_cloud(crafted_scan(), "os1_lidar", scan_ns, types)), moving_pose(scan_ns))
-        if input_kind == "completed":
+        core.integrate_scan(*scan_arrays(array_to_cloud(crafted_scan(), "os1_lidar", scan_ns, types)), moving_pose(scan_ns),
+                            projected)
+        if completing:
             depths.publish(array_to_image(depth, "32FC1", "cam_optical", image_ns, types))
             sigmas.publish(array_to_image(sigma, "32FC1", "cam_optical", image_ns, types))
             core.fuse_completion(depth, sigma, camera, moving_pose(image_ns) @ front_extrinsics())
         spin_until(executor, lambda: len(integrated) == 1)
         assert integrated[0].frame_id == "map" and integrated[0].stamp.nanosec == 100 * MS
-        assert counts["views_fused"] == (1 if input_kind == "completed" else 0)
+        assert counts["views_fused"] == (0 if input_kind == "raw16" else 1)
         np.testing.assert_array_equal(node.pipeline.map.occupied_voxels(), core.map.occupied_voxels())
         assert counts["map_mb"] == round(core.map.memory_bytes() / 1e6) and counts["map_version"] == 1
 
@@ -377,16 +380,19 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
         no_xyz = np.zeros(10, [("intensity", "<f4")])
         scans.publish(array_to_cloud(no_xyz, "os1_lidar", T0 + 310 * MS, types))
         spin_until(executor, lambda: counts["malformed_cloud"] == 2)
-        if input_kind == "completed":  # a sigma image of the wrong size is refused
+        if completing:  # a sigma image of the wrong size is refused
             depths.publish(array_to_image(depth, "32FC1", "cam_optical", T0 + 504 * MS, types))
             sigmas.publish(array_to_image(sigma[:10], "32FC1", "cam_optical", T0 + 504 * MS, types))
             spin_until(executor, lambda: counts["malformed_depth"] == 1)
         # No completed depth comes (the completion node is down): the scan is fused alone after the timeout.
         scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + 500 * MS, types))
         spin_until(executor, lambda: len(integrated) == 2)
-        core.integrate_scan(*scan_arrays(array_to_cloud(crafted_scan(), "os1_lidar", 0, types)), moving_pose(T0 + 500 * MS))
+        core.integrate_scan(*scan_arrays(array_to_cloud(crafted_scan(), "os1_lidar", 0, types)), moving_pose(T0 + 500 * MS),
+                            projected)
         np.testing.assert_array_equal(node.pipeline.map.occupied_voxels(), core.map.occupied_voxels())
-        assert counts["scans_without_cameras"] == (1 if input_kind == "completed" else 0)
+        for ours, theirs in zip(node.pipeline.map.leaves(), core.map.leaves()):
+            np.testing.assert_array_equal(ours, theirs)
+        assert counts["scans_without_cameras"] == (1 if completing else 0)
 
         # ~/save_map writes a map file and a mesh; ~/reset empties the map, and that is published.
         saver = tester.create_client(Trigger, "/occupancy_mapper/save_map")
@@ -398,6 +404,39 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
         call(executor, spin_until, tester.create_client(Empty, "/occupancy_mapper/reset"), Empty.Request())
         spin_until(executor, lambda: len(cloud_to_leaves(outs["map_voxels"][-1])[1]) == 0)
         assert node.pipeline.map.free_volume() == 0
+
+
+def test_the_same_pose_twice_is_a_duplicate_not_a_restart(ros, spin_until):
+    """Two sources of one trajectory (a bag's odometry and its poses CSV) send each pose twice: the
+    mapper and the sync node keep their poses and the mapper still fuses the scan."""
+    from nav_msgs.msg import Odometry
+    from rclpy.parameter import Parameter
+    from sensor_msgs.msg import PointCloud2
+    from std_msgs.msg import Header
+
+    from depth_completion_ros.msgs import RclpyTypes, array_to_cloud, matrix_to_odometry
+    from depth_completion_ros.nodes.common import RELAY_QOS
+    from depth_completion_ros.nodes.lidar_camera_sync import LidarCameraSync
+    from depth_completion_ros.nodes.occupancy_mapper import OccupancyMapper
+
+    types = RclpyTypes()
+    rig = [Parameter("input", value="raw16"), Parameter("odometry_topic", value="/odom")]
+    mapper = OccupancyMapper(context=ros, parameter_overrides=rig)
+    sync = LidarCameraSync(context=ros, parameter_overrides=rig)
+    with graph(ros, mapper, sync) as (tester, executor):
+        odom = tester.create_publisher(Odometry, "/odom", 100)
+        scans = tester.create_publisher(PointCloud2, "lidar_kept", RELAY_QOS)
+        integrated = inbox(tester, Header, "integrated", RELAY_QOS)
+        spin_until(executor, lambda: odom.get_subscription_count() == 2 and scans.get_subscription_count() == 1)
+        for t in range(0, 400, 20):
+            for _ in range(2):
+                odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
+        spin_until(executor, lambda: mapper.diagnostics.counts["odometry_duplicates"] == 20
+                   and sync.diagnostics.counts["odometry_duplicates"] == 20)
+        assert len(mapper.poses) == len(sync.poses) == 20 and "malformed_odometry_backwards" not in mapper.diagnostics.counts
+        scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + 200 * MS, types))
+        spin_until(executor, lambda: len(integrated) == 1)
+        assert mapper.diagnostics.counts["scans_fused"] == 1
 
 
 def test_a_frame_relayed_before_its_taker_matched_still_arrives(ros, spin_until):

@@ -6,8 +6,11 @@ as Odometry on `odometry_topic`, merged in time. `pacing: realtime` keeps the lo
 by `rate`); `lockstep` waits, before each scan the graph integrates (every `every_nth_scan`-th of
 `lidar_topic`), until the mapper has integrated all but the last `lockstep_window - 1` of the
 ones before it, so every frame is processed and the map is deterministic; a window of 2 lets the
-completion of one scan overlap the mapping of the one before. `start` / `duration` cut the bag (seconds from its
-start), `loop` replays it, `remap` renames topics ("from:=to").
+completion of one scan overlap the mapping of the one before. When `lockstep_max_failures` scans in a
+row cannot be integrated (the mapper's `not_integrated` names why: no pose, no camera views) or time
+out, lockstep stops with that cause and the node exits 1. `start` / `duration` cut the bag (seconds
+from its start), `loop` replays it, `remap` renames topics ("from:=to"). A `poses_csv` that would
+publish on a topic the bag carries too is refused unless `odometry_source` says which one wins.
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import serialize_message
 from rosbags.typesys import Stores, get_typestore
+from diagnostic_msgs.msg import DiagnosticArray
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Header
 
@@ -42,7 +46,11 @@ PARAMETERS = {
     "pacing": ("realtime", "realtime | lockstep (wait for the mapper after every integrated scan)"),
     "lockstep_timeout": (60.0, "seconds lockstep waits for the mapper before going on (and warning)"),
     "lockstep_window": (2, "integrated scans lockstep lets be in flight (1: wait for each before the next)"),
+    "lockstep_max_failures": (3, "scans in a row that may fail to integrate (no pose, no camera views, a timeout) "
+                                 "before lockstep stops with the cause"),
     "poses_csv": ("", "an NCD registered_poses.csv to publish as Odometry on odometry_topic"),
+    "odometry_source": ("", "which wins when poses_csv would publish on a topic the bag carries too: csv | bag "
+                            "(empty: refuse to play)"),
     "lidar_frame": ("os1_lidar", "child frame of the Odometry from poses_csv"),
     "exit_on_end": (True, "stop the node when the bag has played"),
     "wait_for_graph": (30.0, "seconds to wait, before playing, for subscribers on lidar_topic and wait_for_topics "
@@ -52,6 +60,10 @@ PARAMETERS = {
 }
 PLAYER_QOS = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)
 ROS2_TYPES = get_typestore(Stores.ROS2_JAZZY)
+
+
+class LockstepStalled(RuntimeError):
+    """Several scans in a row could not be integrated: replaying on would build nothing."""
 
 
 def parse_remaps(remaps: list[str] | None) -> dict[str, str]:
@@ -70,8 +82,12 @@ class BagPlayer(Node):
         self.p = p = declare_parameters(self, PARAMETERS)
         if p["pacing"] not in ("realtime", "lockstep"):
             raise ValueError(f"pacing must be realtime or lockstep, got {p['pacing']!r}")
-        if not p["rate"] > 0 or p["start"] < 0 or p["duration"] < 0 or p["every_nth_scan"] < 1 or p["lockstep_window"] < 1:
-            raise ValueError("rate must be positive, start and duration >= 0, every_nth_scan and lockstep_window >= 1")
+        if not p["rate"] > 0 or p["start"] < 0 or p["duration"] < 0 or p["every_nth_scan"] < 1 or p["lockstep_window"] < 1 \
+                or p["lockstep_max_failures"] < 1:
+            raise ValueError("rate must be positive, start and duration >= 0, every_nth_scan, lockstep_window and "
+                             "lockstep_max_failures >= 1")
+        if p["odometry_source"] not in ("", "csv", "bag"):
+            raise ValueError(f"odometry_source must be csv, bag or empty, got {p['odometry_source']!r}")
         if not p["bag"]:
             raise ValueError("parameter 'bag' is not set")
         self.remaps = parse_remaps(p["remap"])
@@ -79,10 +95,20 @@ class BagPlayer(Node):
             self.connections = [(c.topic, c.msgtype) for c in reader.connections]
             self.bag_start_ns = reader.start_time
         self.poses = read_poses_csv(Path(p["poses_csv"])) if p["poses_csv"] else None
+        clash = [t for t, _ in self.connections if self.remaps.get(t, t) == p["odometry_topic"]] if self.poses else []
+        if clash and not p["odometry_source"]:
+            raise ValueError(f"poses_csv {p['poses_csv']} would publish on {p['odometry_topic']}, which the bag carries "
+                             f"too ({clash[0]}): two sources of poses on one topic; leave one out, or set "
+                             "odometry_source to csv or bag")
+        if clash and p["odometry_source"] == "bag":
+            self.poses = None
+        skipped = set(clash) if p["odometry_source"] == "csv" else set()
         self.types = RclpyTypes()
         self.diagnostics = Diagnostics(self)
         self.publishers_ = {}
         for topic, msgtype in dict(self.connections).items():
+            if topic in skipped:
+                continue
             self.publishers_[topic] = self.create_publisher(RclpyTypes.message_class(msgtype), self.remaps.get(topic, topic), PLAYER_QOS)
         if self.poses is not None:
             from nav_msgs.msg import Odometry
@@ -91,18 +117,29 @@ class BagPlayer(Node):
         self.clock_publisher = self.create_publisher(Clock, "/clock", 10)
         self.acked_ns = -1
         self.ack = threading.Condition()
+        self.not_integrated: dict[int, str] = {}  # scan stamp -> why the mapper could not integrate it
+        self.failures_in_row = 0
         self.ack_subscription = self.create_subscription(Header, "integrated", self.on_integrated, RELAY_QOS)
+        self.create_subscription(DiagnosticArray, "not_integrated", self.on_not_integrated, RELAY_QOS)
         self.ack_topic = self.ack_subscription.topic_name
         self.finished = threading.Event()
         self.failed: str | None = None
         self.thread = threading.Thread(target=self.play, name="bag_player", daemon=True)
+        poses_note = f"; poses from {p['poses_csv']}" if self.poses is not None else ""
+        if skipped:
+            poses_note += f" instead of the bag's {clash[0]}"
         self.get_logger().info(f"playing {p['bag']} ({len(self.publishers_)} topics, {p['pacing']} pacing"
-                               f"{', rate ' + str(p['rate']) if p['pacing'] == 'realtime' else ''})")
+                               f"{', rate ' + str(p['rate']) if p['pacing'] == 'realtime' else ''}{poses_note})")
         self.thread.start()
 
     def on_integrated(self, msg: Header):
         with self.ack:
             self.acked_ns = stamp_to_ns(msg.stamp)
+            self.ack.notify_all()
+
+    def on_not_integrated(self, msg: DiagnosticArray):
+        with self.ack:
+            self.not_integrated[stamp_to_ns(msg.header.stamp)] = msg.status[0].message if msg.status else "no reason given"
             self.ack.notify_all()
 
     def records(self, reader):
@@ -125,12 +162,26 @@ class BagPlayer(Node):
         return heapq.merge(bag(), poses(), key=lambda r: r[0]) if self.poses is not None else bag()
 
     def wait_for_mapper(self, stamp_ns: int):
+        """Wait until the mapper has integrated the scan, or said why it could not; raise LockstepStalled
+        when lockstep_max_failures scans in a row have failed."""
         with self.ack:
-            if not self.ack.wait_for(lambda: self.acked_ns >= stamp_ns or not rclpy.ok(context=self.context),
-                                     timeout=self.p["lockstep_timeout"]):
-                self.diagnostics.count("lockstep_timeouts")
-                self.get_logger().warning(f"lockstep: no 'integrated' for scan {stamp_ns} ns within "
-                                          f"{self.p['lockstep_timeout']} s; going on")
+            arrived = self.ack.wait_for(lambda: self.acked_ns >= stamp_ns or stamp_ns in self.not_integrated
+                                        or not rclpy.ok(context=self.context), timeout=self.p["lockstep_timeout"])
+            reason = self.not_integrated.pop(stamp_ns, None)
+            for stale in [s for s in self.not_integrated if s < stamp_ns]:
+                del self.not_integrated[stale]
+        if not arrived:
+            self.diagnostics.count("lockstep_timeouts")
+            reason = f"no 'integrated' for scan {stamp_ns} ns within lockstep_timeout ({self.p['lockstep_timeout']} s)"
+            self.get_logger().warning(f"lockstep: {reason}; going on")
+        if reason is None:
+            self.failures_in_row = 0
+            return
+        self.diagnostics.count("lockstep_failures")
+        self.failures_in_row += 1
+        if self.failures_in_row >= self.p["lockstep_max_failures"]:
+            raise LockstepStalled(f"lockstep stopped: {self.failures_in_row} scans in a row were not integrated; "
+                                  f"the last: {reason}")
 
     def graph_ready(self) -> bool:
         """Someone takes the lidar and every wait_for_topics topic, every publisher of the player has
@@ -172,6 +223,9 @@ class BagPlayer(Node):
                 if not self.p["loop"] or not rclpy.ok(context=self.context):
                     break
                 self.get_logger().info("bag ended: looping")
+        except LockstepStalled as exc:
+            self.failed = str(exc)
+            self.get_logger().error(self.failed)
         except Exception as exc:  # a bag that breaks mid-way: say so, stop playing
             if rclpy.ok(context=self.context):  # (not just shutting down)
                 self.failed = f"playback of {self.p['bag']} failed: {exc}"
@@ -183,6 +237,7 @@ class BagPlayer(Node):
         scans, in_flight, wall0, log0 = 0, deque(), None, None
         with self.ack:
             self.acked_ns = -1
+            self.not_integrated.clear()
         with open_bag(Path(self.p["bag"])) as reader:
             for t_ns, topic, cdr in self.records(reader):
                 if not rclpy.ok(context=self.context):
@@ -201,8 +256,8 @@ class BagPlayer(Node):
                 self.clock_publisher.publish(Clock(clock=ns_to_stamp(t_ns, self.types)))
                 (self.odometry_publisher if topic is None else self.publishers_[topic]).publish(cdr)
                 self.diagnostics.count("messages_out")
-        if in_flight:
-            self.wait_for_mapper(in_flight[-1])
+        while in_flight:
+            self.wait_for_mapper(in_flight.popleft())
         self.diagnostics.count("passes_completed")
         self.get_logger().info(f"bag played: {self.diagnostics.counts['messages_out']} messages")
 

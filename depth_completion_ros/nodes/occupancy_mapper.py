@@ -6,7 +6,9 @@ sparse depth image; for the completing inputs (completed, completed_only) it fus
 and `<ns>/depth_uncertainty` of every camera for it (rho rejection in the map). Each is fused at the
 pose interpolated from the odometry and the static extrinsics. A scan and its views are fused together,
 in stamp order, on a worker thread (the map is not thread-safe, so one fuses at a time); after each
-the stamp goes out on `integrated`. Every `publish_period` seconds, if the map changed and someone
+the stamp goes out on `integrated`; a scan that cannot be fused, or is fused without any of its
+cameras' views, goes out on `not_integrated` (DiagnosticArray: the scan's stamp and the reason), so
+lockstep replay can stop with the cause instead of waiting. Every `publish_period` seconds, if the map changed and someone
 listens, a publisher thread takes a copy of the map (the only moment it holds up fusion) and
 publishes latched: `occupied_cells` (PointCloud2 of occupied voxel centres),
 `occupied_cells_vis_array` (MarkerArray, one CUBE_LIST per octree depth), optionally
@@ -21,6 +23,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from sensor_msgs.msg import CameraInfo, Image, PointCloud2
@@ -90,6 +93,7 @@ class OccupancyMapper(Node):
         self.stopping = threading.Event()
 
         self.integrated_publisher = self.create_publisher(Header, "integrated", RELAY_QOS)
+        self.not_integrated_publisher = self.create_publisher(DiagnosticArray, "not_integrated", RELAY_QOS)
         self.map_publishers = {name: self.create_publisher(kind, name, LATCHED_QOS) for name, kind in (
             ("occupied_cells", PointCloud2), ("occupied_cells_vis_array", MarkerArray), ("map_voxels", PointCloud2),
             *((("free_cells_vis_array", MarkerArray),) if p["publish_free_cells"] else ()))}
@@ -114,7 +118,10 @@ class OccupancyMapper(Node):
         try:
             stamp, pose = stamp_to_ns(msg.header.stamp), pose_msg_to_matrix(msg)
             with self.lock:
-                if self.poses.latest_ns is not None and stamp <= self.poses.latest_ns:
+                if stamp == self.poses.latest_ns:  # the same pose twice (two sources of one trajectory)
+                    self.diagnostics.count("odometry_duplicates")
+                    return
+                if self.poses.latest_ns is not None and stamp < self.poses.latest_ns:
                     self.diagnostics.malformed("odometry_backwards", f"pose stamp {stamp} ns after "
                                                                      f"{self.poses.latest_ns} ns; poses restart")
                     self.poses.clear()
@@ -192,6 +199,8 @@ class OccupancyMapper(Node):
                 frames, posed = frames[-MAX_BACKLOG_SCANS:], posed[-MAX_BACKLOG_SCANS:]
             for i, (frame, poses) in enumerate(zip(frames, posed)):
                 if poses is None:
+                    self.report_not_integrated(frame.stamp_ns, f"no_pose: no odometry on {self.p['odometry_topic']} "
+                                                               f"around scan stamp {frame.stamp_ns} ns ({self.poses.span()})")
                     continue
                 T_world_lidar, T_world_cams = poses
                 if len(frames) - i > MAX_BACKLOG and T_world_cams:
@@ -228,13 +237,25 @@ class OccupancyMapper(Node):
                 self.diagnostics.gauge("map_mb", round(self.pipeline.map.memory_bytes() / 1e6))
         except ValueError as exc:
             self.diagnostics.malformed("frame", exc)
+            self.report_not_integrated(frame.stamp_ns, f"frame: {exc}")
             return
+        if self.view_namespaces and not T_world_cams:
+            self.report_not_integrated(frame.stamp_ns, f"no_camera: no completed depth on {', '.join(self.view_namespaces)} "
+                                                       f"within camera_timeout ({self.p['camera_timeout']} s) of the scan")
         self.diagnostics.count("scans_fused")
         self.diagnostics.count("views_fused", len(T_world_cams) + len(projected))
         self.diagnostics.count("scans_without_cameras", int(bool(self.namespaces) and not (T_world_cams or projected)))
         self.diagnostics.latency(time.perf_counter() - t0)
         if self.context.ok():
             self.integrated_publisher.publish(make_header(self.p["map_frame"], frame.stamp_ns, self.types))
+
+    def report_not_integrated(self, stamp_ns: int, reason: str):
+        if not self.context.ok():
+            return
+        status = DiagnosticStatus(level=DiagnosticStatus.WARN, name=self.get_fully_qualified_name(), message=reason,
+                                  hardware_id="depth_completion_ros")
+        msg = DiagnosticArray(header=make_header(self.p["map_frame"], stamp_ns, self.types), status=[status])
+        self.not_integrated_publisher.publish(msg)
 
     def projected_cameras(self) -> list:
         """[(camera, T_lidar_cam)] of the cameras a scan is projected into; one without camera_info yet is

@@ -2,7 +2,8 @@
 
 Subscribes to `map_voxels` (latched) and rebuilds the safe-space checker from the newest map when
 one arrives, never per request, on a background thread at low priority that idles twice as long as
-the last rebuild took (requests are served meanwhile with the checker before); `odom` gives the robot's latest pose. Serves `plan_path`
+the last rebuild took (requests are served meanwhile with the checker before); the rig's
+`odometry_topic` gives the robot's latest pose. Serves `plan_path`
 (nav_msgs/srv/GetPlan: an empty start frame means the robot's latest pose, `tolerance` is the goal
 tolerance) and publishes each found path on `planned_path`. No path: an empty plan and one log
 line with the outcome.
@@ -21,10 +22,11 @@ from sensor_msgs.msg import PointCloud2
 
 from ..msgs import RclpyTypes, cloud_to_leaves, matrix_to_pose_stamped, pose_msg_to_matrix, stamp_to_ns
 from ..planning import SafeSpace, plan
-from .common import LATCHED_QOS, SENSOR_QOS, Diagnostics, declare_parameters, run_in_background, spin
+from .common import LATCHED_QOS, POSE_QOS, RIG_PARAMETERS, Diagnostics, declare_parameters, run_in_background, spin
 
 PARAMETERS = {  # name: (default, description)
     "frame_id": ("map", "frame of the map, the requests and the paths"),
+    "odometry_topic": RIG_PARAMETERS["odometry_topic"],
     "robot_radius": (0.3, "metres: the robot is a sphere that may only enter known free space"),
     "time_budget": (5.0, "seconds of RRT* per request"),
     "iterations": (0, "stop RRT* after this many iterations if sooner (0: time only); reproducible for a seed"),
@@ -59,7 +61,7 @@ class RrtStarPlanner(Node):
         self.robot_pose: np.ndarray | None = None
         self.path_publisher = self.create_publisher(Path, "planned_path", LATCHED_QOS)
         self.create_subscription(PointCloud2, "map_voxels", self.on_map, LATCHED_QOS)
-        self.create_subscription(Odometry, "odom", self.on_odom, SENSOR_QOS)
+        self.create_subscription(Odometry, self.p["odometry_topic"], self.on_odom, POSE_QOS)
         self.create_service(GetPlan, "plan_path", self.on_plan)
         self.get_logger().info(f"waiting for map_voxels; robot radius {self.p['robot_radius']} m")
 
@@ -125,7 +127,7 @@ class RrtStarPlanner(Node):
                 return response
         if request.start.header.frame_id == "":
             if self.robot_pose is None:
-                self.get_logger().warning("plan_path: empty start frame but no pose received yet on odom")
+                self.get_logger().warning(f"plan_path: empty start frame but no pose received yet on {self.p['odometry_topic']}")
                 return response
             start = self.robot_pose[:3, 3]
         else:

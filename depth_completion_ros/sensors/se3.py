@@ -124,11 +124,14 @@ class PoseBuffer:
     def covers(self, stamp_ns: int) -> bool:
         return bool(len(self.stamps_ns)) and bool(self.stamps_ns[0] <= stamp_ns <= self.stamps_ns[-1])
 
+    def span(self) -> str:
+        """What the buffer covers, for messages."""
+        return f"the odometry covers [{self.stamps_ns[0]}, {self.stamps_ns[-1]}] ns" if len(self) else "no poses yet"
+
     def at(self, stamp_ns: int) -> np.ndarray:
         """The pose at `stamp_ns`, from the two poses around it; ValueError outside the buffer."""
         if not self.covers(stamp_ns):
-            span = f"[{self.stamps_ns[0]}, {self.stamps_ns[-1]}]" if len(self) else "(no poses yet)"
-            raise ValueError(f"no pose for stamp {stamp_ns} ns: the odometry covers {span} ns")
+            raise ValueError(f"no pose for stamp {stamp_ns} ns: {self.span()}")
         i = int(np.searchsorted(self.stamps_ns, stamp_ns, side="left"))
         lo, hi = max(0, i - 1), i + 1
         return PoseTrajectory(self.stamps_ns[lo:hi], self.poses[lo:hi]).at(stamp_ns)
