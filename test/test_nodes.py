@@ -481,3 +481,83 @@ def test_a_frame_relayed_before_its_taker_matched_still_arrives(ros, spin_until)
         finally:
             executor.remove_node(mapper)
             mapper.destroy_node()
+
+
+def test_a_mapper_killed_mid_run_resumes_from_its_autosaved_map_file(ros, spin_until, tmp_path):
+    """A real mapper process, autosaving into map_file, is killed with SIGKILL after two scans; started
+    again on the same file it holds both, publishes them, and goes on fusing."""
+    import os
+    import signal
+    import subprocess
+    import sys
+
+    from nav_msgs.msg import Odometry
+    from sensor_msgs.msg import PointCloud2
+    from std_msgs.msg import Header
+
+    from depth_completion_ros.bagio.frames import scan_arrays
+    from depth_completion_ros.mapping import MapConfig, OccupancyMap
+    from depth_completion_ros.msgs import RclpyTypes, array_to_cloud, cloud_to_leaves, matrix_to_odometry
+    from depth_completion_ros.nodes.common import LATCHED_QOS, RELAY_QOS
+    from depth_completion_ros.pipeline import PipelineConfig, ReconstructionPipeline
+    from depth_completion_ros.sensors.lidar import OS1_64
+
+    types, map_file = RclpyTypes(), tmp_path / "robot_map.npz"
+    core = ReconstructionPipeline(OccupancyMap(MapConfig()), OS1_64, PipelineConfig("raw16"))
+    command = [sys.executable, "-m", "depth_completion_ros.nodes.occupancy_mapper", "--ros-args", "-p", "input:=raw16",
+               "-p", "odometry_topic:=/odom", "-p", f"map_file:={map_file}", "-p", "autosave_period:=0.2",
+               "-p", "publish_period:=0.2"]
+
+    def start():
+        return subprocess.Popen(command, stdout=open(tmp_path / "log.txt", "a"), stderr=subprocess.STDOUT, env=dict(os.environ))
+
+    def send(scans, odom, t_ms):
+        cloud = array_to_cloud(crafted_scan(), "os1_lidar", T0 + t_ms * MS, types)
+        scans.publish(cloud)
+        core.integrate_scan(*scan_arrays(cloud), moving_pose(T0 + t_ms * MS))
+
+    def saved_equals_core():
+        try:
+            saved = OccupancyMap.load(map_file)
+        except (FileNotFoundError, ValueError):
+            return False
+        return all(np.array_equal(a, b) for a, b in zip(saved.leaves(), core.map.leaves()))
+
+    with graph(ros) as (tester, executor):
+        scans = tester.create_publisher(PointCloud2, "lidar_kept", RELAY_QOS)
+        odom = tester.create_publisher(Odometry, "/odom", 100)
+        integrated = inbox(tester, Header, "integrated", RELAY_QOS)
+        voxels = inbox(tester, PointCloud2, "map_voxels", LATCHED_QOS)
+        first = start()
+        try:
+            spin_until(executor, lambda: scans.get_subscription_count() and odom.get_subscription_count(), 60)
+            for t in range(0, 1000, 20):
+                odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
+            send(scans, odom, 100)
+            send(scans, odom, 300)
+            spin_until(executor, lambda: len(integrated) == 2, 60)
+            spin_until(executor, saved_equals_core, 30)
+        finally:
+            first.send_signal(signal.SIGKILL)
+            first.wait(30)
+        voxels.clear()
+        second = start()
+        try:
+            # The map published again at start is the one saved before the kill: both scans.
+            spin_until(executor, lambda: len(voxels) > 0, 60)
+            centres, sizes, log_odds = cloud_to_leaves(voxels[-1])
+            expected = core.map.leaves(merge_free=True)
+            np.testing.assert_allclose(centres, expected[0], atol=1e-5)
+            np.testing.assert_array_equal(log_odds, expected[2])
+            spin_until(executor, lambda: odom.get_subscription_count() and scans.get_subscription_count(), 60)
+            for t in range(0, 1000, 20):
+                odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
+            # The relay hands the new mapper the two scans again: they are acked as already in the map.
+            spin_until(executor, lambda: len(integrated) == 4, 60)
+            send(scans, odom, 500)
+            spin_until(executor, lambda: len(integrated) == 5, 60)
+            assert [i.stamp.nanosec for i in integrated] == [100 * MS, 300 * MS, 100 * MS, 300 * MS, 500 * MS]
+            spin_until(executor, saved_equals_core, 30)
+        finally:
+            second.send_signal(signal.SIGINT)
+            second.wait(30)

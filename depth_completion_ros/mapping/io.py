@@ -13,14 +13,16 @@ FORMAT = "depth_completion_ros.occupancy_map"
 FORMAT_VERSION = 2  # 2: cell means are int16 fixed point (kernels.CELL_STEPS)
 
 
-def write_map_file(path: str | Path, config_json: str, root_codes: np.ndarray, arrays: dict[str, np.ndarray]):
-    """Write to a temporary file next to `path`, then os.replace it into place (never half-written)."""
+def write_map_file(path: str | Path, config_json: str, root_codes: np.ndarray, arrays: dict[str, np.ndarray],
+                   meta_json: str = "{}"):
+    """Write to a temporary file next to `path`, then os.replace it into place (never half-written).
+    `meta_json` is what the writer wants to find again with the map (e.g. the last scan fused)."""
     path = Path(path)
     fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
     try:
         with os.fdopen(fd, "wb") as f:
             np.savez_compressed(f, format=np.array(FORMAT), format_version=np.array(FORMAT_VERSION),
-                                config=np.array(config_json), root_codes=root_codes, **arrays)
+                                config=np.array(config_json), meta=np.array(meta_json), root_codes=root_codes, **arrays)
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; a saved map is shared like any other file
@@ -30,8 +32,9 @@ def write_map_file(path: str | Path, config_json: str, root_codes: np.ndarray, a
         raise
 
 
-def read_map_file(path: str | Path, dtypes: dict[str, type]) -> tuple[str, np.ndarray, dict[str, np.ndarray]]:
-    """(config JSON, root codes, arrays) of a map file; ValueError naming the problem if it is not one."""
+def read_map_file(path: str | Path, dtypes: dict[str, type]) -> tuple[str, np.ndarray, dict[str, np.ndarray], str]:
+    """(config JSON, root codes, arrays, meta JSON) of a map file; ValueError naming the problem if it is
+    not one. Files written before the meta entry existed read as "{}"."""
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"no map file at {path}")
@@ -57,4 +60,7 @@ def read_map_file(path: str | Path, dtypes: dict[str, type]) -> tuple[str, np.nd
         lengths = {len(data[name]) for name in group}
         if len(lengths) != 1:
             raise ValueError(f"{path}: arrays {group} differ in length")
-    return str(data["config"]), data["root_codes"], {name: data[name] for name in dtypes}
+    meta = data.get("meta", np.array("{}"))
+    if meta.dtype.type is not np.str_ or meta.ndim != 0:
+        raise ValueError(f"{path}: 'meta' has dtype {meta.dtype} and {meta.ndim} dims, expected a string")
+    return str(data["config"]), data["root_codes"], {name: data[name] for name in dtypes}, str(meta)

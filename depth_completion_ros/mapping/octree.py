@@ -121,6 +121,7 @@ class OccupancyMap:
         self.config = replace(config, **overrides) if overrides else config
         self._executor = None
         self.last_integration: IntegrationStats | None = None  # of the last frame that cast a ray
+        self.meta: dict = {}  # what the file it was loaded from kept with it (see save)
         self.reset()
 
     # ----------------------------------------------------------------- state
@@ -365,23 +366,26 @@ class OccupancyMap:
         surface.export(path)
         return surface
 
-    def save(self, path: str | Path):
-        """Write the map to an .npz file (versioned; atomic: a temp file replaced into place)."""
+    def save(self, path: str | Path, meta: dict | None = None):
+        """Write the map to an .npz file (versioned; atomic: a temp file replaced into place), with `meta`
+        (JSON-able) that load() gives back as `.meta`."""
         self._compact()
         arrays = {name: a[:n] for name, a, n in zip(_ARRAYS, self._arrays, np.repeat(self._counts[:3], [3, 2, 2]))}
-        io.write_map_file(path, json.dumps(self.config.to_dict()), self._root_codes, arrays)
+        io.write_map_file(path, json.dumps(self.config.to_dict()), self._root_codes, arrays, json.dumps(meta or {}))
 
     @classmethod
     def load(cls, path: str | Path) -> "OccupancyMap":
-        """Read a map written by save(); raises ValueError naming what is wrong with a bad file."""
-        config_json, root_codes, arrays = io.read_map_file(path, dict(zip(_ARRAYS, _DTYPES)))
+        """Read a map written by save(), its meta in `.meta`; raises ValueError naming what is wrong with a bad file."""
+        config_json, root_codes, arrays, meta_json = io.read_map_file(path, dict(zip(_ARRAYS, _DTYPES)))
         try:
             config = MapConfig.from_dict(json.loads(config_json))
+            meta = json.loads(meta_json)
         except (TypeError, ValueError) as exc:
-            raise ValueError(f"{path}: bad map config: {exc}") from exc
+            raise ValueError(f"{path}: bad map config or meta: {exc}") from exc
         if np.any(np.diff(root_codes) <= 0):
             raise ValueError(f"{path}: root codes must be strictly increasing")
         occ_map = cls(config)
+        occ_map.meta = meta if isinstance(meta, dict) else {}
         occ_map._arrays = [arrays[name] for name in _ARRAYS]
         occ_map._root_codes = root_codes
         occ_map._root_nodes = np.arange(len(root_codes), dtype=np.int64)

@@ -13,7 +13,11 @@ listens, a publisher thread takes a copy of the map (the only moment it holds up
 publishes latched: `occupied_cells` (PointCloud2 of occupied voxel centres),
 `occupied_cells_vis_array` (MarkerArray, one CUBE_LIST per octree depth), optionally
 `free_cells_vis_array`, and `map_voxels` (every known leaf, all-free cubes merged, for planners). Services: `~/save_map`
-(map file and mesh into `map_dir`) and `~/reset`.
+(map file and mesh into `map_dir`) and `~/reset`. With `map_file`, the map saved there is loaded at
+start (and published) and, every `autosave_period` seconds when it changed, saved there atomically
+with the stamp of the last scan fused, so a mapper that is killed and started again on the same
+file goes on from its last save: scans up to that stamp (relayed again, or replayed) are acked as
+already in the map, not fused twice.
 """
 
 from __future__ import annotations
@@ -59,7 +63,11 @@ PARAMETERS = {
     "colour_by_height": (True, "colour the markers by height (else one colour)"),
     "camera_timeout": (5.0, "seconds a scan waits for its cameras' completed depth before fusing without it"),
     "map_dir": ("map", "folder ~/save_map writes map.npz and mesh.ply into"),
+    "map_file": ("", "a map file (.npz) loaded at start if it exists, and saved into every autosave_period"),
+    "autosave_period": (0.0, "seconds between atomic saves of a changed map into map_file (0: never)"),
 }
+# The fields a loaded map's cells were fused with: they must match this node's to go on fusing into it.
+MAP_FILE_FIELDS = ("resolution", "l_min", "weight_cap")
 
 
 class OccupancyMapper(Node):
@@ -70,9 +78,12 @@ class OccupancyMapper(Node):
             raise ValueError(f"lidar_model must be one of {sorted(LIDARS)}, got {p['lidar_model']!r}")
         if not p["publish_period"] > 0:
             raise ValueError(f"publish_period must be positive, got {p['publish_period']}")
+        if p["autosave_period"] < 0 or (p["autosave_period"] > 0 and not p["map_file"]):
+            raise ValueError(f"autosave_period must be >= 0 and needs map_file, got {p['autosave_period']} and "
+                             f"{p['map_file']!r}")
         config = MapConfig(resolution=p["voxel_size"], max_range=p["max_range"], rejection_ratio=p["rejection_ratio"],
                            threads=p["map_threads"])
-        self.pipeline = ReconstructionPipeline(OccupancyMap(config), LIDARS[p["lidar_model"]],
+        self.pipeline = ReconstructionPipeline(self.initial_map(config), LIDARS[p["lidar_model"]],
                                                PipelineConfig(p["input"], p["keep_every_nth_ring"]))
         self.namespaces = list(p["camera_namespaces"]) if self.pipeline.uses_cameras else []
         self.view_namespaces = self.namespaces if self.pipeline.config.completes else []  # completed depth comes in
@@ -87,7 +98,10 @@ class OccupancyMapper(Node):
         self.cameras = {}
         self.pairs = {ns: ExactPairs() for ns in self.view_namespaces}  # depth + depth_uncertainty
         self.last_scan_ns: int | None = None
-        self.version = 0
+        self.last_fused_ns: int | None = self.pipeline.map.meta.get("last_scan_ns")  # saved with the map
+        self.resume_after_ns = self.last_fused_ns  # scans up to here are in the loaded map already
+        self.version = 0 if self.pipeline.map.num_blocks == 0 else 1  # a loaded map is published like a fused one
+        self.saved_version = self.version
         self.published = {}  # topic -> map version it last carried (none until the first frame)
         self.running = True
         self.stopping = threading.Event()
@@ -110,8 +124,50 @@ class OccupancyMapper(Node):
         self.publisher_thread = threading.Thread(target=self.publish_loop, name="map_publisher", daemon=True)
         self.worker.start()
         self.publisher_thread.start()
+        if p["autosave_period"] > 0:
+            self.autosave_thread = threading.Thread(target=self.autosave_loop, name="map_autosave", daemon=True)
+            self.autosave_thread.start()
         self.get_logger().info(f"mapping {p['input']} at {config.resolution} m, rho {config.rejection_ratio}, "
                                f"cameras {self.namespaces or 'none'}")
+
+    def initial_map(self, config: MapConfig) -> OccupancyMap:
+        """An empty map, or the one saved in map_file (if it exists), to go on fusing into."""
+        path = Path(self.p["map_file"]) if self.p["map_file"] else None
+        if path is None or not path.exists():
+            return OccupancyMap(config)
+        try:
+            occupancy = OccupancyMap.load(path)
+        except ValueError as exc:
+            raise ValueError(f"map_file: {exc} (move it away to start an empty map)") from exc
+        stored = occupancy.config.to_dict()
+        differ = [f"{k} {stored[k]} (this node: {getattr(config, k)})" for k in MAP_FILE_FIELDS if stored[k] != getattr(config, k)]
+        if differ:
+            raise ValueError(f"map_file {path} was built with {', '.join(differ)}: it cannot be fused into")
+        occupancy.config = config
+        self.get_logger().info(f"loaded {path}: {occupancy.num_blocks} blocks, {occupancy.free_volume():.1f} m³ free, "
+                               f"{occupancy.occupied_volume():.1f} m³ occupied")
+        return occupancy
+
+    def autosave_loop(self):
+        """Save a changed map into map_file every autosave_period (atomically: never half a file)."""
+        run_in_background()
+        while not self.stopping.wait(self.p["autosave_period"]):
+            self.autosave()
+
+    def autosave(self):
+        if self.version == self.saved_version:
+            return
+        t0 = time.perf_counter()
+        version, occupancy = self.snapshot()
+        try:
+            occupancy.save(self.p["map_file"], occupancy.meta)
+        except (OSError, ValueError) as exc:
+            self.diagnostics.malformed("autosave", f"could not save the map into {self.p['map_file']}: {exc}")
+            return
+        self.saved_version = version
+        self.diagnostics.count("autosaves")
+        self.diagnostics.gauge("autosaved_version", version)
+        self.diagnostics.gauge("last_autosave_ms", round(1e3 * (time.perf_counter() - t0)))
 
     # ------------------------------------------------------------------ inputs (executor thread)
     def on_odom(self, msg: Odometry):
@@ -140,6 +196,12 @@ class OccupancyMapper(Node):
         except ValueError as exc:
             self.diagnostics.malformed("cloud", exc)
             return
+        if self.resume_after_ns is not None:
+            if stamp <= self.resume_after_ns:
+                self.diagnostics.count("scans_already_in_map")
+                self.integrated_publisher.publish(make_header(self.p["map_frame"], stamp, self.types))
+                return
+            self.resume_after_ns = None  # past the loaded map: from here on, scans as they come
         with self.lock:
             if self.last_scan_ns is not None and stamp <= self.last_scan_ns:
                 self.diagnostics.malformed("stamp_backwards", f"scan stamp {stamp} ns after {self.last_scan_ns} ns; "
@@ -233,6 +295,7 @@ class OccupancyMapper(Node):
                         depth, sigma, camera = frame.views[ns][1]
                         self.pipeline.fuse_completion(depth, sigma, camera, T_world_cams[ns])
                 self.version += 1
+                self.last_fused_ns = frame.stamp_ns
                 self.diagnostics.gauge("map_version", self.version)
                 self.diagnostics.gauge("map_mb", round(self.pipeline.map.memory_bytes() / 1e6))
         except ValueError as exc:
@@ -271,7 +334,9 @@ class OccupancyMapper(Node):
     # ------------------------------------------------------------------ outputs (publisher thread)
     def snapshot(self) -> tuple[int, OccupancyMap]:
         with self.map_lock:
-            return self.version, self.pipeline.map.copy()
+            occupancy = self.pipeline.map.copy()
+            occupancy.meta = {"last_scan_ns": self.last_fused_ns}
+            return self.version, occupancy
 
     def publish_loop(self):
         """Every publish_period, but idle at least twice as long as the last publication took: a large
@@ -322,7 +387,7 @@ class OccupancyMapper(Node):
         try:
             folder.mkdir(parents=True, exist_ok=True)
             _, occupancy = self.snapshot()
-            occupancy.save(folder / "map.npz")
+            occupancy.save(folder / "map.npz", occupancy.meta)
             occupancy.write_mesh(folder / "mesh.ply")
         except (OSError, ValueError) as exc:
             response.success, response.message = False, f"could not save the map into {folder}: {exc}"
@@ -338,6 +403,7 @@ class OccupancyMapper(Node):
         with self.map_lock:
             self.pipeline.map.reset()
             self.version += 1
+            self.last_fused_ns = self.resume_after_ns = None
         self.get_logger().info("map reset")
         return response
 
@@ -346,6 +412,9 @@ class OccupancyMapper(Node):
         self.stopping.set()
         self.worker.join(timeout=10)
         self.publisher_thread.join(timeout=30)
+        if self.p["autosave_period"] > 0:  # a clean stop saves what the last period fused
+            self.autosave_thread.join(timeout=30)
+            self.autosave()
         return super().destroy_node()
 
 
