@@ -10,6 +10,9 @@ range image, and completed adds the cameras' completed depth on top. The paper's
 sparse64, completed_only) fuses depth images in the cameras' view only: the kept returns projected into
 each camera as a sparse depth image with the linear sigma model, or the completed images alone.
 
+With every 360-degree scan the robot's protocol also fuses the ball of `body_radius` around the lidar
+as free: the robot's body was there, in the lidar's blind zone, so a planner can start where it stands.
+
 Arrays in, arrays out, no ROS: `dcr map` drives it from a bag, the mapper node from topics.
 """
 
@@ -28,18 +31,24 @@ from .sensors.se3 import check_rigid, invert
 INPUTS = ("raw16", "raw64", "completed", "sparse16", "sparse64", "completed_only")
 FULL_BEAM_INPUTS = ("raw64", "sparse64")  # the inputs that keep all 64 beams
 LIDAR_RATE_HZ = 5.0  # the paper integrates lidar at 5 Hz
+# The robot's body around its lidar, fused free at every scan: more than a planner's 0.3 m robot plus
+# its half-voxel margin, so the robot's own pose is a valid start.
+BODY_RADIUS_M = 0.5
 
 
 @dataclass(frozen=True)
 class PipelineConfig:
     input: str = "completed"  # one of INPUTS (see the module docstring for the two protocols)
     keep_every_nth_ring: int = 4  # 64 -> 16 beams
+    body_radius: float = BODY_RADIUS_M  # the ball around the lidar fused free with each 360-degree scan (0: none)
 
     def __post_init__(self):
         if self.input not in INPUTS:
             raise ValueError(f"input must be one of {INPUTS}, got {self.input!r}")
         if self.keep_every_nth_ring < 1:
             raise ValueError(f"keep_every_nth_ring must be >= 1, got {self.keep_every_nth_ring}")
+        if not 0 <= self.body_radius < 10:
+            raise ValueError(f"body_radius must lie in [0, 10) m, got {self.body_radius}")
 
     @property
     def fuses_scan(self) -> bool:
@@ -98,6 +107,8 @@ class ReconstructionPipeline:
         T_world_lidar = check_rigid(T_world_lidar, "T_world_lidar")
         if self.config.fuses_scan:
             self.map.integrate_scan(range_image_from_points(points, self.lidar, kept_rings), self.lidar, T_world_lidar)
+            if self.config.body_radius > 0:
+                self.map.integrate_free_ball(T_world_lidar[:3, 3], self.config.body_radius)
         if self.config.projects_scan:
             for camera, T_lidar_cam in cameras:
                 T_lidar_cam = check_rigid(T_lidar_cam, "T_lidar_cam")

@@ -544,3 +544,52 @@ def test_merged_free_leaves_keep_every_voxel_state_in_fewer_leaves(room_maps):
     pick = rng.choice(len(merged_sizes), 20_000, replace=False)
     points = merged_centres[pick] + (rng.random((20_000, 3)) - 0.5) * 0.999 * merged_sizes[pick, None]
     np.testing.assert_array_equal(occ_map.classify(points), np.sign(merged_values[pick]).astype(np.int8))
+
+
+def test_the_body_ball_frees_exactly_the_cells_wholly_inside_it_and_marks_nothing_occupied():
+    res = 0.065
+    occupancy = OccupancyMap(MapConfig(resolution=res))
+    centres_of_balls = [np.array([1.03, -2.2, 0.7]), np.array([1.13, -2.2, 0.7])]
+    for centre in centres_of_balls:
+        occupancy.integrate_free_ball(centre, 0.5)
+    around = np.stack(np.meshgrid(*[np.arange(-0.8, 0.8, res)] * 3, indexing="ij"), -1).reshape(-1, 3)
+    voxels = np.unique(np.floor((centres_of_balls[0] + around) / res), axis=0)
+    centres = (voxels + 0.5) * res
+    corners = (voxels[:, None, :] + np.array(np.meshgrid([0, 1], [0, 1], [0, 1], indexing="ij")).reshape(3, 8).T) * res
+    inside = np.zeros(len(voxels), bool)
+    for c in centres_of_balls:  # all eight corners in one ball: the voxel lies wholly inside it
+        inside |= np.all(np.linalg.norm(corners - c, axis=2) <= 0.5, axis=1)
+    state = occupancy.classify(centres)
+    assert not np.any(state == 1)
+    assert not np.any((state == -1) & ~inside)  # nothing the body did not fill
+    # Within half a voxel's diagonal of the ball's surface a voxel may stay unknown; deeper, all are free.
+    deep = np.zeros(len(voxels), bool)
+    for c in centres_of_balls:
+        deep |= np.linalg.norm(centres - c, axis=1) < 0.5 - np.sqrt(3) * res
+    assert np.all(state[deep] == -1) and deep.sum() > 1000
+
+
+def test_the_robots_protocol_frees_its_body_along_the_trajectory_and_nothing_else():
+    from depth_completion_ros.pipeline import PipelineConfig, ReconstructionPipeline
+    from depth_completion_ros.sensors.lidar import OS1_64
+
+    scan = np.stack(np.meshgrid(np.arange(64), np.arange(1024), indexing="ij"), -1)
+    directions = OS1_64.ray_directions()
+    points = (directions * 6.0).reshape(-1, 3)  # a sphere of 6 m around the lidar
+    rings = scan[..., 0].reshape(-1)
+    poses = []
+    maps = {r: ReconstructionPipeline(OccupancyMap(MapConfig()), OS1_64, PipelineConfig("raw16", body_radius=r)) for r in (0.0, 0.5)}
+    for x in (0.0, 0.2, 0.4):
+        pose = np.eye(4)
+        pose[:3, 3] = (x, 0.0, 1.0)
+        poses.append(pose[:3, 3])
+        for pipeline in maps.values():
+            pipeline.integrate_scan(points, rings, pose)
+    grid = np.stack(np.meshgrid(np.arange(-0.8, 1.2, 0.065), np.arange(-0.8, 0.8, 0.065), np.arange(0.2, 1.8, 0.065),
+                                indexing="ij"), -1).reshape(-1, 3)
+    with_body, without = maps[0.5].map.classify(grid), maps[0.0].map.classify(grid)
+    freed = (with_body == -1) & (without != -1)
+    assert freed.sum() > 100 and np.all(with_body[np.linalg.norm(grid - poses[1], axis=1) < 0.35] == -1)
+    distance = np.min([np.linalg.norm(grid - p, axis=1) for p in poses], axis=0)
+    assert np.all(distance[freed] <= 0.5)
+    assert np.all(with_body[distance > 0.5] == without[distance > 0.5])  # elsewhere the map is unchanged

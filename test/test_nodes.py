@@ -23,13 +23,14 @@ def test_planner_node_serves_paths_on_the_latched_map(ros, spin_until):
 
     types = RclpyTypes()
     planner = RrtStarPlanner(context=ros, parameter_overrides=[Parameter("iterations", value=1500),
-                                                               Parameter("time_budget", value=10.0)])
+                                                               Parameter("time_budget", value=10.0),
+                                                               Parameter("odometry_topic", value="/robot/odom")])
     tester = rclpy.create_node("planner_tester", context=ros)
     executor = SingleThreadedExecutor(context=ros)
     executor.add_node(planner)
     executor.add_node(tester)
     maps = tester.create_publisher(PointCloud2, "map_voxels", LATCHED_QOS)
-    odom = tester.create_publisher(Odometry, "odom", 5)
+    odom = tester.create_publisher(Odometry, "/robot/odom", 5)  # the rig's odometry topic, as the planner is told
     paths = []
     tester.create_subscription(Path, "planned_path", paths.append, LATCHED_QOS)
     client = tester.create_client(GetPlan, "plan_path")
@@ -561,3 +562,62 @@ def test_a_mapper_killed_mid_run_resumes_from_its_autosaved_map_file(ros, spin_u
         finally:
             second.send_signal(signal.SIGINT)
             second.wait(30)
+
+
+def test_the_robot_plans_from_where_it_stands_on_the_map_of_its_first_scans(ros, spin_until):
+    """Mapper and planner on the real DDS: after a few scans, GetPlan with an empty start (the robot's
+    latest pose) back to where it stood at the first scan is found without moving the start, because
+    the mapper fused the robot's body as free; the planner says which map it answered from."""
+    from nav_msgs.msg import Odometry
+    from nav_msgs.srv import GetPlan
+    from rclpy.parameter import Parameter
+    from sensor_msgs.msg import PointCloud2
+    from std_msgs.msg import Header
+
+    from depth_completion_ros.msgs import RclpyTypes, array_to_cloud, matrix_to_odometry, matrix_to_pose_stamped
+    from depth_completion_ros.nodes.common import RELAY_QOS
+    from depth_completion_ros.nodes.occupancy_mapper import OccupancyMapper
+    from depth_completion_ros.nodes.rrt_star_planner import RrtStarPlanner
+
+    types = RclpyTypes()
+    rig = [Parameter("input", value="raw16"), Parameter("odometry_topic", value="/odom")]
+    mapper = OccupancyMapper(context=ros, parameter_overrides=[*rig, Parameter("publish_period", value=0.2)])
+    planner = RrtStarPlanner(context=ros, parameter_overrides=[
+        rig[1], Parameter("start_tolerance", value=0.0), Parameter("iterations", value=800), Parameter("time_budget", value=10.0)])
+    with graph(ros, mapper, planner) as (tester, executor):
+        odom = tester.create_publisher(Odometry, "/odom", 100)
+        scans = tester.create_publisher(PointCloud2, "lidar_kept", RELAY_QOS)
+        integrated = inbox(tester, Header, "integrated", RELAY_QOS)
+        client = tester.create_client(GetPlan, "plan_path")
+        spin_until(executor, lambda: odom.get_subscription_count() == 2 and scans.get_subscription_count() == 1
+                   and client.service_is_ready())
+        for t in range(0, 520, 20):
+            odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
+        for t in range(100, 600, 100):
+            scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + t * MS, types))
+        spin_until(executor, lambda: len(integrated) == 5 and planner.robot_pose is not None
+                   and planner.robot_pose[0, 3] == pytest.approx(0.5))
+        published = lambda: mapper.diagnostics.counts["map_voxels_version"] == mapper.version
+        spin_until(executor, published)
+        request = GetPlan.Request()
+        request.start.header.frame_id = ""  # from where the robot stands
+        request.goal = matrix_to_pose_stamped(moving_pose(T0 + 100 * MS), "map", 0, types)
+        future = client.call_async(request)
+        spin_until(executor, future.done, 60)
+        waypoints = np.array([[p.pose.position.x, p.pose.position.y, p.pose.position.z] for p in future.result().plan.poses])
+        assert len(waypoints) >= 2, planner.diagnostics.counts
+        np.testing.assert_allclose(waypoints[0], moving_pose(T0 + 500 * MS)[:3, 3], atol=1e-6)
+        np.testing.assert_allclose(waypoints[-1], moving_pose(T0 + 100 * MS)[:3, 3], atol=1e-6)
+        assert planner.diagnostics.counts["last_request_map_stamp_ns"] == planner.map_stamp_ns == planner.received_stamp_ns
+    # Without the body the same pose lies in the lidar's blind zone: unknown, so no valid start.
+    from depth_completion_ros.mapping import MapConfig, OccupancyMap
+    from depth_completion_ros.bagio.frames import scan_arrays
+    from depth_completion_ros.pipeline import PipelineConfig, ReconstructionPipeline
+    from depth_completion_ros.planning import plan
+    from depth_completion_ros.sensors.lidar import OS1_64
+
+    core = ReconstructionPipeline(OccupancyMap(MapConfig()), OS1_64, PipelineConfig("raw16", body_radius=0.0))
+    for t in range(100, 600, 100):
+        core.integrate_scan(*scan_arrays(array_to_cloud(crafted_scan(), "os1_lidar", T0 + t * MS, types)), moving_pose(T0 + t * MS))
+    result = plan(core.map, moving_pose(T0 + 500 * MS)[:3, 3], moving_pose(T0 + 100 * MS)[:3, 3], iterations=800, start_tolerance=0.0)
+    assert result.outcome == "invalid_start"

@@ -26,6 +26,8 @@ _ARRAYS = ("node_child", "node_mean", "node_weight", "block_offset", "block_scal
 _DTYPES = (np.int32, np.float32, np.uint8, np.int64, np.int8, np.int16, np.uint8)
 _ROOT_VOXELS = 1 << kernels.ROOT_SCALE
 _KEY_OFFSET = 1 << 20  # root coordinates within +-2^20 roots (about 70,000 km) fit 21 bits each
+# The virtual sensor of integrate_free_ball: every direction, 2-degree pixels.
+_BALL_SENSOR = SphericalLidar("body_ball", tuple(np.linspace(89.0, -89.0, 90)), 180, min_range=0.0, max_range=1e3)
 
 
 @dataclass(frozen=True)
@@ -204,14 +206,39 @@ class OccupancyMap:
         elevations = lidar.elevations
         if np.any(np.diff(elevations) >= 0):
             raise ValueError(f"lidar {lidar.name!r} rings must be ordered from the top beam down")
+        self._integrate_spherical(lidar, pixel_model(ranges, sigma, self.config, lidar.min_range,
+                                                     min(self.config.max_range, lidar.max_range)), T)
+
+    def _integrate_spherical(self, lidar: SphericalLidar, pm: PixelModel, T_world_lidar: np.ndarray):
+        elevations = lidar.elevations
         half = 0.5 * lidar.vertical_resolution
         edges = np.concatenate([[elevations[0] + half[0]], 0.5 * (elevations[:-1] + elevations[1:]),
                                 [elevations[-1] - half[-1]]])
         pixel_angle = max(float(lidar.vertical_resolution.max()), lidar.horizontal_resolution)
         ring_lut, lut_scale = kernels.ring_lookup(np.sin(edges))
         sp = np.array([lidar.columns, lidar.rings, pixel_angle, edges[0], edges[-1], lut_scale])
-        pm = pixel_model(ranges, sigma, self.config, lidar.min_range, min(self.config.max_range, lidar.max_range))
-        self._integrate(kernels.SPHERICAL, sp, np.sin(edges), ring_lut, pm, lidar.rings, lidar.columns, T, 1.0)
+        self._integrate(kernels.SPHERICAL, sp, np.sin(edges), ring_lut, pm, lidar.rings, lidar.columns, T_world_lidar, 1.0)
+
+    def integrate_free_ball(self, centre: np.ndarray, radius: float):
+        """Fuse as free the cells wholly inside the ball of `radius` metres around `centre` (world frame):
+        the space the robot's body filled, which its own lidar never sees (its blind zone). The ball is
+        measured from inside by a virtual sensor looking every way at `radius` less half a voxel's
+        diagonal, with no surface: its surface thickness is zero, so the inverse sensor model frees up
+        to the measured range and updates nothing at or beyond it."""
+        centre = np.asarray(centre, dtype=np.float64).reshape(3)
+        if not np.all(np.isfinite(centre)) or not radius > 0:
+            raise ValueError(f"the body's ball needs a finite centre and a positive radius, got {centre}, {radius}")
+        reach = radius - 0.5 * np.sqrt(3.0) * self.config.resolution
+        if reach <= 0:
+            return
+        sensor = _BALL_SENSOR
+        shape = (sensor.rings, sensor.columns)
+        pm = PixelModel(np.full(shape[0] * shape[1], reach, np.float32),
+                        np.full(shape[0] * shape[1], self.config.resolution / 3.0, np.float32),
+                        np.zeros(shape[0] * shape[1], np.float32))
+        T = np.eye(4)
+        T[:3, 3] = centre
+        self._integrate_spherical(sensor, pm, T)
 
     def _integrate(self, kind: int, sp: np.ndarray, sin_edges: np.ndarray, ring_lut: np.ndarray, pm: PixelModel, height: int,
                    width: int, T_world_sensor: np.ndarray, ray_factor: float):

@@ -43,7 +43,7 @@ from ..msgs import (XYZ_DTYPE, RclpyTypes, array_to_cloud, camera_info_to_camera
                     make_header, pose_msg_to_matrix, stamp_to_ns)
 from ..msgs.markers import leaves_to_markers
 from ..msgs.sync import ExactPairs, ScanAssembler
-from ..pipeline import PipelineConfig, ReconstructionPipeline
+from ..pipeline import BODY_RADIUS_M, PipelineConfig, ReconstructionPipeline
 from ..sensors.lidar import LIDARS
 from ..sensors.se3 import PoseBuffer
 from .common import (LATCHED_QOS, POSE_QOS, RELAY_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics,
@@ -63,6 +63,8 @@ PARAMETERS = {
     "colour_by_height": (True, "colour the markers by height (else one colour)"),
     "camera_timeout": (5.0, "seconds a scan waits for its cameras' completed depth before fusing without it"),
     "map_dir": ("map", "folder ~/save_map writes map.npz and mesh.ply into"),
+    "body_radius": (BODY_RADIUS_M, "metres: the ball around the lidar the robot's body fills, fused free with every "
+                                   "360-degree scan so the robot's own pose can start a plan (0: off)"),
     "map_file": ("", "a map file (.npz) loaded at start if it exists, and saved into every autosave_period"),
     "autosave_period": (0.0, "seconds between atomic saves of a changed map into map_file (0: never)"),
 }
@@ -84,7 +86,7 @@ class OccupancyMapper(Node):
         config = MapConfig(resolution=p["voxel_size"], max_range=p["max_range"], rejection_ratio=p["rejection_ratio"],
                            threads=p["map_threads"])
         self.pipeline = ReconstructionPipeline(self.initial_map(config), LIDARS[p["lidar_model"]],
-                                               PipelineConfig(p["input"], p["keep_every_nth_ring"]))
+                                               PipelineConfig(p["input"], p["keep_every_nth_ring"], p["body_radius"]))
         self.namespaces = list(p["camera_namespaces"]) if self.pipeline.uses_cameras else []
         self.view_namespaces = self.namespaces if self.pipeline.config.completes else []  # completed depth comes in
         self.T_lidar_cam = camera_extrinsics(self.namespaces, p["camera_extrinsics"], p["calibration_file"]) \

@@ -3,7 +3,10 @@
 Subscribes to `map_voxels` (latched) and rebuilds the safe-space checker from the newest map when
 one arrives, never per request, on a background thread at low priority that idles twice as long as
 the last rebuild took (requests are served meanwhile with the checker before); the rig's
-`odometry_topic` gives the robot's latest pose. Serves `plan_path`
+`odometry_topic` gives the robot's latest pose. A request answers from the checker of the newest map
+received: when a newer map is still being turned into a checker, it waits for it (at most
+`map_wait` seconds, the idle between rebuilds cut short), and its log line and the diagnostics
+say which map stamp it used. Serves `plan_path`
 (nav_msgs/srv/GetPlan: an empty start frame means the robot's latest pose, `tolerance` is the goal
 tolerance) and publishes each found path on `planned_path`. No path: an empty plan and one log
 line with the outcome.
@@ -31,6 +34,7 @@ PARAMETERS = {  # name: (default, description)
     "time_budget": (5.0, "seconds of RRT* per request"),
     "iterations": (0, "stop RRT* after this many iterations if sooner (0: time only); reproducible for a seed"),
     "seed": (0, "OMPL random seed"),
+    "map_wait": (5.0, "seconds a request waits for the checker of a map newer than the one in use"),
     "start_tolerance": (1.0, "metres the start may move to the nearest valid state: the robot's own pose lies in "
                              "the lidar's blind zone, which the map never sees free"),
     "range": (0.0, "RRT* range in metres (0: 5 % of the space's extent)"),
@@ -53,8 +57,10 @@ class RrtStarPlanner(Node):
         self.diagnostics = Diagnostics(self)
         self.space: SafeSpace | None = None
         self.newest_map: PointCloud2 | None = None
-        self.map_arrived = threading.Condition()
+        self.map_arrived = threading.Condition()  # guards newest_map, received_stamp_ns, space, map_stamp_ns
         self.stopping = threading.Event()
+        self.wake = threading.Event()  # a request cuts the idle between rebuilds short
+        self.received_stamp_ns: int | None = None
         self.rebuilder = threading.Thread(target=self.rebuild_loop, name="checker_rebuild", daemon=True)
         self.rebuilder.start()
         self.map_stamp_ns: int | None = None
@@ -69,7 +75,8 @@ class RrtStarPlanner(Node):
         self.diagnostics.count("maps_in")
         with self.map_arrived:
             self.newest_map = msg
-            self.map_arrived.notify()
+            self.received_stamp_ns = stamp_to_ns(msg.header.stamp)
+            self.map_arrived.notify_all()
 
     def rebuild_loop(self):
         """Build the checker from the newest map; the next rebuild waits twice as long as this one took."""
@@ -91,16 +98,21 @@ class RrtStarPlanner(Node):
             except ValueError as exc:
                 self.diagnostics.malformed("map_voxels", exc)
                 continue
-            self.space, self.map_stamp_ns = space, stamp_to_ns(msg.header.stamp)
+            with self.map_arrived:
+                self.space, self.map_stamp_ns = space, stamp_to_ns(msg.header.stamp)
+                self.map_arrived.notify_all()
             self.diagnostics.gauge("checker_map_stamp_ns", self.map_stamp_ns)
             took = time.perf_counter() - t0
             self.diagnostics.latency(took)
             self.get_logger().info(f"checker rebuilt from {len(sizes)} leaves in {took:.2f} s ({space.safe_cells} safe cells)")
-            if self.stopping.wait(2.0 * took):
+            self.wake.wait(2.0 * took)
+            self.wake.clear()
+            if self.stopping.is_set():
                 return
 
     def destroy_node(self):
         self.stopping.set()
+        self.wake.set()
         with self.map_arrived:
             self.map_arrived.notify()
         self.rebuilder.join(timeout=60)
@@ -117,7 +129,8 @@ class RrtStarPlanner(Node):
         now_ns = self.get_clock().now().nanoseconds
         response.plan.header.frame_id = self.p["frame_id"]
         response.plan.header.stamp = self.get_clock().now().to_msg()
-        if self.space is None:
+        space, map_stamp_ns = self.newest_checker()
+        if space is None:
             self.get_logger().warning("plan_path: no map received yet on map_voxels")
             return response
         for name, pose in (("start", request.start), ("goal", request.goal)):
@@ -133,21 +146,37 @@ class RrtStarPlanner(Node):
         else:
             start = pose_msg_to_matrix(request.start)[:3, 3]
         goal = pose_msg_to_matrix(request.goal)[:3, 3]
-        result = plan(self.space, start, goal, time_budget=self.p["time_budget"], seed=self.p["seed"],
+        result = plan(space, start, goal, time_budget=self.p["time_budget"], seed=self.p["seed"],
                       range_m=self.p["range"] or None, goal_tolerance=max(0.0, float(request.tolerance)),
                       start_tolerance=self.p["start_tolerance"],
                       iterations=self.p["iterations"] or None)
         self.diagnostics.count(f"plans_{result.outcome}")
+        self.diagnostics.gauge("last_request_map_stamp_ns", map_stamp_ns)
+        used = f"(map stamp {map_stamp_ns} ns, {space.safe_cells} safe cells)"
         if not result.found:
-            self.get_logger().info(f"plan_path: {result.outcome}: {result.message}")
+            self.get_logger().info(f"plan_path: {result.outcome}: {result.message} {used}")
             return response
         orientation = np.eye(4)
         for waypoint in result.waypoints:
             orientation[:3, 3] = waypoint
             response.plan.poses.append(matrix_to_pose_stamped(orientation, self.p["frame_id"], now_ns, self.types))
         self.path_publisher.publish(response.plan)
-        self.get_logger().info(f"plan_path: {result.message}")
+        self.get_logger().info(f"plan_path: {result.message} {used}")
         return response
+
+    def newest_checker(self):
+        """(checker, its map stamp): of the newest map received, waiting at most map_wait for its rebuild;
+        the one in use when the wait runs out (counted)."""
+        with self.map_arrived:
+            behind = lambda: self.received_stamp_ns is not None and self.map_stamp_ns != self.received_stamp_ns
+            if behind():
+                self.wake.set()
+                if not self.map_arrived.wait_for(lambda: not behind() or self.stopping.is_set(), timeout=self.p["map_wait"]):
+                    self.diagnostics.count("requests_on_an_older_map")
+                    self.get_logger().warning(f"plan_path: the checker of map {self.received_stamp_ns} ns is not built "
+                                              f"after map_wait ({self.p['map_wait']} s); answering from map "
+                                              f"{self.map_stamp_ns} ns")
+            return self.space, self.map_stamp_ns
 
 
 def main(args=None):
