@@ -10,6 +10,14 @@ range image, and completed adds the cameras' completed depth on top. The paper's
 sparse64, completed_only) fuses depth images in the cameras' view only: the kept returns projected into
 each camera as a sparse depth image with the linear sigma model, or the completed images alone.
 
+Two kinds of completed pixel have errors heavy-tailed far beyond any calibrated sigma, and they are
+where completed depth carves free space through surfaces: pixels the lidar does not bracket (no kept
+return above and below them in their column: the ground below the lowest ring, the tops of buildings
+above the highest), which the network extrapolates, and pixels on a depth edge (the completed depth
+of their 5 x 5 neighbourhood spans more than 10 %), which it blends between foreground and
+background. Unless `fuse_untrusted`, their sigma is set to infinity, so the map rejects them as it
+rejects any sigma beyond rho sigma(d).
+
 With every 360-degree scan the robot's protocol also fuses the ball of `body_radius` around the lidar
 as free: the robot's body was there, in the lidar's blind zone, so a planner can start where it stands.
 
@@ -25,7 +33,7 @@ import numpy as np
 from .mapping import OccupancyMap
 from .sensors.camera import PinholeCamera
 from .sensors.lidar import SphericalLidar, beam_mask, range_image_from_points
-from .sensors.projection import project_to_depth
+from .sensors.projection import lidar_support, project_to_depth
 from .sensors.se3 import check_rigid, invert
 
 INPUTS = ("raw16", "raw64", "completed", "sparse16", "sparse64", "completed_only")
@@ -41,6 +49,7 @@ class PipelineConfig:
     input: str = "completed"  # one of INPUTS (see the module docstring for the two protocols)
     keep_every_nth_ring: int = 4  # 64 -> 16 beams
     body_radius: float = BODY_RADIUS_M  # the ball around the lidar fused free with each 360-degree scan (0: none)
+    fuse_untrusted: bool = False  # fuse extrapolated and depth-edge completed pixels too (see the module docstring)
 
     def __post_init__(self):
         if self.input not in INPUTS:
@@ -80,6 +89,25 @@ class PipelineConfig:
         if self.input not in FULL_BEAM_INPUTS:
             valid &= beam_mask(rings, self.keep_every_nth_ring)
         return xyz[valid], rings[valid]
+
+
+EDGE_WINDOW_PX = 5
+EDGE_RELATIVE_SPAN = 0.1  # (max - min) / depth over the window above which a pixel lies on a depth edge
+
+
+def trusted_pixels(depth: np.ndarray, sparse: np.ndarray) -> np.ndarray:
+    """Completed pixels the lidar brackets and that lie on no depth edge (see the module docstring)."""
+    from scipy.ndimage import maximum_filter, minimum_filter
+
+    depth = np.asarray(depth, dtype=np.float32)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        span = (maximum_filter(depth, EDGE_WINDOW_PX) - minimum_filter(depth, EDGE_WINDOW_PX)) / depth
+    return lidar_support(sparse) & (span <= EDGE_RELATIVE_SPAN)
+
+
+def reject_untrusted(depth: np.ndarray, sigma: np.ndarray, sparse: np.ndarray) -> np.ndarray:
+    """sigma with infinity where a completed pixel is not trusted: the map casts no ray there."""
+    return np.where(trusted_pixels(depth, sparse), sigma, np.float32(np.inf)).astype(np.float32)
 
 
 class ReconstructionPipeline:
@@ -129,7 +157,9 @@ class ReconstructionPipeline:
         sparses = [project_to_depth(points, invert(check_rigid(T_world_cam, "T_world_cam")) @ check_rigid(T_world_lidar, "T_world_lidar"),
                                     camera, max_range=self.map.config.max_range)
                    for _, camera, T_world_cam in views]
-        completions = self.completer.complete_batch([image for image, _, _ in views], sparses)
+        completions = [(depth, sigma if self.config.fuse_untrusted else reject_untrusted(depth, sigma, sparse))
+                       for (depth, sigma), sparse in zip(self.completer.complete_batch([image for image, _, _ in views], sparses),
+                                                         sparses)]
         for (_, camera, T_world_cam), (depth, sigma) in zip(views, completions):
             self.fuse_completion(depth, sigma, camera, T_world_cam)
         return [(sparse, depth, sigma) for sparse, (depth, sigma) in zip(sparses, completions)]

@@ -236,6 +236,7 @@ def test_completion_node_batches_the_cameras_of_a_stamp_and_counts_what_it_drops
     from depth_completion_ros.msgs import RclpyTypes, array_to_image, image_to_array
     from depth_completion_ros.nodes.common import RELAY_QOS
     from depth_completion_ros.nodes.depth_completion import DepthCompletion
+    from depth_completion_ros.pipeline import trusted_pixels
 
     types = RclpyTypes()
     node = DepthCompletion(context=ros, parameter_overrides=[Parameter("camera_namespaces", value=["/a", "/b"]),
@@ -260,7 +261,10 @@ def test_completion_node_batches_the_cameras_of_a_stamp_and_counts_what_it_drops
         expected_depth, expected_sigma = DepthCompleter("default", device="cpu").complete(image, sparse)
         assert depth.shape == (48, 64) and np.all(sigma > 0)
         np.testing.assert_allclose(depth, expected_depth, rtol=1e-4, atol=1e-4)
-        np.testing.assert_allclose(sigma, expected_sigma, rtol=1e-4, atol=1e-4)
+        # Where the completion is not trusted (extrapolated, or on a depth edge), sigma is infinite.
+        trusted = trusted_pixels(expected_depth, sparse)
+        assert 0 < trusted.sum() < trusted.size and np.all(np.isinf(sigma[~trusted]))
+        np.testing.assert_allclose(sigma[trusted], expected_sigma[trusted], rtol=1e-4, atol=1e-4)
         assert node.diagnostics.counts["completed"] == 2 and outs[("/a", "depth")][0].header.stamp.sec == T0 // 10**9
 
         # A burst faster than the network: the newest is completed, the rest dropped and counted.
@@ -353,7 +357,7 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
             core.fuse_completion(depth, sigma, camera, moving_pose(image_ns) @ front_extrinsics())
         spin_until(executor, lambda: len(integrated) == 1)
         assert integrated[0].frame_id == "map" and integrated[0].stamp.nanosec == 100 * MS
-        assert counts["views_fused"] == (0 if input_kind == "raw16" else 1)
+        assert counts["views_fused"] + counts["views_projected"] == (0 if input_kind == "raw16" else 1)
         np.testing.assert_array_equal(node.pipeline.map.occupied_voxels(), core.map.occupied_voxels())
         assert counts["map_mb"] == round(core.map.memory_bytes() / 1e6) and counts["map_version"] == 1
 

@@ -14,7 +14,7 @@ from depth_completion_ros.mapping import MapConfig, OccupancyMap
 from depth_completion_ros.pipeline import PipelineConfig, ReconstructionPipeline
 from depth_completion_ros.sensors.camera import PinholeCamera
 from depth_completion_ros.sensors.lidar import OS1_64
-from depth_completion_ros.sensors.projection import project_to_depth
+from depth_completion_ros.sensors.projection import lidar_support, project_to_depth
 from depth_completion_ros.sensors.se3 import invert
 from depth_completion_ros.sensors.sigma import linear_sigma
 
@@ -106,51 +106,68 @@ def test_band_index_and_band_stats_against_counts_by_hand():
     assert r["0-5 m"]["share_pct"] == pytest.approx(40.0)
 
 
-def test_calibration_recovers_a_known_error_spread_per_band_and_keeps_the_ranking():
-    """Gaussian errors whose spread is k times the predicted sigma, with k a different value per band
-    and growing with sigma in the far band: the fit must size sigma to the true spread."""
-    rng = np.random.default_rng(3)
-    n = 400_000
-    depth = rng.uniform(0.5, 45.0, n)
-    sigma = rng.uniform(0.05, 1.5, n)
+def synthetic_pixels(rng, n=400_000):
+    """Gaussian errors whose spread is k times the predicted sigma: k a different value per band, growing
+    with sigma in the far band, and three times larger where the lidar does not bracket the pixel."""
+    depth, sigma = rng.uniform(0.5, 45.0, n), rng.uniform(0.05, 1.5, n)
+    bracketed = rng.random(n) < 0.7
     k = np.choose(band_index(depth), [0.2, 0.4, 0.8, 1.0]) * np.where(band_index(depth) == 3, 1 + sigma, 1)
-    error = rng.normal(0, 1, n) * k * sigma
-    calibration = fit_calibration(depth, sigma, error, fitted_on="synthetic")
-    # On fresh pixels from the same law, 68.3 / 95.4 / 99.7 % lie within 1 / 2 / 3 calibrated sigma per band.
-    depth2 = rng.uniform(0.5, 45.0, n)
-    sigma2 = rng.uniform(0.05, 1.5, n)
-    k2 = np.choose(band_index(depth2), [0.2, 0.4, 0.8, 1.0]) * np.where(band_index(depth2) == 3, 1 + sigma2, 1)
-    error2 = rng.normal(0, 1, n) * k2 * sigma2
-    calibrated = calibration.apply(depth2, sigma2)
-    stats = BandStats(max_range=50.0)
-    stats.add(depth2, calibrated, error2)
-    for band, r in stats.result().items():
-        assert r["within_1sigma"] == pytest.approx(68.3, abs=1.5), band
-        assert r["within_2sigma"] == pytest.approx(95.4, abs=1.5), band
+    k *= np.where(bracketed, 1.0, 3.0)
+    return depth, sigma, bracketed, k, rng.normal(0, 1, n) * k * sigma
+
+
+def test_calibration_recovers_a_known_error_spread_per_band_and_support_and_keeps_the_ranking():
+    rng = np.random.default_rng(3)
+    depth, sigma, bracketed, _, error = synthetic_pixels(rng)
+    calibration = fit_calibration(depth, sigma, error, bracketed, fitted_on="synthetic")
+    # On fresh pixels from the same law, 68.3 / 95.4 % lie within 1 / 2 calibrated sigma per band and support.
+    depth2, sigma2, bracketed2, k2, error2 = synthetic_pixels(rng)
+    calibrated = calibration.apply(depth2, sigma2, bracketed2)
+    for support in (bracketed2, ~bracketed2):
+        stats = BandStats(max_range=50.0)
+        stats.add(depth2[support], calibrated[support], error2[support])
+        for band, r in stats.result().items():
+            assert r["within_1sigma"] == pytest.approx(68.3, abs=1.5), band
+            assert r["within_2sigma"] == pytest.approx(95.4, abs=1.5), band
     # The true sigma is k * sigma: the calibrated one follows it (bins are wide at the ends).
     mid = (sigma2 > 0.3) & (sigma2 < 1.2)
     np.testing.assert_allclose(np.median(calibrated[mid] / (k2[mid] * sigma2[mid])), norm.ppf(0.5 + 0.6827 / 2), rtol=0.05)
-    for b in range(4):  # monotone within a band
-        sel = band_index(depth2) == b
+    for b in range(4):  # monotone within a group
+        sel = (band_index(depth2) == b) & bracketed2
         order = np.argsort(sigma2[sel])
         assert np.all(np.diff(calibrated[sel][order]) >= -1e-6)
     assert SigmaCalibration.from_dict(json.loads(json.dumps(calibration.to_dict()))) == calibration
 
 
+def test_lidar_support_brackets_the_pixels_between_two_returns_of_their_column():
+    sparse = np.zeros((7, 12), np.float32)
+    sparse[1, 0] = 3.0  # a return at row 1 and one at row 5, both in column 0
+    sparse[5, 0] = 3.5
+    sparse[2, 11] = 9.0  # one return only: it brackets its own row alone
+    support = lidar_support(sparse, reach=2)
+    expected = np.zeros((7, 12), bool)
+    expected[1:6, 0:3] = True  # rows 1-5, columns within 2 of column 0
+    expected[2, 9:12] = True
+    np.testing.assert_array_equal(support, expected)
+    np.testing.assert_array_equal(lidar_support(np.stack([sparse, sparse]), reach=2), np.stack([expected, expected]))
+
+
 def test_a_malformed_calibration_is_refused_naming_what_is_wrong():
     with pytest.raises(ValueError, match="increase"):
-        SigmaCalibration((0.0, 5.0), ((0.2, 0.1),), ((0.1, 0.2),), 0.68, "x")
-    with pytest.raises(ValueError, match="one knot list per band"):
+        SigmaCalibration((0.0, 5.0), ((0.2, 0.1), (0.1,)), ((0.1, 0.2), (0.1,)), 0.68, "x")
+    with pytest.raises(ValueError, match="one knot list per band and support"):
         SigmaCalibration((0.0, 5.0, 10.0), ((0.1,),), ((0.1,),), 0.68, "x")
     with pytest.raises(ValueError, match="malformed sigma calibration"):
         SigmaCalibration.from_dict({"band_edges": [0, 5]})
     with pytest.raises(ValueError, match="at least 200"):
-        fit_calibration(np.ones(10), np.ones(10), np.ones(10), "x")
+        fit_calibration(np.ones(10), np.ones(10), np.ones(10), np.ones(10, bool), "x")
+    with pytest.raises(ValueError, match="support mask"):
+        SigmaCalibration((0.0, 5.0), ((0.1,), (0.1,)), ((0.1,), (0.2,)), 0.68, "x").apply(np.ones(3), np.ones(3), np.ones(2))
 
 
 def test_the_checkpoints_calibration_is_applied_to_every_runtimes_sigma(tmp_path, torch_one_thread):
     ckpt = read_checkpoint(resolve_checkpoint("default"))
-    half = SigmaCalibration((0.0, 50.0), ((1.0,),), ((0.5,),), 0.6827, "a constant half, for the test")
+    half = SigmaCalibration((0.0, 50.0), ((1.0,), (1.0,)), ((0.5,), (0.5,)), 0.6827, "a constant half, for the test")
     ckpt["sigma_calibration"] = half.to_dict()
     write_checkpoint(tmp_path / "half.pt", ckpt)
     image = np.tile(np.linspace(20, 220, 64, dtype=np.uint8), (48, 1))

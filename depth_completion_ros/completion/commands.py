@@ -87,7 +87,9 @@ def register(subparsers) -> None:
     p = subparsers.add_parser(
         "calibrate-sigma", help="fit a network's sigma calibration on validation data and store it with the checkpoint",
         description="Complete every validation frame with the raw sigma, fit per band of predicted depth (0-5, 5-10, "
-        "10-20, 20-50 m) a monotone map from predicted sigma to the LEVEL quantile of |error|, and write the checkpoint "
+        "10-20, 20-50 m) and per lidar support (pixels between two kept returns of their column, and the others, "
+        "which the network extrapolates) a monotone map from predicted sigma to the LEVEL quantile of |error|, and "
+        "write the checkpoint "
         "with it to OUT. DepthCompleter applies it on every runtime. Fit on validation frames only, never on test data.",
     )
     p.add_argument("--model", required=True, help="checkpoint path, default or kitti")
@@ -206,6 +208,7 @@ def run_calibrate_sigma(args) -> int:
     import numpy as np
     from tqdm import tqdm
 
+    from ..sensors.projection import lidar_support
     from .calibration import BandStats, fit_calibration
     from .checkpoint import read_checkpoint, write_checkpoint
     from .inference import DepthCompleter, resolve_checkpoint
@@ -219,17 +222,17 @@ def run_calibrate_sigma(args) -> int:
         image, sparse, gt = frames.frame(i)
         depth, sigma = completer.complete(image, sparse)
         scored = DepthMetrics().scored(gt) & (depth <= 50.0)
-        d, s, e = depth[scored], sigma[scored], depth[scored] - gt[scored]
+        d, s, e, b = depth[scored], sigma[scored], depth[scored] - gt[scored], lidar_support(sparse)[scored]
         pick = rng.choice(d.size, per_frame, replace=False) if d.size > per_frame else slice(None)
-        pooled.append((d[pick], s[pick], e[pick]))
+        pooled.append((d[pick], s[pick], e[pick], b[pick]))
     if not pooled:
         raise ValueError(f"no frames in {args.kitti or args.data}")
-    depth, sigma, error = (np.concatenate(parts) for parts in zip(*pooled))
+    depth, sigma, error, bracketed = (np.concatenate(parts) for parts in zip(*pooled))
     source = f"{args.kitti or args.data} (gt {'kitti_48_rings' if args.kitti else args.gt}, {len(frames)} frames)"
-    calibration = fit_calibration(depth, sigma, error, fitted_on=source, level=args.level)
+    calibration = fit_calibration(depth, sigma, error, bracketed, fitted_on=source, level=args.level)
     before, after = BandStats(), BandStats()
     before.add(depth, sigma, error)
-    after.add(depth, calibration.apply(depth, sigma), error)
+    after.add(depth, calibration.apply(depth, sigma, bracketed), error)
     print_band_table(f"{args.model} on {source}, raw sigma", before.result())
     print_band_table("calibrated (in-sample)", after.result())
     ckpt = read_checkpoint(resolve_checkpoint(args.model))

@@ -20,6 +20,9 @@ def register(sub: argparse._SubParsersAction):
     p.add_argument("--cameras", default="front", help="front | left | right | all")
     p.add_argument("--model", default="default", help="checkpoint, default, kitti, or a baseline: linear, ipbasic, prior")
     p.add_argument("--rho", type=float, default=2.0, help="reject completed pixels with sigma > rho * sigma(d)")
+    p.add_argument("--fuse-untrusted", action="store_true",
+                   help="also fuse completed pixels that no kept return above and below brackets, and those on depth "
+                        "edges (default: rejected, see pipeline.py)")
     p.add_argument("--calibration", type=Path, help="calibration.yaml (default BAG/ground_truth)")
     p.add_argument("--until", type=float, help="integrate only the first UNTIL seconds of scans (the map so far)")
     p.add_argument("--poses", type=Path, help="NCD registered_poses.csv to take lidar poses from instead of the "
@@ -47,7 +50,8 @@ def _map(args) -> int:
     from .mapping_run import build_map
 
     summary = build_map(args.bag, args.out, args.input, args.cameras, args.model, args.rho, args.calibration,
-                        until_s=args.until, backend=args.backend, poses=args.poses)
+                        until_s=args.until, backend=args.backend, poses=args.poses,
+                        fuse_untrusted=args.fuse_untrusted)
     print(json.dumps({k: summary[k] for k in ("scans", "camera_frames", "free_volume_m3", "occupied_volume_m3", "memory_mb")}))
     print(f"wrote {args.out}/map.npz, mesh.ply, summary.json")
     return 0

@@ -27,7 +27,7 @@ from pathlib import Path
 from ..machine import usable_cpus
 
 RHOS = (1.0, 1.5, 2.0, 3.0, 4.0, 1000.0)  # 1000: no rejection (rho must stay finite in MapConfig)
-HELD_OUT_BAG = ["--rig", "maths3cam", "--seed", "201", "--duration", "40", "--camera-rate", "5"]
+HELD_OUT_BAG = ["--rig", "maths3cam", "--seed", "205", "--duration", "40", "--camera-rate", "5"]
 CAMPUS_TEST = ["--rig", "ncd", "--seeds", "100", "--samples", "48"]  # the Makefile's test split
 KITTI_TEST_FRAMES = "30-39"  # frames 0-19 trained the real uncertainty stage, 20-29 chose it
 PAPER_MAPS = {  # Table II as the paper measures it: depth images in the cameras' view
@@ -60,7 +60,7 @@ def register(sub):
     p.add_argument("--out", type=Path, default=Path("reports"), help="experiments.md, experiments.json and figures")
     p.add_argument("--work", type=Path, default=Path("runs/experiments"),
                    help="maps, metrics and logs of every step (a step whose output is here is not run again)")
-    p.add_argument("--bag", type=Path, default=Path("bags/experiments_heldout201"),
+    p.add_argument("--bag", type=Path, default=Path("bags/experiments_heldout205"),
                    help="the held-out campus bag (simulated if missing)")
     p.add_argument("--campus-test", type=Path, default=Path("data/campus_test"), help="made if missing")
     p.add_argument("--kitti", type=Path, default=Path("../shared/kitti_raw_sample"), help="real KITTI (skipped if absent)")
@@ -329,7 +329,8 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
              f"run took {took_s / 60:.0f} min, reusing every step whose output was already in `{args.work}` (each step's "
              f"own log, with its time, is in `{args.work / 'logs'}`). Machine: {m['cpu']}, {m['cores']} cores, "
              f"{m['memory_gb']} GiB, Python {m['python']}, {m['gpu']}.\n\nHeld-out data: the campus bag `{args.bag}` "
-             f"(`dcr simulate {shlex.join(HELD_OUT_BAG)}`; seed 201 was never used for training, tuning or tests), the campus "
+             f"(`dcr simulate {shlex.join(HELD_OUT_BAG)}`; seed 205 was never used for training, tuning, choosing or tests; seed 201, the held-out bag before, "
+             f"was looked at once while the sigma calibration's first rule was made, so it is not used here), the campus "
              f"test world (seed 100, `dcr dataset {shlex.join(CAMPUS_TEST)}`) and the real KITTI frames {KITTI_TEST_FRAMES} "
              "(16 rings in, the other 48 scored; the real uncertainty stage trained on frames 0-19, and it and the sigma "
              "calibration were chosen or fitted on 20-29). The default model's sigma calibration was fitted on the campus "

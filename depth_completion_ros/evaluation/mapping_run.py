@@ -21,7 +21,8 @@ SCAN_RATE_HZ = 10.0  # the Ouster and Velodyne spin rate of NCD, KITTI and the s
 
 def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", model: str = "default",
               rho: float = 2.0, calibration: Path | None = None, map_config: MapConfig | None = None,
-              until_s: float | None = None, backend: str = "auto", poses: Path | None = None) -> dict:
+              until_s: float | None = None, backend: str = "auto", poses: Path | None = None,
+              fuse_untrusted: bool = False) -> dict:
     """Integrate every selected frame of `bag` (up to `until_s` seconds after its first scan) and write
     OUT/map.npz, OUT/mesh.ply and OUT/summary.json. Lidar poses come from the bag's odometry topic,
     or from `poses`, an NCD registered_poses.csv (the real Newer College bags carry no odometry)."""
@@ -30,7 +31,7 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     selected = calib.cameras if cameras == "all" else [c for c in calib.cameras if c.name == cameras]
     if not selected:
         raise ValueError(f"no camera {cameras!r} in the calibration (have {[c.name for c in calib.cameras]})")
-    config = PipelineConfig(input=input_kind)
+    config = PipelineConfig(input=input_kind, fuse_untrusted=fuse_untrusted)
     completer, gate = None, None
     if config.completes:
         from ..completion.inference import make_completer
@@ -82,7 +83,7 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     summary = {
         "bag": str(bag), "poses": str(poses) if poses else calib.odometry_topic, "input": input_kind, "cameras": [c.name for c in selected] if pipeline.uses_cameras else [],
         "model": model if config.completes else None,
-        "runtime": getattr(completer, "chosen", None), "rho": rho, "until_s": until_s, "scans": frames,
+        "runtime": getattr(completer, "chosen", None), "rho": rho, "fuse_untrusted": fuse_untrusted, "until_s": until_s, "scans": frames,
         "camera_frames": timings["camera_frames"], "loop_s": loop_s,
         "mean_scan_s": float(np.mean(timings["scan_s"])),
         "mean_camera_s": float(np.mean(timings["camera_s"])) if timings["camera_s"] else None,

@@ -97,16 +97,19 @@ class ScanAssembler:
 
     A scan is ready, oldest first, once every camera has either sent its view or sent a view newer
     than the scan (the completion node skipped it to keep up), and the poses reach every stamp it
-    needs; after `timeout_s`, or when more than `max_pending` scans wait behind it, it goes with what
-    it has (a scan is never held back for a camera that cannot keep up). Views that arrive before
-    their scan wait in a short per-camera queue; views for a scan already handed out are late and are
-    counted by the caller.
+    needs; once its pose is known and `timeout_s` is up (0: at once), or when more than `max_pending`
+    scans wait behind it, it goes with what it has (a scan is never held back for a camera that cannot
+    keep up). A scan whose pose does not come goes after `pose_timeout_s` (or `timeout_s` if longer),
+    for the caller to report. Views that arrive before their scan wait in a short per-camera queue;
+    views for a scan already handed out are late: the caller fuses them on their own.
     """
 
-    def __init__(self, cameras: list[str], slop_s: float, timeout_s: float, max_pending: int = 10):
+    def __init__(self, cameras: list[str], slop_s: float, timeout_s: float, max_pending: int = 10,
+                 pose_timeout_s: float = 1.0):
         self.cameras = list(cameras)
         self.slop_ns = round(slop_s * 1e9)
         self.timeout_s = timeout_s
+        self.pose_timeout_s = pose_timeout_s
         self.pending: deque[PendingScan] = deque()
         self.early = {c: deque(maxlen=max_pending) for c in self.cameras}
         self.newest_view_ns = {c: None for c in self.cameras}
@@ -163,9 +166,14 @@ class ScanAssembler:
         ready = []
         while self.pending:
             frame = self.pending[0]
-            timed_out = now_s - frame.arrived_s >= self.timeout_s or len(self.pending) > self.max_pending
-            posed = all(poses_cover(s) for s in (frame.stamp_ns, *(s for s, _ in frame.views.values())))
-            if not timed_out and not (self._settled(frame) and posed):
+            waited = now_s - frame.arrived_s
+            crowded = len(self.pending) > self.max_pending
+            scan_posed = poses_cover(frame.stamp_ns)
+            views_posed = all(poses_cover(s) for s, _ in frame.views.values())
+            # With its pose: once its views are in, or the camera timeout is up (0: at once). Without
+            # it: once both timeouts are up, to be reported as having no pose.
+            due = scan_posed and ((self._settled(frame) and views_posed) or waited >= self.timeout_s)
+            if not (due or crowded or waited >= max(self.timeout_s, self.pose_timeout_s)):
                 break
             ready.append(self.pending.popleft())
             self.last_out_ns = frame.stamp_ns

@@ -142,6 +142,7 @@ def realtime(args) -> dict:
     span = t_end - t_start
     in_span = [t for t in listener.integrated_at if t_start <= t <= t_end]
     d = listener.numbers()
+    mapper = d.get("occupancy_mapper", {})
     return {
         "bag": str(args.bag), "input": args.input, "rate": args.rate, "minutes": args.minutes,
         "memory_window_s": [round(t_start - launched), round(t_end - launched)],
@@ -160,7 +161,13 @@ def realtime(args) -> dict:
         "completion_completed": d.get("depth_completion", {}).get("completed", 0),
         "mapper_scans_dropped": d.get("occupancy_mapper", {}).get("scans_dropped", 0),
         "mapper_scans_without_cameras": d.get("occupancy_mapper", {}).get("scans_without_cameras", 0),
-        "mapper_views_late": d.get("occupancy_mapper", {}).get("views_late", 0),
-        "mapper_views_fused": d.get("occupancy_mapper", {}).get("views_fused", 0),
+        "mapper_views_fused_alone": mapper.get("views_fused_alone", 0),
+        "mapper_views_too_old": mapper.get("views_too_old", 0),
+        "mapper_views_fused": mapper.get("views_fused", 0),
+        # Views fused per second by camera in the window, and their lag behind the newest scan (sensor time).
+        "views_fused_per_s_by_camera": {k.removeprefix("views_fused_"): round((v - d_start.get("occupancy_mapper", {}).get(k, 0)) / span, 2)
+                                        for k, v in mapper.items() if k.startswith("views_fused_") and k != "views_fused_alone"},
+        "view_lag_ms_mean": round(mapper.get("view_lag_ms_total", 0) / mapper["views_fused"]) if mapper.get("views_fused") else None,
+        "view_lag_ms_max": mapper.get("view_lag_ms_max"),
         "mapper_scans_fused": d.get("occupancy_mapper", {}).get("scans_fused", 0),
     }

@@ -49,6 +49,8 @@ RIG_PARAMETERS = {  # name: (default, description)
     "every_nth_scan": (2, "scans integrated: every n-th (10 Hz lidar -> the paper's 5 Hz)"),
     "sync_slop": (0.05, "seconds: images and scans match when their stamps differ by less"),
     "max_range": (50.0, "metres: only depth within this range is projected and integrated"),
+    "fuse_untrusted": (False, "fuse completed depth the lidar does not bracket or on depth edges too (else its "
+                              "sigma is infinite there and the map rejects it)"),
 }
 
 

@@ -3,7 +3,9 @@
 Pairs `<ns>/image_sync` with `<ns>/sparse_depth` by exact stamp and completes the cameras of one
 stamp in one batch with the network (the bundled `default` unless `model` names a checkpoint) or a
 baseline (`linear`, `ipbasic`), publishing `<ns>/depth` and `<ns>/depth_uncertainty` (32FC1,
-metres; sigma). Each camera holds only its newest pair: when pairs come faster than the network
+metres; sigma). Unless `fuse_untrusted`, sigma is infinite where the completion is not trusted:
+pixels the lidar does not bracket and pixels on depth edges (pipeline.reject_untrusted, as `dcr map`
+does), so the map rejects them. Each camera holds only its newest pair: when pairs come faster than the network
 completes them, the older ones are dropped and counted, so no queue grows.
 """
 
@@ -17,6 +19,7 @@ from sensor_msgs.msg import Image
 
 from ..msgs import RclpyTypes, array_to_image, image_to_array, stamp_to_ns
 from ..msgs.sync import ExactPairs
+from ..pipeline import reject_untrusted
 from .common import RELAY_QOS, RIG_PARAMETERS, Diagnostics, declare_parameters, spin
 
 PARAMETERS = {
@@ -26,6 +29,7 @@ PARAMETERS = {
     "precision": ("auto", "network precision: auto | float32 | bfloat16"),
     "backend": ("auto", "network runtime: auto (the fastest measured here that matches torch) | torch | onnxruntime | openvino"),
     "batch_wait": (0.5, "seconds to wait for the other cameras of a stamp before completing without them"),
+    "fuse_untrusted": RIG_PARAMETERS["fuse_untrusted"],
 }
 PAIR_BUFFER = 10  # unmatched images or sparse depths kept per camera while their partner is on its way
 
@@ -107,7 +111,9 @@ class DepthCompletion(Node):
                 continue
             if not self.context.ok():
                 return
-            for (ns, (stamp, image_msg, *_)), (depth, sigma) in zip(batch, results):
+            for (ns, (stamp, image_msg, _, sparse, _)), (depth, sigma) in zip(batch, results):
+                if not self.p["fuse_untrusted"]:
+                    sigma = reject_untrusted(depth, sigma, sparse)
                 frame = image_msg.header.frame_id
                 depth_pub, sigma_pub = self.publishers_[ns]
                 depth_pub.publish(array_to_image(depth, "32FC1", frame, stamp, self.types))

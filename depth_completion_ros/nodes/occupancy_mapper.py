@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import threading
 import time
+from collections import deque
 from pathlib import Path
 
 import numpy as np
@@ -61,7 +62,10 @@ PARAMETERS = {
     "publish_period": (1.0, "seconds between map publications (when the map changed)"),
     "publish_free_cells": (False, "also publish free_cells_vis_array"),
     "colour_by_height": (True, "colour the markers by height (else one colour)"),
-    "camera_timeout": (5.0, "seconds a scan waits for its cameras' completed depth before fusing without it"),
+    "camera_timeout": (0.0, "seconds a scan waits for its cameras' completed depth (0: every scan is fused as soon "
+                            "as its pose is known and each view when it comes; lockstep sets lockstep_timeout, so a "
+                            "scan and its views are fused together as dcr map does)"),
+    "max_view_age": (1.0, "seconds of sensor time a completed view may lag the newest scan and still be fused"),
     "map_dir": ("map", "folder ~/save_map writes map.npz and mesh.ply into"),
     "body_radius": (BODY_RADIUS_M, "metres: the ball around the lidar the robot's body fills, fused free with every "
                                    "360-degree scan so the robot's own pose can start a plan (0: off)"),
@@ -99,6 +103,7 @@ class OccupancyMapper(Node):
         self.assembler = ScanAssembler(self.view_namespaces, p["sync_slop"], p["camera_timeout"])
         self.cameras = {}
         self.pairs = {ns: ExactPairs() for ns in self.view_namespaces}  # depth + depth_uncertainty
+        self.loose_views: deque = deque()  # (ns, stamp, (depth, sigma, camera)) that came after their scan went
         self.last_scan_ns: int | None = None
         self.last_fused_ns: int | None = self.pipeline.map.meta.get("last_scan_ns")  # saved with the map
         self.resume_after_ns = self.last_fused_ns  # scans up to here are in the loaded map already
@@ -243,7 +248,7 @@ class OccupancyMapper(Node):
                 self.diagnostics.malformed("depth", why)
                 return
             if not self.assembler.add_view(ns, stamp, (depth, sigma, camera)):
-                self.diagnostics.count("views_late")
+                self.loose_views.append((ns, stamp, (depth, sigma, camera)))
             self.lock.notify()
 
     # ------------------------------------------------------------------ fusion (worker thread)
@@ -254,10 +259,13 @@ class OccupancyMapper(Node):
         while self.running:
             with self.lock:
                 frames = self.assembler.pop_ready(self.poses.covers, time.monotonic())
-                if not frames:
+                views = self.posed_loose_views()
+                if not frames and not views:
                     self.lock.wait(timeout=0.05)
                     continue
                 posed = [self.pose_frame(frame) for frame in frames]
+            for ns, stamp, view, T_world_cam in views:
+                self.fuse_view(ns, stamp, view, T_world_cam)
             if len(frames) > MAX_BACKLOG_SCANS:
                 self.diagnostics.count("scans_dropped", len(frames) - MAX_BACKLOG_SCANS)
                 frames, posed = frames[-MAX_BACKLOG_SCANS:], posed[-MAX_BACKLOG_SCANS:]
@@ -271,6 +279,41 @@ class OccupancyMapper(Node):
                     self.diagnostics.count("views_skipped_behind", len(T_world_cams))
                     T_world_cams = {}
                 self.fuse(frame, T_world_lidar, T_world_cams)
+
+    def posed_loose_views(self) -> list:
+        """The views that came after their scan and whose pose is now known, with it; those lagging the
+        newest scan by more than max_view_age are dropped and counted (caller holds the lock)."""
+        out, waiting = [], deque()
+        for ns, stamp, view in self.loose_views:
+            if self.last_scan_ns is not None and self.last_scan_ns - stamp > self.p["max_view_age"] * 1e9:
+                self.diagnostics.count("views_too_old")
+            elif self.poses.covers(stamp):
+                out.append((ns, stamp, view, self.poses.at(stamp) @ self.T_lidar_cam[ns]))
+            else:
+                waiting.append((ns, stamp, view))
+        self.loose_views = waiting
+        return out
+
+    def fuse_view(self, ns: str, stamp: int, view, T_world_cam):
+        """A completed view on its own, at its own stamp's pose."""
+        depth, sigma, camera = view
+        try:
+            with self.map_lock:
+                self.pipeline.fuse_completion(depth, sigma, camera, T_world_cam)
+                self.version += 1
+        except ValueError as exc:
+            self.diagnostics.malformed("view", exc)
+            return
+        self.count_view(ns, stamp)
+        self.diagnostics.count("views_fused_alone")
+
+    def count_view(self, ns: str, stamp: int):
+        """Views fused, per camera, and how far (sensor time) each lagged the newest scan when fused."""
+        self.diagnostics.count("views_fused")
+        self.diagnostics.count(f"views_fused{ns.replace('/', '_')}")
+        lag_ms = max(0, round(((self.last_scan_ns or stamp) - stamp) / 1e6))
+        self.diagnostics.count("view_lag_ms_total", lag_ms)
+        self.diagnostics.gauge("view_lag_ms_max", max(lag_ms, self.diagnostics.counts["view_lag_ms_max"]))
 
     def pose_frame(self, frame):
         """(T_world_lidar, {ns: T_world_cam}) of a frame, or None (counted) if the odometry misses it."""
@@ -304,11 +347,13 @@ class OccupancyMapper(Node):
             self.diagnostics.malformed("frame", exc)
             self.report_not_integrated(frame.stamp_ns, f"frame: {exc}")
             return
-        if self.view_namespaces and not T_world_cams:
+        if self.view_namespaces and not T_world_cams and self.p["camera_timeout"] > 0:
             self.report_not_integrated(frame.stamp_ns, f"no_camera: no completed depth on {', '.join(self.view_namespaces)} "
                                                        f"within camera_timeout ({self.p['camera_timeout']} s) of the scan")
         self.diagnostics.count("scans_fused")
-        self.diagnostics.count("views_fused", len(T_world_cams) + len(projected))
+        for ns in T_world_cams:
+            self.count_view(ns, frame.views[ns][0])
+        self.diagnostics.count("views_projected", len(projected))
         self.diagnostics.count("scans_without_cameras", int(bool(self.namespaces) and not (T_world_cams or projected)))
         self.diagnostics.latency(time.perf_counter() - t0)
         if self.context.ok():

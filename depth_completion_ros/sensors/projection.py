@@ -44,3 +44,20 @@ def project_to_depth(
     first[1:] = flat[1:] != flat[:-1]
     depth.reshape(-1)[flat[first]] = z[first]
     return depth
+
+
+SUPPORT_REACH_PX = 4  # columns either side in which a return brackets a pixel (16 rings leave ~3 px between returns)
+
+
+def lidar_support(sparse: np.ndarray, reach: int = SUPPORT_REACH_PX) -> np.ndarray:
+    """True where the sparse depth brackets a pixel: a return above and one below it in its column
+    (within `reach` columns either side). The network interpolates there and extrapolates elsewhere."""
+    from scipy.ndimage import maximum_filter1d
+
+    valid = np.asarray(sparse) > 0
+    if valid.ndim < 2:
+        raise ValueError(f"sparse depth must be H x W (or N x H x W), got shape {valid.shape}")
+    near = maximum_filter1d(valid, size=2 * reach + 1, axis=-1)
+    above = np.maximum.accumulate(near, axis=-2)
+    below = np.flip(np.maximum.accumulate(np.flip(near, axis=-2), axis=-2), axis=-2)
+    return above & below
