@@ -625,3 +625,30 @@ def test_the_robot_plans_from_where_it_stands_on_the_map_of_its_first_scans(ros,
         core.integrate_scan(*scan_arrays(array_to_cloud(crafted_scan(), "os1_lidar", T0 + t * MS, types)), moving_pose(T0 + t * MS))
     result = plan(core.map, moving_pose(T0 + 500 * MS)[:3, 3], moving_pose(T0 + 100 * MS)[:3, 3], iterations=800, start_tolerance=0.0)
     assert result.outcome == "invalid_start"
+
+
+def test_completion_node_keeps_to_its_target_rate_per_camera(ros, spin_until, torch_one_thread):
+    from rclpy.parameter import Parameter
+    from sensor_msgs.msg import Image
+
+    from depth_completion_ros.msgs import RclpyTypes, array_to_image
+    from depth_completion_ros.nodes.common import RELAY_QOS
+    from depth_completion_ros.nodes.depth_completion import DepthCompletion
+
+    types = RclpyTypes()
+    node = DepthCompletion(context=ros, parameter_overrides=[Parameter("camera_namespaces", value=["/a"]),
+                                                            Parameter("model", value="linear"), Parameter("target_rate", value=2.0)])
+    image = np.full((48, 64), 100, np.uint8)
+    sparse = np.zeros((48, 64), np.float32)
+    sparse[::4] = 5.0
+    with graph(ros, node) as (tester, executor):
+        pubs = {kind: tester.create_publisher(Image, f"/a/{kind}", RELAY_QOS) for kind in ("image_sync", "sparse_depth")}
+        depths = inbox(tester, Image, "/a/depth", RELAY_QOS)
+        spin_until(executor, lambda: all(p.get_subscription_count() for p in pubs.values()))
+        for t_ms in (0, 100, 300, 500, 600):  # at 2 Hz: 0 and 500 are completed, 100 and 300 skipped, 600 too
+            pubs["sparse_depth"].publish(array_to_image(sparse, "32FC1", "cam", T0 + t_ms * MS, types))
+            pubs["image_sync"].publish(array_to_image(image, "mono8", "cam", T0 + t_ms * MS, types))
+            spin_until(executor, lambda: node.diagnostics.counts["messages_in"] == 2 * (1 + (0, 100, 300, 500, 600).index(t_ms)))
+            spin_until(executor, lambda: not node.newest)
+        spin_until(executor, lambda: len(depths) == 2)
+        assert [d.header.stamp.nanosec for d in depths] == [0, 500 * MS] and node.diagnostics.counts["skipped_for_rate"] == 3

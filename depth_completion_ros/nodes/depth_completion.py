@@ -29,6 +29,8 @@ PARAMETERS = {
     "precision": ("auto", "network precision: auto | float32 | bfloat16"),
     "backend": ("auto", "network runtime: auto (the fastest measured here that matches torch) | torch | onnxruntime | openvino"),
     "batch_wait": (0.5, "seconds to wait for the other cameras of a stamp before completing without them"),
+    "target_rate": (0.0, "Hz per camera to complete at most (sensor time; 0: as fast as the CPU allows): the frames "
+                         "between are skipped and counted, leaving the CPU to the mapper"),
     "fuse_untrusted": RIG_PARAMETERS["fuse_untrusted"],
 }
 PAIR_BUFFER = 10  # unmatched images or sparse depths kept per camera while their partner is on its way
@@ -46,6 +48,7 @@ class DepthCompletion(Node):
         self.namespaces = list(self.p["camera_namespaces"])
         self.pairs = {ns: ExactPairs(PAIR_BUFFER) for ns in self.namespaces}  # image_sync + sparse_depth
         self.newest = {}  # ns -> (stamp, image msg, sparse array, arrived_s): the next pair to complete
+        self.last_completed_ns = {}  # ns -> stamp of the last pair taken for completion (for target_rate)
         self.condition = threading.Condition()
         self.running = True
         self.publishers_ = {ns: (self.create_publisher(Image, f"{ns}/depth", RELAY_QOS),
@@ -79,6 +82,10 @@ class DepthCompletion(Node):
             self.diagnostics.malformed("size", f"{ns}: image {image.shape} and sparse depth {sparse.shape} differ")
             return
         with self.condition:
+            last = self.last_completed_ns.get(ns)
+            if self.p["target_rate"] > 0 and last is not None and stamp > last and stamp - last < 1e9 / self.p["target_rate"]:
+                self.diagnostics.count("skipped_for_rate")
+                return
             if ns in self.newest:
                 self.diagnostics.count("dropped")
             self.newest[ns] = (stamp, image_msg, image, sparse, time.monotonic())
@@ -94,6 +101,8 @@ class DepthCompletion(Node):
                     waited = time.monotonic() - min(self.newest[ns][4] for ns in batch)
                     others_done = all(ns in self.newest for ns in self.namespaces)
                     if others_done or waited >= self.p["batch_wait"]:
+                        for ns in batch:
+                            self.last_completed_ns[ns] = stamp
                         return [(ns, self.newest.pop(ns)) for ns in batch]
                 self.condition.wait(timeout=0.05)
         return []
