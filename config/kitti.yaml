@@ -4,7 +4,7 @@
 # per node; anything left out takes the node's default (see `depth_completion_ros/nodes/*.py`).
 /**:
   ros__parameters:
-    input: completed              # raw16 | raw64 | completed (16 beams + completed camera depth)
+    input: completed              # 360°: raw16 | raw64 | completed (16 beams + completed depth); cameras only: sparse16 | sparse64 | completed_only
     lidar_topic: /kitti/velo/pointcloud
     odometry_topic: /ground_truth/odom
     map_frame: map

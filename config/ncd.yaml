@@ -5,7 +5,7 @@
 # Poses: NCD's registered_poses.csv, replayed as Odometry with `-p poses_csv:=PATH`.
 /**:
   ros__parameters:
-    input: completed              # raw16 | raw64 | completed (16 beams + completed camera depth)
+    input: completed              # 360°: raw16 | raw64 | completed (16 beams + completed depth); cameras only: sparse16 | sparse64 | completed_only
     lidar_topic: /os1_cloud_node/points
     odometry_topic: /ground_truth/odom
     map_frame: map
