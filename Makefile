@@ -97,7 +97,7 @@ runs/kitti_real_unc.pt: runs/kitti_unc.pt data/kitti_real_train/manifest.json da
 	$(TRAIN) --stage unc --init $< --data data/kitti_real_train --val data/kitti_real_val --gt depth64 --unc-loss laplace --batch-size 2 --crop 375x512 --epochs 48 --lr 1e-3 --lr-step 36 --out $@
 
 # Sigma calibrated on the validation splits only (campus seed 50; real KITTI frames 20-29): per band of
-# predicted depth, sigma is made the 68.3 % quantile of |error|, the share a Gaussian's 1 sigma holds.
+# predicted depth, sigma is made the 68.3 % quantile of |error| (what a Gaussian 1 sigma holds).
 runs/default_calibrated.pt: runs/default_unc.pt data/campus_val/manifest.json
 	$(DCR) calibrate-sigma --model $< --data data/campus_val --out $@ --json runs/default_calibration.json
 runs/kitti_calibrated.pt: runs/kitti_real_unc.pt data/kitti_real_val/manifest.json

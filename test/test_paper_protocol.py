@@ -11,7 +11,7 @@ from depth_completion_ros.completion.calibration import BandStats, SigmaCalibrat
 from depth_completion_ros.completion.checkpoint import read_checkpoint, write_checkpoint
 from depth_completion_ros.completion.inference import DepthCompleter, make_completer, resolve_checkpoint
 from depth_completion_ros.mapping import MapConfig, OccupancyMap
-from depth_completion_ros.pipeline import PipelineConfig, ReconstructionPipeline
+from depth_completion_ros.pipeline import PipelineConfig, ReconstructionPipeline, reject_untrusted, trusted_pixels
 from depth_completion_ros.sensors.camera import PinholeCamera
 from depth_completion_ros.sensors.lidar import OS1_64
 from depth_completion_ros.sensors.projection import lidar_support, project_to_depth
@@ -107,33 +107,30 @@ def test_band_index_and_band_stats_against_counts_by_hand():
 
 
 def synthetic_pixels(rng, n=400_000):
-    """Gaussian errors whose spread is k times the predicted sigma: k a different value per band, growing
-    with sigma in the far band, and three times larger where the lidar does not bracket the pixel."""
+    """Gaussian errors whose spread is k times the predicted sigma: k a different value per band, and
+    growing with sigma in the far band."""
     depth, sigma = rng.uniform(0.5, 45.0, n), rng.uniform(0.05, 1.5, n)
-    bracketed = rng.random(n) < 0.7
     k = np.choose(band_index(depth), [0.2, 0.4, 0.8, 1.0]) * np.where(band_index(depth) == 3, 1 + sigma, 1)
-    k *= np.where(bracketed, 1.0, 3.0)
-    return depth, sigma, bracketed, k, rng.normal(0, 1, n) * k * sigma
+    return depth, sigma, k, rng.normal(0, 1, n) * k * sigma
 
 
-def test_calibration_recovers_a_known_error_spread_per_band_and_support_and_keeps_the_ranking():
+def test_calibration_recovers_a_known_error_spread_per_band_and_keeps_the_ranking():
     rng = np.random.default_rng(3)
-    depth, sigma, bracketed, _, error = synthetic_pixels(rng)
-    calibration = fit_calibration(depth, sigma, error, bracketed, fitted_on="synthetic")
-    # On fresh pixels from the same law, 68.3 / 95.4 % lie within 1 / 2 calibrated sigma per band and support.
-    depth2, sigma2, bracketed2, k2, error2 = synthetic_pixels(rng)
-    calibrated = calibration.apply(depth2, sigma2, bracketed2)
-    for support in (bracketed2, ~bracketed2):
-        stats = BandStats(max_range=50.0)
-        stats.add(depth2[support], calibrated[support], error2[support])
-        for band, r in stats.result().items():
-            assert r["within_1sigma"] == pytest.approx(68.3, abs=1.5), band
-            assert r["within_2sigma"] == pytest.approx(95.4, abs=1.5), band
+    depth, sigma, _, error = synthetic_pixels(rng)
+    calibration = fit_calibration(depth, sigma, error, fitted_on="synthetic")
+    # On fresh pixels from the same law, 68.3 / 95.4 % lie within 1 / 2 calibrated sigma per band.
+    depth2, sigma2, k2, error2 = synthetic_pixels(rng)
+    calibrated = calibration.apply(depth2, sigma2)
+    stats = BandStats(max_range=50.0)
+    stats.add(depth2, calibrated, error2)
+    for band, r in stats.result().items():
+        assert r["within_1sigma"] == pytest.approx(68.3, abs=1.5), band
+        assert r["within_2sigma"] == pytest.approx(95.4, abs=1.5), band
     # The true sigma is k * sigma: the calibrated one follows it (bins are wide at the ends).
     mid = (sigma2 > 0.3) & (sigma2 < 1.2)
     np.testing.assert_allclose(np.median(calibrated[mid] / (k2[mid] * sigma2[mid])), norm.ppf(0.5 + 0.6827 / 2), rtol=0.05)
-    for b in range(4):  # monotone within a group
-        sel = (band_index(depth2) == b) & bracketed2
+    for b in range(4):  # monotone within a band
+        sel = band_index(depth2) == b
         order = np.argsort(sigma2[sel])
         assert np.all(np.diff(calibrated[sel][order]) >= -1e-6)
     assert SigmaCalibration.from_dict(json.loads(json.dumps(calibration.to_dict()))) == calibration
@@ -154,20 +151,34 @@ def test_lidar_support_brackets_the_pixels_between_two_returns_of_their_column()
 
 def test_a_malformed_calibration_is_refused_naming_what_is_wrong():
     with pytest.raises(ValueError, match="increase"):
-        SigmaCalibration((0.0, 5.0), ((0.2, 0.1), (0.1,)), ((0.1, 0.2), (0.1,)), 0.68, "x")
-    with pytest.raises(ValueError, match="one knot list per band and support"):
+        SigmaCalibration((0.0, 5.0), ((0.2, 0.1),), ((0.1, 0.2),), 0.68, "x")
+    with pytest.raises(ValueError, match="one knot list per band"):
         SigmaCalibration((0.0, 5.0, 10.0), ((0.1,),), ((0.1,),), 0.68, "x")
     with pytest.raises(ValueError, match="malformed sigma calibration"):
         SigmaCalibration.from_dict({"band_edges": [0, 5]})
     with pytest.raises(ValueError, match="at least 200"):
-        fit_calibration(np.ones(10), np.ones(10), np.ones(10), np.ones(10, bool), "x")
-    with pytest.raises(ValueError, match="support mask"):
-        SigmaCalibration((0.0, 5.0), ((0.1,), (0.1,)), ((0.1,), (0.2,)), 0.68, "x").apply(np.ones(3), np.ones(3), np.ones(2))
+        fit_calibration(np.ones(10), np.ones(10), np.ones(10), "x")
+
+
+def test_completed_pixels_are_trusted_between_the_rings_and_off_depth_edges():
+    sparse = np.zeros((12, 20), np.float32)
+    sparse[2, :] = 5.0  # two kept rings, at rows 2 and 9
+    sparse[9, :] = 5.0
+    depth = np.full((12, 20), 5.0, np.float32)
+    depth[:, 14:] = 9.0  # a depth edge between columns 13 and 14
+    trusted = trusted_pixels(depth, sparse)
+    expected = np.zeros((12, 20), bool)
+    expected[2:10, :] = True  # bracketed: rows 2-9
+    expected[:, 12:16] = False  # within 2 columns of the edge, the 5 x 5 window spans 5-9 m (80 %)
+    np.testing.assert_array_equal(trusted, expected)
+    sigma = np.full((12, 20), 0.1, np.float32)
+    rejected = reject_untrusted(depth, sigma, sparse)
+    assert np.all(np.isinf(rejected[~expected])) and np.all(rejected[expected] == np.float32(0.1))
 
 
 def test_the_checkpoints_calibration_is_applied_to_every_runtimes_sigma(tmp_path, torch_one_thread):
     ckpt = read_checkpoint(resolve_checkpoint("default"))
-    half = SigmaCalibration((0.0, 50.0), ((1.0,), (1.0,)), ((0.5,), (0.5,)), 0.6827, "a constant half, for the test")
+    half = SigmaCalibration((0.0, 50.0), ((1.0,),), ((0.5,),), 0.6827, "a constant half, for the test")
     ckpt["sigma_calibration"] = half.to_dict()
     write_checkpoint(tmp_path / "half.pt", ckpt)
     image = np.tile(np.linspace(20, 220, 64, dtype=np.uint8), (48, 1))

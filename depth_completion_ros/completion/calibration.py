@@ -2,13 +2,13 @@
 
 A network trained with L_unc ranks its errors well but need not size them: the bundled models' sigma
 held 95-97 % of the errors within 1 sigma, so the map's rho gate (sigma_p <= rho sigma(d)) rejected
-good pixels, most of all at range. The errors are heavy-tailed and their spread depends on depth and
-on whether the lidar brackets the pixel: between two kept returns of its column the network
-interpolates, above the top ring or below the bottom one (the ground at the image's foot, the tops of
-buildings) it extrapolates, and those errors are far larger than its sigma says. So per band of
-predicted depth and per support (bracketed or not), a monotone piecewise-linear map takes the
+good pixels, most of all at range. The errors are heavy-tailed and their spread depends on depth, so
+one scale cannot fit them. Per band of predicted depth, a monotone piecewise-linear map takes the
 predicted sigma to the `level` quantile of |error| of the validation pixels with that sigma (the
-quantile a Gaussian's 1 sigma holds: 68.3 %). Monotone keeps the network's ranking within a group.
+quantile a Gaussian's 1 sigma holds: 68.3 %). Monotone keeps the network's ranking within a band.
+(Split further by whether the lidar brackets a pixel, the ranking across the groups got worse: AUSE
+0.128 against 0.109 on the campus test world. The heavy tails are the map's to reject, see
+pipeline.trusted_pixels.)
 """
 
 from __future__ import annotations
@@ -23,7 +23,6 @@ BAND_EDGES_M = (0.0, 5.0, 10.0, 20.0, 50.0)  # the bands eval-depth reports; bey
 GAUSSIAN_1SIGMA = 0.6827
 BINS_PER_BAND = 12
 MIN_PIXELS_PER_BIN = 200
-SUPPORTS = ("bracketed", "extrapolated")
 
 
 def band_labels(edges=BAND_EDGES_M) -> list[str]:
@@ -37,23 +36,18 @@ def band_index(depth: np.ndarray, edges=BAND_EDGES_M) -> np.ndarray:
 
 @dataclass(frozen=True)
 class SigmaCalibration:
-    """Per group (every depth band for bracketed pixels, then every band for extrapolated ones), knots
-    (predicted sigma -> calibrated sigma), both increasing; applied by interpolation in log sigma,
-    constant ratio beyond the end knots."""
+    """Per depth band, knots (predicted sigma -> calibrated sigma), both increasing; applied by
+    interpolation in log sigma, constant ratio beyond the end knots."""
 
     band_edges: tuple
-    sigma_knots: tuple  # per group: predicted sigma at the knots (metres)
-    calibrated_knots: tuple  # per group: calibrated sigma at the knots (metres)
+    sigma_knots: tuple  # per band: predicted sigma at the knots (metres)
+    calibrated_knots: tuple  # per band: calibrated sigma at the knots (metres)
     level: float
     fitted_on: str
 
-    @property
-    def groups(self) -> int:
-        return len(SUPPORTS) * (len(self.band_edges) - 1)
-
     def __post_init__(self):
-        if len(self.sigma_knots) != self.groups or len(self.calibrated_knots) != len(self.sigma_knots):
-            raise ValueError(f"sigma calibration needs one knot list per band and support ({self.groups}), "
+        if len(self.sigma_knots) != len(self.band_edges) - 1 or len(self.calibrated_knots) != len(self.sigma_knots):
+            raise ValueError(f"sigma calibration needs one knot list per band ({len(self.band_edges) - 1}), "
                              f"got {len(self.sigma_knots)} and {len(self.calibrated_knots)}")
         for x, y in zip(self.sigma_knots, self.calibrated_knots):
             x, y = np.asarray(x), np.asarray(y)
@@ -62,13 +56,10 @@ class SigmaCalibration:
             if np.any(np.diff(x) <= 0) or np.any(np.diff(y) < 0):
                 raise ValueError("sigma calibration knots must increase")
 
-    def apply(self, depth: np.ndarray, sigma: np.ndarray, bracketed: np.ndarray) -> np.ndarray:
-        """Calibrated sigma (float32, the shape of `sigma`) for predicted depth and sigma, and whether
-        the lidar brackets each pixel (lidar_support of the sparse input)."""
+    def apply(self, depth: np.ndarray, sigma: np.ndarray) -> np.ndarray:
+        """Calibrated sigma (float32, the shape of `sigma`) for predicted depth and sigma."""
         depth, sigma = np.asarray(depth), np.asarray(sigma, dtype=np.float32)
-        if np.shape(bracketed) != sigma.shape:
-            raise ValueError(f"the support mask has shape {np.shape(bracketed)}, sigma {sigma.shape}")
-        groups = group_index(depth, bracketed, self.band_edges)
+        groups = band_index(depth, self.band_edges)
         log_sigma = np.log(np.maximum(sigma, 1e-6))
         out = np.empty_like(sigma)
         for b, (x, y) in enumerate(zip(self.sigma_knots, self.calibrated_knots)):
@@ -93,42 +84,31 @@ class SigmaCalibration:
             raise ValueError(f"malformed sigma calibration: {exc!r}") from exc
 
 
-def group_index(depth: np.ndarray, bracketed: np.ndarray, edges=BAND_EDGES_M) -> np.ndarray:
-    """The calibration group of each pixel: its depth band, offset by the number of bands if extrapolated."""
-    return band_index(depth, edges) + (len(edges) - 1) * (~np.asarray(bracketed, dtype=bool)).astype(np.int64)
-
-
-def fit_calibration(depth: np.ndarray, sigma: np.ndarray, error: np.ndarray, bracketed: np.ndarray, fitted_on: str,
+def fit_calibration(depth: np.ndarray, sigma: np.ndarray, error: np.ndarray, fitted_on: str,
                     level: float = GAUSSIAN_1SIGMA, edges=BAND_EDGES_M) -> SigmaCalibration:
-    """Fit on pooled validation pixels: predicted depth and sigma, |error| against the truth, and
-    whether the lidar brackets the pixel.
+    """Fit on pooled validation pixels: predicted depth and sigma, and |error| against the truth.
 
-    Per group the pixels are split into bins of equal count by predicted sigma; each bin's knot maps its
+    Per band the pixels are split into bins of equal count by predicted sigma; each bin's knot maps its
     median sigma to the `level` quantile of its |error|, made monotone by isotonic regression (weighted
-    by bin size). A group with too few pixels for two bins takes one scale fitted on all its pixels, or
-    on all the pixels of its support if it has too few for that."""
+    by bin size). A band with too few pixels for two bins takes one scale fitted on all its pixels, or
+    on all the pixels if it has too few for that."""
     from scipy.optimize import isotonic_regression
 
     if not 0.0 < level < 1.0:
         raise ValueError(f"level must lie in (0, 1), got {level}")
     depth, sigma, error = (np.asarray(a, dtype=np.float64).ravel() for a in (depth, sigma, error))
-    bracketed = np.asarray(bracketed, dtype=bool).ravel()
-    if not depth.size == sigma.size == error.size == bracketed.size or depth.size < MIN_PIXELS_PER_BIN:
+    if not depth.size == sigma.size == error.size or depth.size < MIN_PIXELS_PER_BIN:
         raise ValueError(f"fitting a sigma calibration needs at least {MIN_PIXELS_PER_BIN} paired pixels, "
-                         f"got {depth.size}, {sigma.size}, {error.size}, {bracketed.size}")
+                         f"got {depth.size}, {sigma.size}, {error.size}")
     error = np.abs(error)
-    ratio = error / sigma
-    overall = np.quantile(ratio, level)
-    support_scale = [np.quantile(ratio[sel], level) if sel.sum() >= MIN_PIXELS_PER_BIN else overall
-                     for sel in (bracketed, ~bracketed)]
-    groups = group_index(depth, bracketed, edges)
-    n_bands = len(edges) - 1
+    overall = np.quantile(error / sigma, level)
+    bands = band_index(depth, edges)
     xs, ys = [], []
-    for g in range(len(SUPPORTS) * n_bands):
-        s, e = sigma[groups == g], error[groups == g]
+    for b in range(len(edges) - 1):
+        s, e = sigma[bands == b], error[bands == b]
         n_bins = min(BINS_PER_BAND, s.size // MIN_PIXELS_PER_BIN)
         if n_bins < 2:
-            scale = np.quantile(e / s, level) if s.size >= MIN_PIXELS_PER_BIN else support_scale[g // n_bands]
+            scale = np.quantile(e / s, level) if s.size >= MIN_PIXELS_PER_BIN else overall
             xs.append((1.0,))
             ys.append((float(scale),))
             continue

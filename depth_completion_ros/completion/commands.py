@@ -26,6 +26,15 @@ def _size(text: str) -> tuple[int, int]:
     return _pair(text, "WxH")
 
 
+def frame_source_arguments(p, model_help: str, data_help: str) -> None:
+    """--model and the frames it is scored or fitted on: a dataset (with its truth) or the KITTI sample."""
+    p.add_argument("--model", required=True, help=model_help)
+    source = p.add_mutually_exclusive_group(required=True)
+    source.add_argument("--data", help=data_help)
+    source.add_argument("--kitti", help="KITTI raw sample directory: 16 rings in, the other 48 as truth")
+    p.add_argument("--gt", default="dense", choices=("dense", "accumulated", "depth64"), help="ground truth for --data")
+
+
 def register(subparsers) -> None:
     p = subparsers.add_parser(
         "train", help="train a depth-completion network (one stage)",
@@ -64,11 +73,8 @@ def register(subparsers) -> None:
         description="Score depth and uncertainty against ground truth within 80 m (sky scored apart) and "
         "write the metrics as JSON: rmse, mae (m), rel (%%), imae (1/km), delta_1_05/1_10/1_25 (%%), l_unc, ause.",
     )
-    p.add_argument("--model", required=True, help="checkpoint path, default, kitti, or a baseline: linear, ipbasic, prior")
-    source = p.add_mutually_exclusive_group(required=True)
-    source.add_argument("--data", help="dataset directory written by `dcr dataset`")
-    source.add_argument("--kitti", help="KITTI raw sample directory: 16 rings in, the other 48 scored")
-    p.add_argument("--gt", default="dense", choices=("dense", "accumulated", "depth64"), help="ground truth for --data")
+    frame_source_arguments(p, "checkpoint path, default, kitti, or a baseline: linear, ipbasic, prior",
+                           "dataset directory written by `dcr dataset`")
     p.add_argument("--json", required=True, help="metrics output file")
     p.add_argument("--save-predictions", help="directory for per-frame npz (depth, sigma, gt, sparse)")
     p.add_argument("--max-frames", type=int, help="score only the first N frames")
@@ -87,16 +93,11 @@ def register(subparsers) -> None:
     p = subparsers.add_parser(
         "calibrate-sigma", help="fit a network's sigma calibration on validation data and store it with the checkpoint",
         description="Complete every validation frame with the raw sigma, fit per band of predicted depth (0-5, 5-10, "
-        "10-20, 20-50 m) and per lidar support (pixels between two kept returns of their column, and the others, "
-        "which the network extrapolates) a monotone map from predicted sigma to the LEVEL quantile of |error|, and "
-        "write the checkpoint "
-        "with it to OUT. DepthCompleter applies it on every runtime. Fit on validation frames only, never on test data.",
+        "10-20, 20-50 m) a monotone map from predicted sigma to the LEVEL quantile of |error|, and "
+        "write the checkpoint with it to OUT. DepthCompleter applies it on every runtime. Fit on validation frames only, never on test data.",
     )
-    p.add_argument("--model", required=True, help="checkpoint path, default or kitti")
-    source = p.add_mutually_exclusive_group(required=True)
-    source.add_argument("--data", help="validation dataset directory written by `dcr dataset` or `dcr dataset-kitti`")
-    source.add_argument("--kitti", help="KITTI raw sample directory: 16 rings in, the other 48 as truth")
-    p.add_argument("--gt", default="dense", choices=("dense", "accumulated", "depth64"), help="ground truth for --data")
+    frame_source_arguments(p, "checkpoint path, default or kitti",
+                           "validation dataset directory written by `dcr dataset` or `dcr dataset-kitti`")
     p.add_argument("--level", type=float, default=0.6827,
                    help="the quantile of |error| that sigma is made to cover (default 0.6827: a Gaussian's 1 sigma)")
     p.add_argument("--out", required=True, help="checkpoint to write (the input's weights, with the calibration)")
@@ -208,7 +209,6 @@ def run_calibrate_sigma(args) -> int:
     import numpy as np
     from tqdm import tqdm
 
-    from ..sensors.projection import lidar_support
     from .calibration import BandStats, fit_calibration
     from .checkpoint import read_checkpoint, write_checkpoint
     from .inference import DepthCompleter, resolve_checkpoint
@@ -222,17 +222,17 @@ def run_calibrate_sigma(args) -> int:
         image, sparse, gt = frames.frame(i)
         depth, sigma = completer.complete(image, sparse)
         scored = DepthMetrics().scored(gt) & (depth <= 50.0)
-        d, s, e, b = depth[scored], sigma[scored], depth[scored] - gt[scored], lidar_support(sparse)[scored]
+        d, s, e = depth[scored], sigma[scored], depth[scored] - gt[scored]
         pick = rng.choice(d.size, per_frame, replace=False) if d.size > per_frame else slice(None)
-        pooled.append((d[pick], s[pick], e[pick], b[pick]))
+        pooled.append((d[pick], s[pick], e[pick]))
     if not pooled:
         raise ValueError(f"no frames in {args.kitti or args.data}")
-    depth, sigma, error, bracketed = (np.concatenate(parts) for parts in zip(*pooled))
+    depth, sigma, error = (np.concatenate(parts) for parts in zip(*pooled))
     source = f"{args.kitti or args.data} (gt {'kitti_48_rings' if args.kitti else args.gt}, {len(frames)} frames)"
-    calibration = fit_calibration(depth, sigma, error, bracketed, fitted_on=source, level=args.level)
+    calibration = fit_calibration(depth, sigma, error, fitted_on=source, level=args.level)
     before, after = BandStats(), BandStats()
     before.add(depth, sigma, error)
-    after.add(depth, calibration.apply(depth, sigma, bracketed), error)
+    after.add(depth, calibration.apply(depth, sigma), error)
     print_band_table(f"{args.model} on {source}, raw sigma", before.result())
     print_band_table("calibrated (in-sample)", after.result())
     ckpt = read_checkpoint(resolve_checkpoint(args.model))

@@ -11,7 +11,6 @@ from torch import nn
 from torch.nn.utils.fusion import fuse_conv_bn_eval
 
 from .baselines import IPBasic, LinearInterpolation
-from ..sensors.projection import lidar_support
 from .calibration import SigmaCalibration
 from .checkpoint import load_network
 from .inputs import check_frame
@@ -137,7 +136,7 @@ class DepthCompleter:
             sigma = torch.exp(0.5 * log_var)
         depth, sigma = depth[:, 0].float().cpu().numpy(), sigma[:, 0].float().cpu().numpy()
         if self.calibration is not None:
-            sigma = self.calibration.apply(depth, sigma, lidar_support(np.stack([sparse for _, sparse in frames])))
+            sigma = self.calibration.apply(depth, sigma)
         return list(zip(depth, sigma))
 
     @property
