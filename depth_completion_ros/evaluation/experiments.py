@@ -120,6 +120,7 @@ def run(args) -> int:
                                                   [*MAPS[ABLATED], "--rho", rho]) for rho in rhos}
     results["kitti_maps"] = kitti_maps(args, steps, work / "kitti_maps", rhos)
     results["planning"] = {key: plan_step(steps, gt, maps[key], work / "plan" / key, args.plan_runs) for key in MAPS}
+    results["passage_query"] = passage_coverage(gt, float(HELD_OUT_BAG[HELD_OUT_BAG.index("--duration") + 1]))
     if not args.skip_runtime:
         results["runtime"] = runtime(steps, args.bag, work, results["table_2"])
     results["claims"] = claims(results)
@@ -195,6 +196,16 @@ def kitti_maps(args, steps: Steps, work: Path, rhos: list[float]) -> dict:
             for name in runs if name != "raw64"}
 
 
+def passage_coverage(gt: Path, bag_duration_s: float) -> dict:
+    """When the trajectory passes the passage query's goal, against the bag's length: a goal the robot
+    reaches after the bag ends is seen by no map, so the planning experiment cannot tell them apart."""
+    import yaml
+
+    query = yaml.safe_load((gt / "planning_queries.yaml").read_text())["passage"]
+    return {"goal_time_s": float(query["goal_time_s"]), "bag_duration_s": bag_duration_s,
+            "goal_inside_bag": float(query["goal_time_s"]) <= bag_duration_s}
+
+
 def plan_step(steps: Steps, gt: Path, map_dir: Path, out: Path, runs: int) -> dict:
     report = read(steps.dcr(["plan", "--map", map_dir, "--query", "passage", "--gt", gt, "--z-band=-0.25,0.15",
                              "--runs", runs, "--json", f"{out}.json", "--plot", f"{out}.png"], Path(f"{out}.json"),
@@ -224,6 +235,10 @@ def claims(results: dict) -> list[dict]:
     """The paper's claims as the issues state them, each with the numbers that decide it: in the paper's
     protocol (depth images in the cameras' view), then the robot's 360-degree one."""
     t2, plan = results["table_2"], results["planning"]
+    passage = results["passage_query"]
+    unreached = "" if passage["goal_inside_bag"] else (f" (not measurable here: the robot reaches the goal "
+                                                       f"{passage['goal_time_s']:.1f} s in, after the {passage['bag_duration_s']:g} s "
+                                                       "bag ends, so no map knows it)")
     free = {k: r["correct_free_m3"] for k, r in t2.items()}
     c3 = t2["completed_only_3cam"]
     out = [
@@ -240,8 +255,9 @@ def claims(results: dict) -> list[dict]:
          "value": f"{free['completed_only_3cam'] / free['completed_only_mono']:.2f}x",
          "holds": free["completed_only_3cam"] / free["completed_only_mono"] >= 1.5},
         {"claim": "RRT* through the passage in >= 90 % of seeds on completed only, 3 cameras",
-         "value": f"{plan['completed_only_3cam']['success_rate']:.0%}", "holds": plan["completed_only_3cam"]["success_rate"] >= 0.9},
-        {"claim": "... and in at least 20 points fewer on sparse 16", "value": f"{plan['sparse16']['success_rate']:.0%}",
+         "value": f"{plan['completed_only_3cam']['success_rate']:.0%}{unreached}",
+         "holds": plan["completed_only_3cam"]["success_rate"] >= 0.9},
+        {"claim": "... and in at least 20 points fewer on sparse 16", "value": f"{plan['sparse16']['success_rate']:.0%}{unreached}",
          "holds": plan["sparse16"]["success_rate"] <= plan["completed_only_3cam"]["success_rate"] - 0.2},
     ]
     kitti = results["kitti_maps"]
@@ -392,7 +408,13 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
                            f"{r['free_confirmed_m3'] / max(kitti['sparse16']['free_confirmed_m3'], 1e-9):.2f}",
                            f"{r['free_contradicted_m3']:.2f} m³ ({r['free_contradicted_pct']:.2f} %)", f"{r['free_unseen_m3']:.1f}"]
                           for key, r in kitti.items()]))
-    parts.append(f"## Planning: RRT* through the narrow passage, {args.plan_runs} seeds per map (robot radius 0.3 m, 5 s)\n\n" + _table(
+    passage = results["passage_query"]
+    coverage = "" if passage["goal_inside_bag"] else (
+        f"**The robot reaches this query's goal {passage['goal_time_s']:.1f} s into its trajectory, after the "
+        f"{passage['bag_duration_s']:g} s bag ends**: no map, raw 64 included, knows the goal's surroundings, so every map "
+        "answers invalid_goal and the experiment tells the maps nothing on this bag. The maps in the cameras' view also "
+        "miss the start: the robot's own place, which its cameras never look at.\n\n")
+    parts.append(f"## Planning: RRT* through the narrow passage, {args.plan_runs} seeds per map (robot radius 0.3 m, 5 s)\n\n" + coverage + _table(
         ["map", "success", "mean length m", "checker build s", "first outcome"],
         [[MAP_LABELS[k], f"{r['success_rate']:.0%}", "-" if r["mean_length_m"] is None else f"{r['mean_length_m']:.2f}",
           f"{r['checker_build_s']:.2f}", r["outcome"]] for k, r in results["planning"].items()]))
