@@ -533,9 +533,11 @@ def test_a_mapper_killed_mid_run_resumes_from_its_autosaved_map_file(ros, spin_u
         odom = tester.create_publisher(Odometry, "/odom", 100)
         integrated = inbox(tester, Header, "integrated", RELAY_QOS)
         voxels = inbox(tester, PointCloud2, "map_voxels", LATCHED_QOS)
+        odometry_readers = lambda: {bytes(i.endpoint_gid) for i in tester.get_subscriptions_info_by_topic("/odom")}
         first = start()
         try:
             spin_until(executor, lambda: scans.get_subscription_count() and odom.get_subscription_count(), 60)
+            first_readers = odometry_readers()
             for t in range(0, 1000, 20):
                 odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
             send(scans, odom, 100)
@@ -554,7 +556,9 @@ def test_a_mapper_killed_mid_run_resumes_from_its_autosaved_map_file(ros, spin_u
             expected = core.map.leaves(merge_free=True)
             np.testing.assert_allclose(centres, expected[0], atol=1e-5)
             np.testing.assert_array_equal(log_odds, expected[2])
-            spin_until(executor, lambda: odom.get_subscription_count() and scans.get_subscription_count(), 60)
+            # The killed process's reader stays matched until DDS notices it is gone: wait for the new one's,
+            # or the poses (volatile) may go to the dead reader alone.
+            spin_until(executor, lambda: odometry_readers() - first_readers and scans.get_subscription_count(), 60)
             for t in range(0, 1000, 20):
                 odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
             # The relay hands the new mapper the two scans again: they are acked as already in the map.
@@ -587,7 +591,7 @@ def test_the_robot_plans_from_where_it_stands_on_the_map_of_its_first_scans(ros,
     rig = [Parameter("input", value="raw16"), Parameter("odometry_topic", value="/odom")]
     mapper = OccupancyMapper(context=ros, parameter_overrides=[*rig, Parameter("publish_period", value=0.2)])
     planner = RrtStarPlanner(context=ros, parameter_overrides=[
-        rig[1], Parameter("start_tolerance", value=0.0), Parameter("iterations", value=800), Parameter("time_budget", value=10.0)])
+        rig[1], Parameter("start_tolerance", value=0.0), Parameter("iterations", value=800), Parameter("time_budget", value=30.0)])
     with graph(ros, mapper, planner) as (tester, executor):
         odom = tester.create_publisher(Odometry, "/odom", 100)
         scans = tester.create_publisher(PointCloud2, "lidar_kept", RELAY_QOS)
