@@ -157,9 +157,11 @@ class ReconstructionPipeline:
         sparses = [project_to_depth(points, invert(check_rigid(T_world_cam, "T_world_cam")) @ check_rigid(T_world_lidar, "T_world_lidar"),
                                     camera, max_range=self.map.config.max_range)
                    for _, camera, T_world_cam in views]
-        completions = [(depth, sigma if self.config.fuse_untrusted else reject_untrusted(depth, sigma, sparse))
-                       for (depth, sigma), sparse in zip(self.completer.complete_batch([image for image, _, _ in views], sparses),
-                                                         sparses)]
-        for (_, camera, T_world_cam), (depth, sigma) in zip(views, completions):
+        fused = []
+        completions = self.completer.complete_batch([image for image, _, _ in views], sparses)
+        for (_, camera, T_world_cam), sparse, (depth, sigma) in zip(views, sparses, completions):
+            if not self.config.fuse_untrusted:
+                sigma = reject_untrusted(depth, sigma, sparse)
             self.fuse_completion(depth, sigma, camera, T_world_cam)
-        return [(sparse, depth, sigma) for sparse, (depth, sigma) in zip(sparses, completions)]
+            fused.append((sparse, depth, sigma))
+        return fused

@@ -443,3 +443,11 @@ def test_kitti_projection_into_image_02_is_dense_where_the_lidar_sees(kitti, kit
         top, bottom = filled[:90].mean(), filled[200:].mean()
         assert top < 0.005 and bottom > 0.04 and bottom > 20 * top
         assert 3.0 < np.median(depth[filled]) < 40.0
+
+
+def test_pose_buffer_takes_a_repeated_stamp_as_a_duplicate_and_an_earlier_one_as_a_restart():
+    from depth_completion_ros.sensors.se3 import PoseBuffer
+
+    buffer, pose = PoseBuffer(), np.eye(4)
+    assert [buffer.offer(s, pose) for s in (10, 20, 20, 30)] == ["appended", "appended", "duplicate", "appended"]
+    assert len(buffer) == 3 and buffer.offer(5, pose) == "restarted" and len(buffer) == 1 and buffer.latest_ns == 5

@@ -59,11 +59,11 @@ class SigmaCalibration:
     def apply(self, depth: np.ndarray, sigma: np.ndarray) -> np.ndarray:
         """Calibrated sigma (float32, the shape of `sigma`) for predicted depth and sigma."""
         depth, sigma = np.asarray(depth), np.asarray(sigma, dtype=np.float32)
-        groups = band_index(depth, self.band_edges)
+        bands = band_index(depth, self.band_edges)
         log_sigma = np.log(np.maximum(sigma, 1e-6))
         out = np.empty_like(sigma)
         for b, (x, y) in enumerate(zip(self.sigma_knots, self.calibrated_knots)):
-            sel = groups == b
+            sel = bands == b
             lx, ly = np.log(x), np.log(y)
             ratio = np.interp(log_sigma[sel], lx, ly - lx)  # log(calibrated / predicted), flat beyond the knots
             out[sel] = np.exp(log_sigma[sel] + ratio)

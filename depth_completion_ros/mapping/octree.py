@@ -393,12 +393,12 @@ class OccupancyMap:
         surface.export(path)
         return surface
 
-    def save(self, path: str | Path, meta: dict | None = None):
-        """Write the map to an .npz file (versioned; atomic: a temp file replaced into place), with `meta`
-        (JSON-able) that load() gives back as `.meta`."""
+    def save(self, path: str | Path):
+        """Write the map to an .npz file (versioned; atomic: a temp file replaced into place), with `.meta`
+        (JSON-able), which load() gives back."""
         self._compact()
         arrays = {name: a[:n] for name, a, n in zip(_ARRAYS, self._arrays, np.repeat(self._counts[:3], [3, 2, 2]))}
-        io.write_map_file(path, json.dumps(self.config.to_dict()), self._root_codes, arrays, json.dumps(meta or {}))
+        io.write_map_file(path, json.dumps(self.config.to_dict()), self._root_codes, arrays, json.dumps(self.meta))
 
     @classmethod
     def load(cls, path: str | Path) -> "OccupancyMap":

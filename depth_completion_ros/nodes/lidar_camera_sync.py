@@ -105,13 +105,9 @@ class LidarCameraSync(Node):
 
     def on_odom(self, msg: Odometry):
         try:
-            stamp = stamp_to_ns(msg.header.stamp)
-            if stamp == self.poses.latest_ns:  # the same pose twice (two sources of one trajectory)
+            if self.poses.offer(stamp_to_ns(msg.header.stamp), pose_msg_to_matrix(msg)) == "duplicate":
                 self.diagnostics.count("odometry_duplicates")
                 return
-            if self.poses.latest_ns is not None and stamp < self.poses.latest_ns:
-                self.poses.clear()  # a looping bag: the odometry starts again
-            self.poses.append(stamp, pose_msg_to_matrix(msg))
         except ValueError as exc:
             self.diagnostics.malformed("odometry", exc)
             return

@@ -167,7 +167,7 @@ class OccupancyMapper(Node):
         t0 = time.perf_counter()
         version, occupancy = self.snapshot()
         try:
-            occupancy.save(self.p["map_file"], occupancy.meta)
+            occupancy.save(self.p["map_file"])
         except (OSError, ValueError) as exc:
             self.diagnostics.malformed("autosave", f"could not save the map into {self.p['map_file']}: {exc}")
             return
@@ -181,14 +181,13 @@ class OccupancyMapper(Node):
         try:
             stamp, pose = stamp_to_ns(msg.header.stamp), pose_msg_to_matrix(msg)
             with self.lock:
-                if stamp == self.poses.latest_ns:  # the same pose twice (two sources of one trajectory)
+                latest = self.poses.latest_ns
+                outcome = self.poses.offer(stamp, pose)
+                if outcome == "duplicate":
                     self.diagnostics.count("odometry_duplicates")
                     return
-                if self.poses.latest_ns is not None and stamp < self.poses.latest_ns:
-                    self.diagnostics.malformed("odometry_backwards", f"pose stamp {stamp} ns after "
-                                                                     f"{self.poses.latest_ns} ns; poses restart")
-                    self.poses.clear()
-                self.poses.append(stamp, pose)
+                if outcome == "restarted":
+                    self.diagnostics.malformed("odometry_backwards", f"pose stamp {stamp} ns after {latest} ns; poses restart")
                 self.lock.notify()
         except ValueError as exc:
             self.diagnostics.malformed("odometry", exc)
@@ -434,7 +433,7 @@ class OccupancyMapper(Node):
         try:
             folder.mkdir(parents=True, exist_ok=True)
             _, occupancy = self.snapshot()
-            occupancy.save(folder / "map.npz", occupancy.meta)
+            occupancy.save(folder / "map.npz")
             occupancy.write_mesh(folder / "mesh.ply")
         except (OSError, ValueError) as exc:
             response.success, response.message = False, f"could not save the map into {folder}: {exc}"

@@ -74,6 +74,19 @@ class PoseTrajectory:
     def __len__(self) -> int:
         return len(self.stamps_ns)
 
+    def offer(self, stamp_ns: int, pose: np.ndarray) -> str:
+        """Take a pose from a live stream: "appended"; "duplicate", ignored, for the same stamp as the
+        last (two sources of one trajectory); "restarted" for an earlier stamp (a looping bag: the
+        buffer starts again from this pose)."""
+        latest = self.latest_ns
+        if stamp_ns == latest:
+            return "duplicate"
+        restarted = latest is not None and stamp_ns < latest
+        if restarted:
+            self.clear()
+        self.append(stamp_ns, pose)
+        return "restarted" if restarted else "appended"
+
     def covers(self, stamp_ns: int) -> bool:
         return bool(self.stamps_ns[0] <= stamp_ns <= self.stamps_ns[-1])
 
@@ -120,6 +133,19 @@ class PoseBuffer:
         keep = max(0, len(self.stamps_ns) + 1 - self.max_poses)
         self.stamps_ns = np.append(self.stamps_ns[keep:], np.int64(stamp_ns))
         self.poses = np.concatenate([self.poses[keep:], check_rigid(pose, "odometry pose")[None]])
+
+    def offer(self, stamp_ns: int, pose: np.ndarray) -> str:
+        """Take a pose from a live stream: "appended"; "duplicate", ignored, for the same stamp as the
+        last (two sources of one trajectory); "restarted" for an earlier stamp (a looping bag: the
+        buffer starts again from this pose)."""
+        latest = self.latest_ns
+        if stamp_ns == latest:
+            return "duplicate"
+        restarted = latest is not None and stamp_ns < latest
+        if restarted:
+            self.clear()
+        self.append(stamp_ns, pose)
+        return "restarted" if restarted else "appended"
 
     def covers(self, stamp_ns: int) -> bool:
         return bool(len(self.stamps_ns)) and bool(self.stamps_ns[0] <= stamp_ns <= self.stamps_ns[-1])
