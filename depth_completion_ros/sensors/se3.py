@@ -74,19 +74,6 @@ class PoseTrajectory:
     def __len__(self) -> int:
         return len(self.stamps_ns)
 
-    def offer(self, stamp_ns: int, pose: np.ndarray) -> str:
-        """Take a pose from a live stream: "appended"; "duplicate", ignored, for the same stamp as the
-        last (two sources of one trajectory); "restarted" for an earlier stamp (a looping bag: the
-        buffer starts again from this pose)."""
-        latest = self.latest_ns
-        if stamp_ns == latest:
-            return "duplicate"
-        restarted = latest is not None and stamp_ns < latest
-        if restarted:
-            self.clear()
-        self.append(stamp_ns, pose)
-        return "restarted" if restarted else "appended"
-
     def covers(self, stamp_ns: int) -> bool:
         return bool(self.stamps_ns[0] <= stamp_ns <= self.stamps_ns[-1])
 
