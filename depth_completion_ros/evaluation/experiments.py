@@ -27,7 +27,8 @@ from pathlib import Path
 from ..machine import usable_cpus
 
 RHOS = (1.0, 1.5, 2.0, 3.0, 4.0, 1000.0)  # 1000: no rejection (rho must stay finite in MapConfig)
-HELD_OUT_BAG = ["--rig", "maths3cam", "--seed", "205", "--duration", "40", "--camera-rate", "5"]
+# 55 s: the trajectory reaches the passage query's goal 47.5 s in (a 40 s bag ended before it).
+HELD_OUT_BAG = ["--rig", "maths3cam", "--seed", "205", "--duration", "55", "--camera-rate", "5"]
 CAMPUS_TEST = ["--rig", "ncd", "--seeds", "100", "--samples", "48"]  # the Makefile's test split
 KITTI_TEST_FRAMES = "30-39"  # frames 0-19 trained the real uncertainty stage, 20-29 chose it
 PAPER_MAPS = {  # Table II as the paper measures it: depth images in the cameras' view
@@ -49,6 +50,10 @@ MAP_LABELS = {"sparse16": "sparse 16 beams, 3 cameras", "sparse64": "sparse 64 b
 ABLATED = "completed_only_3cam"  # the rho ablation's map (its rho = 2 map is Table II's)
 RAW_SIGMA = "_raw_sigma"  # Table I rows of a network scored with its uncalibrated sigma
 PLAN_RUNS = 20
+# The planner node's defaults: the start may move 1 m to known free space (a map in the cameras' view never
+# sees the robot's own place), the goal 0.5 m (the tolerance a GetPlan request gives).
+PLAN_START_TOLERANCE_M = 1.0
+PLAN_GOAL_TOLERANCE_M = 0.5
 DEPTH_COLUMNS = (("rmse", "RMSE m", "{:.3f}"), ("mae", "MAE m", "{:.3f}"), ("rel", "REL %", "{:.2f}"),
                  ("imae", "iMAE 1/km", "{:.2f}"), ("delta_1_05", "δ<1.05 %", "{:.1f}"), ("delta_1_10", "δ<1.10 %", "{:.1f}"),
                  ("delta_1_25", "δ<1.25 %", "{:.1f}"), ("l_unc", "L_unc", "{:.3f}"), ("ause", "AUSE", "{:.3f}"),
@@ -59,8 +64,9 @@ def register(sub):
     p = sub.add_parser("experiments", help="regenerate the paper's tables and figures on held-out data (reports/)")
     p.add_argument("--out", type=Path, default=Path("reports"), help="experiments.md, experiments.json and figures")
     p.add_argument("--work", type=Path, default=Path("runs/experiments"),
-                   help="maps, metrics and logs of every step (a step whose output is here is not run again)")
-    p.add_argument("--bag", type=Path, default=Path("bags/experiments_heldout205"),
+                   help="maps, metrics and logs of every step (a step whose output is here is not run again; what depends "
+                        "on the held-out bag lies under a folder named after it)")
+    p.add_argument("--bag", type=Path, default=Path("bags/experiments_heldout205_55s"),
                    help="the held-out campus bag (simulated if missing)")
     p.add_argument("--campus-test", type=Path, default=Path("data/campus_test"), help="made if missing")
     p.add_argument("--kitti", type=Path, default=Path("../shared/kitti_raw_sample"), help="real KITTI (skipped if absent)")
@@ -111,22 +117,23 @@ def run(args) -> int:
     steps.dcr(["simulate", "--out", args.bag, *HELD_OUT_BAG, "--no-contact-sheet"], args.bag / "metadata.yaml")
     gt = args.bag / "ground_truth"
     results["table_1"] = table_1(args, steps, work)
-    maps = {key: work / "maps" / key for key in MAPS}
+    held_out = work / args.bag.name
+    maps = {key: held_out / "maps" / key for key in MAPS}
     results["table_2"] = {key: map_step(steps, args.bag, gt, maps[key], extra) for key, extra in MAPS.items()}
     rhos = [float(r) for r in args.rhos.split(",")]
     for rho in rhos:  # the rho = 2 map of the ablation is Table II's
-        maps.setdefault(f"{ABLATED}_rho_{rho:g}", maps[ABLATED] if rho == 2.0 else work / "maps" / f"{ABLATED}_rho_{rho:g}")
+        maps.setdefault(f"{ABLATED}_rho_{rho:g}", maps[ABLATED] if rho == 2.0 else held_out / "maps" / f"{ABLATED}_rho_{rho:g}")
     results["rho_ablation"] = {str(rho): map_step(steps, args.bag, gt, maps[f"{ABLATED}_rho_{rho:g}"],
                                                   [*MAPS[ABLATED], "--rho", rho]) for rho in rhos}
     results["kitti_maps"] = kitti_maps(args, steps, work / "kitti_maps", rhos)
-    results["planning"] = {key: plan_step(steps, gt, maps[key], work / "plan" / key, args.plan_runs) for key in MAPS}
+    results["planning"] = {key: plan_step(steps, gt, maps[key], held_out / "plan" / key, args.plan_runs) for key in MAPS}
     results["passage_query"] = passage_coverage(gt, float(HELD_OUT_BAG[HELD_OUT_BAG.index("--duration") + 1]))
     if not args.skip_runtime:
-        results["runtime"] = runtime(steps, args.bag, work, results["table_2"])
+        results["runtime"] = runtime(steps, args.bag, held_out, results["table_2"])
     results["claims"] = claims(results)
     results["commands"] = steps.commands
     out.mkdir(parents=True, exist_ok=True)
-    figures = copy_figures(work, out) + [rho_figure(results["rho_ablation"], out / "rho_ablation.png")]
+    figures = copy_figures(work, held_out, out) + [rho_figure(results["rho_ablation"], out / "rho_ablation.png")]
     write_json(out / "experiments.json", results)
     (out / "experiments.md").write_text(markdown(results, figures, args, time.monotonic() - t0))
     print(f"experiments: {out / 'experiments.md'} and {out / 'experiments.json'} ({time.monotonic() - t0:.0f} s)")
@@ -208,7 +215,8 @@ def passage_coverage(gt: Path, bag_duration_s: float) -> dict:
 
 def plan_step(steps: Steps, gt: Path, map_dir: Path, out: Path, runs: int) -> dict:
     report = read(steps.dcr(["plan", "--map", map_dir, "--query", "passage", "--gt", gt, "--z-band=-0.25,0.15",
-                             "--runs", runs, "--json", f"{out}.json", "--plot", f"{out}.png"], Path(f"{out}.json"),
+                             "--runs", runs, "--start-tolerance", PLAN_START_TOLERANCE_M,
+                             "--goal-tolerance", PLAN_GOAL_TOLERANCE_M, "--json", f"{out}.json", "--plot", f"{out}.png"], Path(f"{out}.json"),
                             exit_codes=(0, 1)))
     return {k: report.get(k) for k in ("success_rate", "runs", "mean_length_m", "outcome", "message", "checker_build_s")}
 
@@ -299,9 +307,9 @@ def claims(results: dict) -> list[dict]:
     return out
 
 
-def copy_figures(work: Path, out: Path) -> list[Path]:
+def copy_figures(work: Path, held_out: Path, out: Path) -> list[Path]:
     figures = []
-    for source in [*sorted((work / "plan").glob("*.png")), *sorted((work / "depth").glob("*_default*.png")),
+    for source in [*sorted((held_out / "plan").glob("*.png")), *sorted((work / "depth").glob("*_default*.png")),
                    *sorted((work / "depth").glob("kitti_kitti*.png"))]:
         target = out / f"{source.parent.name}_{source.name}"
         shutil.copy2(source, target)
@@ -345,7 +353,7 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
              f"run took {took_s / 60:.0f} min, reusing every step whose output was already in `{args.work}` (each step's "
              f"own log, with its time, is in `{args.work / 'logs'}`). Machine: {m['cpu']}, {m['cores']} cores, "
              f"{m['memory_gb']} GiB, Python {m['python']}, {m['gpu']}.\n\nHeld-out data: the campus bag `{args.bag}` "
-             f"(`dcr simulate {shlex.join(HELD_OUT_BAG)}`; seed 205 was never used for training, tuning, choosing or tests; seed 201, the held-out bag before, "
+             f"(`dcr simulate {shlex.join(HELD_OUT_BAG)}`; seed 205 was never used for training, tuning, choosing or tests, and its first 40 s were the previous report's held-out bag, on which nothing was chosen either; seed 201, the held-out bag before, "
              f"was looked at once while the sigma calibration's first rule was made, so it is not used here), the campus "
              f"test world (seed 100, `dcr dataset {shlex.join(CAMPUS_TEST)}`) and the real KITTI frames {KITTI_TEST_FRAMES} "
              "(16 rings in, the other 48 scored; the real uncertainty stage trained on frames 0-19, and it and the sigma "
@@ -413,9 +421,10 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
     coverage = "" if passage["goal_inside_bag"] else (
         f"**The robot reaches this query's goal {passage['goal_time_s']:.1f} s into its trajectory, after the "
         f"{passage['bag_duration_s']:g} s bag ends**: no map, raw 64 included, knows the goal's surroundings, so every map "
-        "answers invalid_goal and the experiment tells the maps nothing on this bag. The maps in the cameras' view also "
-        "miss the start: the robot's own place, which its cameras never look at.\n\n")
-    parts.append(f"## Planning: RRT* through the narrow passage, {args.plan_runs} seeds per map (robot radius 0.3 m, 5 s)\n\n" + coverage + _table(
+        "answers invalid_goal and the experiment tells the maps nothing on this bag.\n\n")
+    parts.append(f"## Planning: RRT* through the narrow passage, {args.plan_runs} seeds per map (robot radius 0.3 m, 5 s; "
+                 f"the start may move up to {PLAN_START_TOLERANCE_M:g} m and the goal up to {PLAN_GOAL_TOLERANCE_M:g} m to known free space, "
+                 "the planner node's defaults)\n\n" + coverage + _table(
         ["map", "success", "mean length m", "checker build s", "first outcome"],
         [[MAP_LABELS[k], f"{r['success_rate']:.0%}", "-" if r["mean_length_m"] is None else f"{r['mean_length_m']:.2f}",
           f"{r['checker_build_s']:.2f}", r["outcome"]] for k, r in results["planning"].items()]))
