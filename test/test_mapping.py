@@ -9,8 +9,9 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from depth_completion_ros.mapping import MapConfig, OccupancyMap, inverse_sensor_model
-from depth_completion_ros.mapping.kernels import CELL_STEPS, decode_mean, encode_mean
+from depth_completion_ros.mapping.kernels import CELL_STEPS, ROOT_SCALE, decode_mean, encode_mean
 from depth_completion_ros.mapping.mesh import occupancy_mesh
+from depth_completion_ros.mapping.octree import _encode_roots as encode_roots
 from depth_completion_ros.sensors import OS1_64, PinholeCamera, beam_mask, invert, make_pose, transform_points
 
 RES = 0.065
@@ -229,6 +230,35 @@ def test_octree_matches_dense_reference(room_maps):
     free_ref = np.sum(grid.state == -1) * RES ** 3
     assert occ_map.free_volume() == pytest.approx(free_ref, rel=0.02)
     assert occ_map.occupied_volume() == pytest.approx(np.sum(grid.state == 1) * RES ** 3, rel=0.05)
+
+
+def test_no_node_keeps_children_that_agree(room_maps):
+    """After every frame, pruning has merged each group of 8 leaf siblings that hold one value or are
+    all settled free (a whole free sample or more): free space far from surfaces is stored coarse."""
+    from depth_completion_ros.mapping.kernels import BLOCK_SCALE, SETTLED_FREE
+
+    occ_map = room_maps[0]
+    child, mean, weight = (a[:occ_map._counts[0]] for a in occ_map._arrays[:3])
+    scale = np.full(len(child), -1)
+    scale[occ_map._root_nodes] = ROOT_SCALE
+    for s in range(ROOT_SCALE, BLOCK_SCALE, -1):  # scales by breadth: children sit one scale below
+        parents = np.flatnonzero((scale == s) & (child >= 0))
+        for o in range(8):
+            scale[child[parents] + o] = s - 1
+    parents = np.flatnonzero((scale > BLOCK_SCALE) & (child >= 0))
+    kids = child[parents, None] + np.arange(8)
+    all_leaves = np.all(child[kids] < 0, axis=1)
+    value = mean[kids] * weight[kids]
+    same = np.all((mean[kids] == mean[kids[:, :1]]) & (weight[kids] == weight[kids[:, :1]]), axis=1)
+    settled = np.all((weight[kids] > 0) & (value <= SETTLED_FREE * occ_map.config.l_min), axis=1)
+    assert len(parents) > 100 and np.any(scale > BLOCK_SCALE + 1)
+    assert not np.any(all_leaves & (same | settled))
+    # Free space is stored at coarse scales: whole-block leaves and larger hold much of the free volume
+    # of this small room, whose walls are never more than 2.5 m away.
+    centres, sizes, log_odds = occ_map.leaves()
+    free = log_odds < 0
+    share = np.sum(sizes[free & (sizes >= 8 * RES)] ** 3) / np.sum(sizes[free] ** 3)
+    assert share > 0.3, share
 
 
 def test_rejected_pixels_change_nothing_accepted_ones_update():
@@ -519,15 +549,47 @@ def test_bench_map_command_writes_the_comparison(tmp_path):
     assert result["scan64_speedup"] > 1 and result["memory_mb"] < result["octomap_memory_mb"]
 
 
-def test_merged_free_leaves_keep_every_voxel_state_in_fewer_leaves(room_maps):
-    from depth_completion_ros.mapping.octree import merge_free_leaves
+def merged_reference(centres: np.ndarray, sizes: np.ndarray, log_odds: np.ndarray, resolution: float):
+    """leaves(merge_free=True) by brute force, level by level in numpy: every aligned cube of 8 free
+    leaves of one size becomes one leaf holding the largest of their log-odds, up to the root scale."""
+    free = log_odds < 0
+    kept = [(centres[~free], sizes[~free], log_odds[~free])]
+    scale = np.rint(np.log2(sizes[free] / resolution)).astype(np.int64)
+    corner = np.rint((centres[free] - 0.5 * sizes[free, None]) / resolution).astype(np.int64)
+    value = log_odds[free]
 
-    # By hand: eight free siblings become their parent with the least free value; a cube with one
-    # occupied child stays as it is.
+    def emit(sel):
+        size = resolution * (1 << scale[sel]).astype(np.float64)
+        kept.append(((corner[sel] + 0.5 * (1 << scale[sel])[:, None]) * resolution, size, value[sel]))
+
+    for level in range(ROOT_SCALE):
+        here = scale == level
+        if not here.any():
+            continue
+        parent = encode_roots(corner[here] >> (level + 1))
+        order = np.argsort(parent, kind="stable")
+        _, first, count = np.unique(parent[order], return_index=True, return_counts=True)
+        whole = np.repeat(count == 8, count)  # all eight children present, all free
+        idx = np.flatnonzero(here)[order]
+        emit(idx[~whole])
+        merged_first = idx[first[count == 8]]
+        merged_value = np.maximum.reduceat(value[idx], first)[count == 8]
+        rest = ~here
+        corner = np.concatenate([corner[rest], (corner[merged_first] >> (level + 1)) << (level + 1)])
+        value = np.concatenate([value[rest], merged_value])
+        scale = np.concatenate([scale[rest], np.full(len(merged_first), level + 1)])
+    emit(np.ones(len(scale), bool))
+    return (np.concatenate([k[0] for k in kept]).reshape(-1, 3), np.concatenate([k[1] for k in kept]),
+            np.concatenate([k[2] for k in kept]).astype(np.float32))
+
+
+def test_merged_free_leaves_keep_every_voxel_state_in_fewer_leaves(room_maps):
+    # The reference by hand: eight free siblings become their parent with the least free value; a
+    # cube with one occupied child stays as it is.
     corners = np.stack(np.meshgrid(*[np.arange(2)] * 3, indexing="ij"), -1).reshape(-1, 3)
     centres = np.concatenate([(corners + 0.5) * RES, (corners + [2, 0, 0] + 0.5) * RES])
     values = np.concatenate([-np.arange(1.0, 9.0), [-1.0] * 7 + [2.0]]).astype(np.float32)
-    merged = merge_free_leaves(centres, np.full(16, RES), values, RES)
+    merged = merged_reference(centres, np.full(16, RES), values, RES)
     assert len(merged[1]) == 1 + 8
     big = merged[1] == 2 * RES
     np.testing.assert_allclose(merged[0][big], [[RES, RES, RES]])
@@ -536,6 +598,13 @@ def test_merged_free_leaves_keep_every_voxel_state_in_fewer_leaves(room_maps):
     occ_map = room_maps[0]
     centres, sizes, log_odds = occ_map.leaves()
     merged_centres, merged_sizes, merged_values = occ_map.leaves(merge_free=True)
+    # The tree's own merged walk gives exactly the brute-force merge of its leaves.
+    expected = merged_reference(centres, sizes, log_odds, occ_map.config.resolution)
+    order, expected_order = (np.lexsort((*np.rint(2 * m[0] / RES).T, np.rint(m[1] / RES)))
+                             for m in ((merged_centres, merged_sizes), expected))
+    np.testing.assert_allclose(merged_centres[order], expected[0][expected_order], atol=1e-9)
+    np.testing.assert_allclose(merged_sizes[order], expected[1][expected_order], rtol=1e-12)
+    np.testing.assert_array_equal(merged_values[order], expected[2][expected_order])
     assert len(merged_sizes) < 0.7 * len(sizes)
     for sign in (-1, 1):
         assert np.sum(merged_sizes[np.sign(merged_values) == sign] ** 3) == pytest.approx(

@@ -24,7 +24,8 @@ against a min/max pyramid of the image, frees whole nodes that lie in front of e
 they project onto, splits the rest and lists the blocks near surfaces; update_blocks() then
 applies the inverse sensor model to every cell of those blocks and can run on several threads
 (each block is touched by one job only); release_blocks() turns blocks that no ray
-changed, or left settled free, back into leaves.
+changed, or left settled free, back into leaves; prune() then merges the children that agree,
+so free space is stored as coarse as its surroundings allow.
 """
 
 from __future__ import annotations
@@ -39,7 +40,7 @@ from .sensor_model import inverse_sensor_model
 ROOT_SCALE = 10  # a root cube is 2^10 voxels a side (66.6 m at 0.065 m); roots tile the world
 BLOCK_SCALE = 3  # 8^3 voxel blocks
 CELL_STEPS = 1 << 12  # fixed-point steps of a cell mean per |l_min|
-SETTLED_FREE = 4  # a free block is summarised once its least free cell holds 4 free samples' worth (4 l_min)
+SETTLED_FREE = 1  # free cells are summarised coarse once the least free holds a whole free sample (l_min)
 PINHOLE = 0
 SPHERICAL = 1
 _HALF_DIAGONAL = math.sqrt(3.0) / 2.0
@@ -687,6 +688,68 @@ def release_blocks(jobs, job_node, node_child, node_mean, node_weight, block_off
 
 
 @njit(cache=True, nogil=True)
+def prune(node_child, node_mean, node_weight, counts, roots, l_min):
+    """Phase 4: merge children that agree, bottom-up under the given roots (supereight's pruning).
+
+    A node whose 8 children are leaves becomes one leaf when they hold one value (lossless: the
+    unknown or untouched octants carve split off) or are all settled free (at most SETTLED_FREE *
+    l_min); it then holds the least free of them, the summary _free_subtree and release_blocks
+    keep. So free space far from surfaces is stored as coarse as the tree allows, however it was
+    observed. Returns the number of nodes merged.
+    """
+    threshold = np.float32(SETTLED_FREE * l_min)
+    depth = 8 * (ROOT_SCALE - BLOCK_SCALE + 1) + 1
+    st_node = np.empty(depth, np.int64)
+    st_scale = np.empty(depth, np.int64)
+    st_done = np.empty(depth, np.bool_)
+    merged = 0
+    for k in range(roots.shape[0]):
+        st_node[0] = roots[k]
+        st_scale[0] = ROOT_SCALE
+        st_done[0] = False
+        top = 1
+        while top > 0:
+            n = st_node[top - 1]
+            s = st_scale[top - 1]
+            c = node_child[n]
+            if c < 0 or s == BLOCK_SCALE:
+                top -= 1
+                continue
+            if not st_done[top - 1]:
+                st_done[top - 1] = True
+                for o in range(8):
+                    st_node[top] = c + o
+                    st_scale[top] = s - 1
+                    st_done[top] = False
+                    top += 1
+                continue
+            top -= 1
+            same = True
+            free = True
+            least = c
+            for o in range(8):
+                m = c + o
+                if node_child[m] >= 0:
+                    same = False
+                    free = False
+                    break
+                if node_mean[m] != node_mean[c] or node_weight[m] != node_weight[c]:
+                    same = False
+                value = node_mean[m] * np.float32(node_weight[m])
+                if node_weight[m] == 0 or value > threshold:
+                    free = False
+                elif value > node_mean[least] * np.float32(node_weight[least]):
+                    least = m
+            if same or free:
+                node_child[n] = -1
+                node_mean[n] = node_mean[least]
+                node_weight[n] = node_weight[least]
+                counts[3] += 8
+                merged += 1
+    return merged
+
+
+@njit(cache=True, nogil=True)
 def lookup(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight, point_root, vox,
            l_min):
     """Mean and weight of the leaf or cell holding each voxel (point_root -1: outside every root)."""
@@ -769,6 +832,151 @@ def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, c
                             count += 1
                         i += 1
     return count, free, occupied
+
+
+@njit(cache=True, nogil=True)
+def _block_free_pyramid(cell_mean, cell_weight, off, nb, l_min, pyramid):
+    """Per aligned cube of a block's cells (level 0: the cells, then 2^3, 4^3, ... of them), the
+    largest log-odds in it if every cell in it is observed free, else +inf. Returns the level count."""
+    levels = 0
+    while (nb >> levels) > 0:
+        levels += 1
+    for i in range(nb * nb * nb):
+        value = decode_mean(cell_mean[off + i], l_min) * cell_weight[off + i]
+        pyramid[i] = value if cell_weight[off + i] > 0 and value < 0.0 else np.inf
+    src = 0
+    for level in range(1, levels):
+        n_src = nb >> (level - 1)
+        n_dst = nb >> level
+        dst = src + n_src ** 3
+        for k in range(n_dst):
+            for j in range(n_dst):
+                for i in range(n_dst):
+                    best = -np.inf
+                    for o in range(8):
+                        v = pyramid[src + (2 * i + (o & 1)) + n_src * ((2 * j + ((o >> 1) & 1)) + n_src * (2 * k + (o >> 2)))]
+                        best = max(best, v)
+                    pyramid[dst + i + n_dst * (j + n_dst * k)] = best
+        src = dst
+    return levels
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _level_index(nb, level):
+    """Where a level of _block_free_pyramid starts."""
+    start = 0
+    for m in range(level):
+        start += (nb >> m) ** 3
+    return start
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _emit(centres, sizes, values, count, fill, x, y, z, size, value):
+    if fill:
+        centres[count, 0] = x + 0.5 * size
+        centres[count, 1] = y + 0.5 * size
+        centres[count, 2] = z + 0.5 * size
+        sizes[count] = size
+        values[count] = value
+    return count + 1
+
+
+@njit(cache=True, nogil=True)
+def walk_merged_leaves(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
+                       roots, root_corners, resolution, l_min, subtree_free, centres, sizes, values):
+    """walk_leaves with every aligned cube whose leaves and cells are all observed free reported as one
+    leaf holding the largest (least free) of their log-odds: the same state for every voxel, in far
+    fewer leaves. `subtree_free` (one float per node) is scratch. Returns the count; fills as
+    walk_leaves does."""
+    fill = centres.shape[0] > 0
+    depth = 8 * (ROOT_SCALE - BLOCK_SCALE + 1) + 1
+    st_node = np.empty(depth, np.int64)
+    st_scale = np.empty(depth, np.int64)
+    st_done = np.empty(depth, np.bool_)
+    st_corner = np.empty((depth, 3), np.int64)
+    pyramid = np.empty(586, np.float64)  # 8^3 + 4^3 + 2^3 + 1 + 1
+    group = np.empty((64, 4), np.int64)  # within-block stack: level, i, j, k
+    for k in range(roots.shape[0]):  # pass 1, post-order: which subtrees are wholly free
+        st_node[0] = roots[k]
+        st_scale[0] = ROOT_SCALE
+        st_done[0] = False
+        top = 1
+        while top > 0:
+            n = st_node[top - 1]
+            s = st_scale[top - 1]
+            c = node_child[n]
+            if c < 0:
+                value = node_mean[n] * node_weight[n]
+                subtree_free[n] = value if node_weight[n] > 0 and value < 0.0 else np.inf
+                top -= 1
+            elif s == BLOCK_SCALE:
+                nb = 8 >> block_scale[c]
+                levels = _block_free_pyramid(cell_mean, cell_weight, block_offset[c], nb, l_min, pyramid)
+                subtree_free[n] = pyramid[_level_index(nb, levels - 1)]
+                top -= 1
+            elif not st_done[top - 1]:
+                st_done[top - 1] = True
+                for o in range(8):
+                    st_node[top] = c + o
+                    st_scale[top] = s - 1
+                    st_done[top] = False
+                    top += 1
+            else:
+                best = -np.inf
+                for o in range(8):
+                    best = max(best, subtree_free[c + o])
+                subtree_free[n] = best
+                top -= 1
+    count = 0
+    for k in range(roots.shape[0]):  # pass 2, pre-order: emit the coarsest free cubes, else what lies below
+        st_node[0] = roots[k]
+        st_scale[0] = ROOT_SCALE
+        st_corner[0] = root_corners[k]
+        top = 1
+        while top > 0:
+            top -= 1
+            n = st_node[top]
+            s = st_scale[top]
+            x0, y0, z0 = st_corner[top, 0], st_corner[top, 1], st_corner[top, 2]
+            c = node_child[n]
+            if subtree_free[n] < np.inf or (c < 0 and node_weight[n] > 0):
+                value = subtree_free[n] if subtree_free[n] < np.inf else node_mean[n] * node_weight[n]
+                count = _emit(centres, sizes, values, count, fill, x0 * resolution, y0 * resolution, z0 * resolution,
+                              (1 << s) * resolution, value)
+            elif c < 0:
+                continue
+            elif s > BLOCK_SCALE:
+                top = _push_children(st_node, st_scale, st_corner, top, c, s, x0, y0, z0, 1 << (s - 1))
+            else:
+                bs = np.int64(block_scale[c])
+                nb = 8 >> bs
+                off = block_offset[c]
+                levels = _block_free_pyramid(cell_mean, cell_weight, off, nb, l_min, pyramid)
+                g = 1
+                group[0, 0], group[0, 1], group[0, 2], group[0, 3] = levels - 1, 0, 0, 0
+                while g > 0:
+                    g -= 1
+                    level, gi, gj, gk = group[g, 0], group[g, 1], group[g, 2], group[g, 3]
+                    n_level = nb >> level
+                    v = pyramid[_level_index(nb, level) + gi + n_level * (gj + n_level * gk)]
+                    cells = 1 << (bs + level)  # voxels per edge of this group
+                    if v < np.inf or level == 0:
+                        i = off + gi + nb * (gj + nb * gk)
+                        if v == np.inf:
+                            if cell_weight[i] == 0:
+                                continue
+                            v = decode_mean(cell_mean[i], l_min) * cell_weight[i]
+                        count = _emit(centres, sizes, values, count, fill, (x0 + gi * cells) * resolution,
+                                      (y0 + gj * cells) * resolution, (z0 + gk * cells) * resolution,
+                                      cells * resolution, v)
+                        continue
+                    for o in range(8):
+                        group[g, 0] = level - 1
+                        group[g, 1] = 2 * gi + (o & 1)
+                        group[g, 2] = 2 * gj + ((o >> 1) & 1)
+                        group[g, 3] = 2 * gk + (o >> 2)
+                        g += 1
+    return count
 
 
 @njit(cache=True, nogil=True)

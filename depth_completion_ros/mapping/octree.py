@@ -73,44 +73,6 @@ def finest_voxels(centres: np.ndarray, sizes: np.ndarray, resolution: float, chu
             yield (corners[start:start + per_chunk, None, :] + offsets[None]).reshape(-1, 3)
 
 
-def merge_free_leaves(centres: np.ndarray, sizes: np.ndarray, log_odds: np.ndarray, resolution: float):
-    """The same leaves with every octree cube whose leaves are all free reported as one leaf holding
-    the least free of their log-odds (the summary supereight keeps for planning).
-
-    Every voxel keeps its state (free, occupied, unknown), so a planner sees the same known space in
-    a fraction of the leaves: free space near surfaces is stored cell by cell but seldom needs to be.
-    """
-    free = log_odds < 0
-    kept = [(centres[~free], sizes[~free], log_odds[~free])]
-    scale = np.rint(np.log2(sizes[free] / resolution)).astype(np.int64)
-    corner = np.rint((centres[free] - 0.5 * sizes[free, None]) / resolution).astype(np.int64)
-    value = log_odds[free]
-
-    def emit(sel):
-        size = resolution * (1 << scale[sel]).astype(np.float64)
-        kept.append(((corner[sel] + 0.5 * (1 << scale[sel])[:, None]) * resolution, size, value[sel]))
-
-    for level in range(kernels.ROOT_SCALE):
-        here = scale == level
-        if not here.any():
-            continue
-        parent = _encode_roots(corner[here] >> (level + 1))
-        order = np.argsort(parent, kind="stable")
-        _, first, count = np.unique(parent[order], return_index=True, return_counts=True)
-        whole = np.repeat(count == 8, count)  # all eight children present, all free
-        idx = np.flatnonzero(here)[order]
-        emit(idx[~whole])
-        merged_first = idx[first[count == 8]]
-        merged_value = np.maximum.reduceat(value[idx], first)[count == 8]
-        rest = ~here
-        corner = np.concatenate([corner[rest], (corner[merged_first] >> (level + 1)) << (level + 1)])
-        value = np.concatenate([value[rest], merged_value])
-        scale = np.concatenate([scale[rest], np.full(len(merged_first), level + 1)])
-    emit(np.ones(len(scale), bool))
-    return (np.concatenate([k[0] for k in kept]).reshape(-1, 3), np.concatenate([k[1] for k in kept]),
-            np.concatenate([k[2] for k in kept]).astype(np.float32))
-
-
 class OccupancyMap:
     """Multi-resolution log-odds occupancy octree: 8^3 voxel blocks under coarse free-space nodes.
 
@@ -263,6 +225,7 @@ class OccupancyMap:
                                       sensor[:3] + (ring_lut,) + sensor[3:] + (l_min, cap, row_rays))
         t_release = time.perf_counter()
         kernels.release_blocks(jobs, job_node, *self._arrays, self._counts, first_block, first_cell, l_min)
+        kernels.prune(*self._arrays[:3], self._counts, roots, l_min)
         self.last_integration = IntegrationStats(t_update - t_carve, t_release - t_update,
                                                  time.perf_counter() - t_release, len(jobs),
                                                  int(cumulative_cells[-1]) if len(jobs) else 0, updated)
@@ -363,10 +326,18 @@ class OccupancyMap:
     def leaves(self, merge_free: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Every observed leaf: centres (N x 3), edge lengths (N) in metres and log-odds (N, float32).
 
-        `merge_free` reports each cube whose leaves are all free as one leaf (merge_free_leaves): what
-        planners and the mapper's map_voxels take."""
-        leaves = self._walk_leaves(fill=True)
-        return merge_free_leaves(*leaves, self.config.resolution) if merge_free else leaves
+        `merge_free` reports each aligned cube whose leaves are all free as one leaf holding the least
+        free of their log-odds (the summary supereight keeps for planning): every voxel keeps its
+        state in a fraction of the leaves. It is what planners and the mapper's map_voxels take."""
+        if not merge_free:
+            return self._walk_leaves(fill=True)
+        corners = _decode_roots(self._root_codes) * _ROOT_VOXELS
+        args = (*self._arrays, self._root_nodes, corners, self.config.resolution, self.config.l_min,
+                np.empty(max(int(self._counts[0]), 1)))
+        count = kernels.walk_merged_leaves(*args, np.empty((0, 3)), np.empty(0), np.empty(0, np.float32))
+        out = np.empty((count, 3)), np.empty(count), np.empty(count, np.float32)
+        kernels.walk_merged_leaves(*args, *out)
+        return out
 
     def occupied_voxels(self) -> np.ndarray:
         """Centres (M x 3) of the finest-resolution voxels inside occupied leaves."""

@@ -84,16 +84,41 @@ def _passable_at(passable, index, gx, gy, gz):
     return b >= 0 and passable[b, gx % BLOCK, gy % BLOCK, gz % BLOCK]
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _neighbours_all_passable(n_passable, index, key, whole):
+    """Whether a block and its 26 neighbours are stored and passable in every cell."""
+    for dx in range(-1, 2):
+        for dy in range(-1, 2):
+            for dz in range(-1, 2):
+                bx, by, bz = key[0] + dx, key[1] + dy, key[2] + dz
+                if bx < 0 or by < 0 or bz < 0 or bx >= index.shape[0] or by >= index.shape[1] or bz >= index.shape[2]:
+                    return False
+                n = index[bx, by, bz]
+                if n < 0 or n_passable[n] != whole:
+                    return False
+    return True
+
+
 @njit(cache=True, nogil=True, parallel=True)
 def _clear_blocks(passable, index, keys, radius_cells):
     """Per stored block, the cells whose centre is farther than `radius_cells` (in cells) from every
     impassable cell's centre: an exact squared-distance pass per axis, truncated at the radius, over
-    the block and a halo of that radius gathered from its neighbours."""
+    the block and a halo of that radius gathered from its neighbours. A block with no passable cell,
+    or passable throughout with its neighbours (wide free space), needs no transform."""
     k = int(np.ceil(radius_cells))
     w = BLOCK + 2 * k
     limit = radius_cells * radius_cells
     clear = np.zeros(passable.shape, np.bool_)
+    n_passable = np.zeros(len(keys), np.int64)
     for b in prange(len(keys)):
+        n_passable[b] = passable[b].sum()
+    whole = BLOCK ** 3
+    for b in prange(len(keys)):
+        if n_passable[b] == 0:
+            continue  # nothing here to clear
+        if k <= BLOCK and _neighbours_all_passable(n_passable, index, keys[b], whole):
+            clear[b] = True  # every cell of the window is passable: the coarse free space of the map
+            continue
         x0, y0, z0 = keys[b, 0] * BLOCK - k, keys[b, 1] * BLOCK - k, keys[b, 2] * BLOCK - k
         window = np.empty((w, w, w), np.bool_)
         for x in range(w):
