@@ -197,3 +197,56 @@ def test_make_completer_knows_baselines():
     assert make_completer("ipbasic").name == "ipbasic"
     with pytest.raises(ValueError, match="unknown architecture"):
         build_network("resnet")
+
+
+def prior_reference(sparse, ring_gap_px=5, min_depth=0.3):
+    """The lidar ring prior by brute force, column by column in plain Python, as its docstring says."""
+    h, w = sparse.shape
+    half = ring_gap_px // 2
+    out = np.zeros((h, w))
+    for c in range(w):
+        window = sparse[:, max(c - half, 0):c + half + 1]
+        nearest = [min((d for d in row if d > 0), default=0.0) for row in window]
+        inv = [1.0 / max(d, min_depth) if d > 0 else 0.0 for d in nearest]
+        rings = [r for r in range(h) if inv[r] > 0]
+        for r in range(h):
+            above = [q for q in rings if q <= r]
+            below = [q for q in rings if q >= r]
+            if above and below:
+                a, b = above[-1], below[0]
+                value = inv[a] + (r - a) / max(b - a, 1) * (inv[b] - inv[a])
+            elif above:
+                a = above[-1]
+                slope = max((inv[a] - inv[above[-2]]) / (a - above[-2]), 0.0) if len(above) > 1 else 0.0
+                value = min(inv[a] + slope * (r - a), 1.0 / min_depth)
+            elif below:
+                value = inv[below[0]]
+            else:
+                value = 0.0
+            out[r, c] = 1.0 / value if value > 0 else 0.0
+    return out
+
+
+def test_the_lidar_prior_matches_a_brute_force_reference_and_is_exact_on_a_plane():
+    from depth_completion_ros.completion.prefill import lidar_prior
+
+    rng = np.random.default_rng(3)
+    sparse = np.zeros((2, 1, 40, 30), np.float32)
+    for b in range(2):
+        for r in np.sort(rng.choice(40, 5, replace=False)):
+            keep = rng.random(30) < 0.6
+            sparse[b, 0, r, keep] = rng.uniform(0.1, 40.0, keep.sum())
+    sparse[1, 0, :, 20:] = 0.0  # columns without any return stay 0
+    prior = lidar_prior(torch.from_numpy(sparse)).numpy()
+    assert prior.shape == sparse.shape and prior.dtype == np.float32
+    for b in range(2):
+        np.testing.assert_allclose(prior[b, 0], prior_reference(sparse[b, 0]), rtol=1e-5, atol=1e-6)
+    assert not prior[1, 0, :, 22:].any()
+    # A ground plane seen by a pinhole camera: 1/z is affine in the row, so between rings and below the
+    # lowest one (the slope of the last two) the prior is the plane's depth itself.
+    rows = np.arange(60, dtype=np.float32)
+    plane = 1.0 / (0.02 + 0.004 * rows)  # z of the plane in each row
+    rings = np.zeros((1, 1, 60, 8), np.float32)
+    rings[0, 0, 10:60:12] = plane[10:60:12, None]
+    filled = lidar_prior(torch.from_numpy(rings)).numpy()[0, 0]
+    np.testing.assert_allclose(filled[10:], np.repeat(plane[10:, None], 8, axis=1), rtol=1e-5)

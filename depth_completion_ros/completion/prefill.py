@@ -1,4 +1,4 @@
-"""A fast, differentiable-free dense prior from sparse lidar depth, in torch.
+"""A fast, differentiable-free dense prior from sparse lidar depth.
 
 Spinning-lidar returns in an image lie on near-horizontal ring curves, dense along a ring and ~16 px
 apart across rings for 16 beams. The prior closes the small gaps along rings (nearest return wins
@@ -13,46 +13,66 @@ from __future__ import annotations
 
 import numpy as np
 import torch
-import torch.nn.functional as F
+from numba import njit, prange
 
 from .inputs import ImageByImage, check_frame
 from ..sensors.sigma import linear_sigma
 
-_FAR = 1.0e4  # metres; inverted depth (FAR - d) makes max-pooling pick the nearest return
-
-
-def _along_rings(sparse: torch.Tensor, width: int) -> torch.Tensor:
-    inv = torch.where(sparse > 0, _FAR - sparse, torch.zeros_like(sparse))
-    pooled = F.max_pool2d(inv, kernel_size=(1, width), stride=1, padding=(0, width // 2))
-    return torch.where(pooled > 0, _FAR - pooled, torch.zeros_like(pooled))
+@njit(cache=True, nogil=True, parallel=True)
+def _prior(sparse, ring_gap_px, min_depth, out):
+    """lidar_prior on B x H x W float32 arrays: one pass along each row, then two down each column."""
+    n_images, h, w = sparse.shape
+    half = ring_gap_px // 2
+    for job in prange(n_images * w):
+        b, c = job // w, job % w
+        inv = np.zeros(h, np.float32)  # inverse depth of the ring-filled column, 0 = none
+        for r in range(h):
+            nearest = np.float32(np.inf)
+            for cc in range(max(c - half, 0), min(c + half + 1, w)):
+                d = sparse[b, r, cc]
+                if d > 0 and d < nearest:
+                    nearest = d
+            if nearest < np.inf:
+                inv[r] = np.float32(1.0) / max(nearest, np.float32(min_depth))
+        below = -1
+        next_valid = np.empty(h, np.int64)
+        for r in range(h - 1, -1, -1):
+            if inv[r] > 0:
+                below = r
+            next_valid[r] = below
+        above = -1
+        second = -1  # the valid row before `above`
+        for r in range(h):
+            if inv[r] > 0:
+                if above >= 0:
+                    second = above
+                above = r
+            below = next_valid[r]
+            if above >= 0 and below >= 0:
+                t = np.float32(r - above) / np.float32(max(below - above, 1))
+                result = inv[above] + t * (inv[below] - inv[above])
+            elif above >= 0:  # below the lowest ring: the inverse-depth slope of the two lowest rings
+                slope = np.float32(0.0)
+                if second >= 0:
+                    slope = max((inv[above] - inv[second]) / np.float32(above - second), np.float32(0.0))
+                result = min(inv[above] + slope * np.float32(r - above), np.float32(1.0 / min_depth))
+            elif below >= 0:
+                result = inv[below]
+            else:
+                result = np.float32(0.0)
+            out[b, r, c] = np.float32(1.0) / max(result, np.float32(1e-6)) if result > 0 else np.float32(0.0)
 
 
 def lidar_prior(sparse: torch.Tensor, ring_gap_px: int = 5, min_depth: float = 0.3) -> torch.Tensor:
     """Dense depth (B x 1 x H x W, metres) from sparse depth (0 = no return); columns without any
-    return stay 0."""
-    filled = _along_rings(sparse, ring_gap_px)
-    valid = filled > 0
-    inv = torch.where(valid, 1.0 / filled.clamp(min=min_depth), torch.zeros_like(filled))
-    h = filled.shape[-2]
-    rows = torch.arange(h, device=filled.device).view(1, 1, h, 1).expand_as(filled)
-    none = torch.full_like(rows, -1)
-    above = torch.cummax(torch.where(valid, rows, none), dim=2).values
-    below = torch.cummax(torch.where(valid, h - 1 - rows, none).flip(2), dim=2).values.flip(2)
-    below = torch.where(below >= 0, h - 1 - below, none)
-    has_above, has_below = above >= 0, below >= 0
-    i_above = torch.gather(inv, 2, above.clamp(min=0))
-    i_below = torch.gather(inv, 2, below.clamp(min=0))
-    t = (rows - above).to(inv.dtype) / (below - above).clamp(min=1).to(inv.dtype)
-    between = i_above + t * (i_below - i_above)
-    # Below the lowest ring: continue the inverse-depth slope between the two lowest rings.
-    second = torch.gather(above, 2, (above - 1).clamp(min=0))
-    i_second = torch.gather(inv, 2, second.clamp(min=0))
-    slope = torch.where(second >= 0, (i_above - i_second) / (above - second).clamp(min=1).to(inv.dtype),
-                        torch.zeros_like(inv))
-    extrapolated = (i_above + slope.clamp(min=0) * (rows - above).to(inv.dtype)).clamp(max=1.0 / min_depth)
-    result = torch.where(has_above & has_below, between,
-                         torch.where(has_above, extrapolated, torch.where(has_below, i_below, torch.zeros_like(inv))))
-    return torch.where(result > 0, 1.0 / result.clamp(min=1e-6), torch.zeros_like(result))
+    return stay 0. Each return covers ring_gap_px // 2 pixels either side along its ring (the nearest
+    wins). Computed on the CPU in numba (a few ms a frame, where torch's gathers took tens)."""
+    if sparse.dim() != 4 or sparse.shape[1] != 1:
+        raise ValueError(f"sparse depth must be B x 1 x H x W, got {tuple(sparse.shape)}")
+    values = np.ascontiguousarray(sparse.detach().float().cpu().numpy()[:, 0])
+    out = np.empty_like(values)
+    _prior(values, int(ring_gap_px), float(min_depth), out)
+    return torch.from_numpy(out)[:, None].to(sparse.device)
 
 
 class RingPrior(ImageByImage):

@@ -21,8 +21,53 @@ def register(subparsers):
     p.add_argument("--octomap-scans", type=int, default=1,
                    help="of those, how many OctoMap integrates (seconds each: it traces every ray)")
     p.add_argument("--seed", type=int, default=0, help="simulated world and trajectory")
+    p.add_argument("--map", type=Path, help="also time what the map's consumers do with this saved map (map.npz or "
+                                             "a `dcr map` folder): the mapper's map_voxels and the planner's rebuild")
     p.add_argument("--json", type=Path, help="write the results here as JSON")
     p.set_defaults(func=_bench_map)
+
+
+def consumers(path: Path, robot_radius: float = 0.3) -> dict:
+    """What a saved map costs its consumers, as the nodes do it: the mapper copies the map, walks its
+    merged leaves into a map_voxels cloud and serialises it; the planner reads the cloud back and
+    builds its collision checker. Wall seconds of each (the best of three), and the leaf counts."""
+    import numpy as np
+    from rclpy.serialization import serialize_message
+
+    from ..mapping.octree import OccupancyMap
+    from ..msgs import RclpyTypes, cloud_to_leaves, leaves_to_cloud
+    from ..planning.safe_space import SafeSpace
+
+    occ_map = OccupancyMap.load(path / "map.npz" if path.is_dir() else path)
+    types = RclpyTypes()
+    timings: dict[str, list[float]] = {}
+
+    def timed(name, fn):
+        t0 = time.perf_counter()
+        out = fn()
+        timings.setdefault(name, []).append(time.perf_counter() - t0)
+        return out
+
+    for _ in range(3):
+        snapshot = timed("copy_s", occ_map.copy)
+        leaves = timed("merged_leaves_s", lambda: snapshot.leaves(merge_free=True))
+        cloud = timed("cloud_s", lambda: leaves_to_cloud(*leaves, "map", 0, types))
+        data = timed("serialise_s", lambda: serialize_message(cloud))
+        received = timed("read_cloud_s", lambda: cloud_to_leaves(cloud))
+        space = timed("checker_s", lambda: SafeSpace(*received, float(received[1].min()), robot_radius))
+    best = {name: float(min(values)) for name, values in timings.items()}
+    stored = occ_map.leaves()
+    result = {"leaves": len(stored[1]), "finest_leaves": int(np.sum(stored[1] <= occ_map.config.resolution * 1.001)),
+              "merged_leaves": len(leaves[1]), "map_voxels_mb": len(data) / 1e6, "safe_cells": space.safe_cells,
+              "memory_mb": occ_map.memory_bytes() / 1e6, **best,
+              "map_voxels_s": best["copy_s"] + best["merged_leaves_s"] + best["cloud_s"] + best["serialise_s"],
+              "planner_rebuild_s": best["read_cloud_s"] + best["checker_s"]}
+    print(f"map {path}: {result['leaves']} leaves ({result['finest_leaves']} finest), {result['merged_leaves']} merged, "
+          f"{result['memory_mb']:.1f} MB; map_voxels {result['map_voxels_mb']:.1f} MB in {result['map_voxels_s']:.2f} s "
+          f"(copy {best['copy_s']:.3f}, leaves {best['merged_leaves_s']:.2f}, cloud {best['cloud_s']:.2f}, serialise "
+          f"{best['serialise_s']:.2f}); planner rebuild {result['planner_rebuild_s']:.2f} s ({result['safe_cells']} safe cells, "
+          f"robot radius {robot_radius} m)")
+    return result
 
 
 def _bench_map(args: argparse.Namespace) -> int:
@@ -125,6 +170,8 @@ def _bench_map(args: argparse.Namespace) -> int:
     results["memory_mb"] = results["scan64_memory_mb"]
     results["octomap_memory_mb"] = results["scan64_octomap_memory_mb"]
     results["free_volume_ratio"] = results["scan64_free_volume_ratio"]
+    if args.map:
+        results["consumers"] = consumers(args.map)
     results.update(scans=args.scans, octomap_scans=args.octomap_scans, seed=args.seed,
                    resolution=config.resolution, max_range=config.max_range, threads=config.threads)
     if args.json:
