@@ -103,9 +103,13 @@ runs/default_calibrated.pt: runs/default_unc.pt data/campus_val/manifest.json
 runs/kitti_calibrated.pt: runs/kitti_real_unc.pt data/kitti_real_val/manifest.json
 	$(DCR) calibrate-sigma --model $< --data data/kitti_real_val --gt depth64 --out $@ --json runs/kitti_calibration.json
 
-models: runs/default_calibrated.pt runs/kitti_calibrated.pt
+# Each bundled model's int8 twin for OpenVINO (NNCF), its activation ranges calibrated on training
+# frames only; `auto` measures it and takes it where it is the fastest and matches float32.
+models: runs/default_calibrated.pt runs/kitti_calibrated.pt data/kitti_real_train/manifest.json
 	cp runs/default_calibrated.pt depth_completion_ros/models/fastdepth_unc.pt
 	cp runs/kitti_calibrated.pt depth_completion_ros/models/fastdepth_kitti.pt
+	$(DCR) quantize --model default --data data/campus_train --frames 32
+	$(DCR) quantize --model kitti --data data/kitti_real_train --gt depth64 --frames 16 --check-frames 4
 
 paper-schemes: runs/street_rel_campus_unc.pt runs/campus_rel_campus_unc.pt
 

@@ -13,7 +13,7 @@ setup(
         ("share/" + package_name, ["package.xml"]),
         ("share/" + package_name + "/config", glob("config/*.yaml")),
     ],
-    package_data={package_name: ["models/*.pt", "models/*.md", "nodes/fastdds.xml"]},
+    package_data={package_name: ["models/*.pt", "models/*.int8.xml", "models/*.int8.bin", "models/*.md", "nodes/fastdds.xml"]},
     install_requires=["setuptools"],
     zip_safe=True,
     maintainer="depth_completion_ros developers",

@@ -1,5 +1,6 @@
 """Deployment runtimes: ONNX export parity, the measured choice, its cache and its fallbacks."""
 
+import json
 import logging
 
 import numpy as np
@@ -108,3 +109,42 @@ def test_a_corrupt_cached_export_is_rebuilt_not_trusted(tmp_path, monkeypatch, c
 def test_a_bad_backend_is_refused():
     with pytest.raises(ValueError, match="unknown backend"):
         DepthCompleter(trained_like("fastdepth"), device="cpu", backend="tensorflow")
+
+
+def test_an_int8_twin_is_found_checked_against_its_weights_and_measured_by_auto(tmp_path, monkeypatch, caplog):
+    monkeypatch.setenv("DCR_CACHE_DIR", str(tmp_path / "cache"))
+    net = trained_like("fastdepth")
+    completer = DepthCompleter(net, device="cpu", precision="float32", backend="torch")
+    frames = []
+    for seed in range(4):
+        image, sparse = structured_frame(64, 96)
+        image = np.roll(image, 7 * seed, axis=1)
+        frames.append(net.prepare(torch.tensor(image)[None, None], torch.tensor(sparse)[None, None]))
+    path = runtimes.quantize_int8(completer.net, frames, tmp_path / "model.int8.xml")
+    assert path.is_file() and path.with_suffix(".bin").is_file()
+    # Any stride-padded size: the twin is reshaped to the frame's.
+    image, sparse = structured_frame(61, 83)
+    reference = completer.complete(image, sparse)
+    int8 = DepthCompleter(net, device="cpu", precision="int8", int8_model=path)
+    depth, sigma = int8.complete(image, sparse)
+    assert int8.chosen == {"83x61": "openvino/int8"}
+    assert np.median(np.abs(depth - reference[0]) / reference[0]) < 0.02
+    assert np.median(np.abs(sigma - reference[1]) / reference[1]) < 0.1
+    assert {c.name for c in runtimes.candidates(int8=True)} >= {"openvino/int8", "openvino/float32"}
+    assert "openvino/int8" not in {c.name for c in runtimes.candidates()}
+    auto = DepthCompleter(net, device="cpu", int8_model=path)
+    auto.complete(image, sparse)
+    measured = json.loads((tmp_path / "cache" / "choices.json").read_text())
+    assert any("openvino/int8" in rates for rates in measured.values())
+    # A twin of other weights, or an unreadable one, is never used: the completer runs without it.
+    other = trained_like("fastdepth")
+    torch.nn.init.normal_(other.depth_decoder.head.weight, std=0.02)
+    with caplog.at_level(logging.WARNING):
+        assert DepthCompleter(other, device="cpu", int8_model=path).int8_model is None
+        assert "quantized from other weights" in caplog.text
+        broken = tmp_path / "broken.int8.xml"
+        broken.write_text("<net")
+        assert DepthCompleter(net, device="cpu", int8_model=broken).int8_model is None
+        assert "unreadable" in caplog.text
+    with pytest.raises(ValueError, match="int8 twin"):
+        DepthCompleter(other, device="cpu", precision="int8", int8_model=path)

@@ -2,10 +2,12 @@
 
 Each network is measured in a fresh process, so its peak resident memory is its own and not
 what an earlier network left in the allocator. Timing covers the whole `DepthCompleter.complete`
-call (array conversion, the lidar prior, the network, sigma) on random weights, which run as fast
-as trained ones, at the runtime a node gets by default ("auto", measured) and at every runtime and
-precision installed here, with torch float32 as the peer in the same run; the network alone is
-timed too.
+call (array conversion, the lidar prior, the network, sigma) at the runtime a node gets by default
+("auto", measured) and at every runtime and precision installed here, with torch float32 as the
+peer in the same run; the network alone is timed too. FastDepth* is the bundled default model with
+its int8 twin, as a node runs it (auto takes int8 only where it passes the accuracy check); S2D
+and U-S2D have random weights, which run as fast as trained ones, and an int8 twin quantized on
+random frames for the timing.
 """
 
 from __future__ import annotations
@@ -57,9 +59,12 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
     """For one network: the whole completion step (prior, network, sigma) at the runtime "auto" picks
     (cpu_hz, cpu_backend, cpu_precision) and at every runtime and precision here (backends), the
     network alone (network_hz), the peer torch float32, peak resident memory, and CUDA."""
+    import tempfile
+    from pathlib import Path
+
     from .inference import DepthCompleter
     from .networks import build_network
-    from .runtimes import candidates
+    from .runtimes import candidates, quantize_int8
 
     rng = np.random.default_rng(0)
     image = rng.integers(0, 256, (height, width), dtype=np.uint8)
@@ -68,17 +73,27 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
     rss_before = _status_kb("VmRSS")
     with open("/proc/self/clear_refs", "w") as f:
         f.write("5")  # resets the peak resident size (VmHWM) to the current one
-    net = build_network(arch)
-    auto = DepthCompleter(net, device="cpu")
+    scratch = tempfile.TemporaryDirectory()
+    if arch == "fastdepth":  # the bundled model (its sigma calibration and int8 twin included)
+        net, twin = "default", None
+    else:
+        net = build_network(arch)
+        folded = DepthCompleter(net, device="cpu", precision="float32", backend="torch").net
+        frames = [folded.prepare(torch.tensor(np.roll(image, 97 * k, axis=1))[None, None],
+                                 torch.tensor(np.roll(sparse, 97 * k, axis=1))[None, None]) for k in range(4)]
+        twin = quantize_int8(folded, frames, Path(scratch.name) / f"{arch}.int8.xml")
+    auto = DepthCompleter(net, device="cpu", int8_model=twin)
     auto.complete(image, sparse)
     backend, precision = next(iter(auto.chosen.values())).split("/")
     result = {"size": f"{width}x{height}", "cpu_hz": _time_frames(auto, image, sparse, warmup, repeats),
               "cpu_backend": backend, "cpu_precision": precision,
               "peak_memory_mb": (_status_kb("VmHWM") - rss_before) / 1024.0, "backends": {}, "network_hz": {}}
-    for candidate in candidates():
-        fixed = DepthCompleter(net, device="cpu", backend=candidate.backend, precision=candidate.precision)
+    for candidate in candidates(int8=auto.int8_model is not None):
+        fixed = DepthCompleter(net, device="cpu", backend=candidate.backend, precision=candidate.precision,
+                               int8_model=twin)
         result["backends"][candidate.name] = _time_frames(fixed, image, sparse, warmup, repeats)
         result["network_hz"][candidate.name] = _time_network(fixed, image, sparse, warmup, repeats)
+    scratch.cleanup()
     result["cpu_hz_torch_float32"] = result["backends"]["torch/float32"]
     result["cuda_hz"] = result["cuda_peak_memory_mb"] = None
     if torch.cuda.is_available():

@@ -1,4 +1,5 @@
-"""`dcr train`, `dcr eval-depth` and `dcr bench-net`. Heavy imports stay inside the handlers."""
+"""`dcr train`, `dcr eval-depth`, `dcr calibrate-sigma`, `dcr quantize` and `dcr bench-net`. Heavy imports stay
+inside the handlers."""
 
 from __future__ import annotations
 
@@ -81,8 +82,9 @@ def register(subparsers) -> None:
     p.add_argument("--plot", help="PNG: the middle frame (input, truth, depth, sigma, error), the sparsification "
                                   "curves and the sigma reliability curve")
     p.add_argument("--device", default="auto", help="auto, cpu or cuda[:N] (networks only)")
-    p.add_argument("--precision", default="auto", choices=("auto", "float32", "bfloat16"),
-                   help="network compute precision (default auto: measured, bfloat16 where the CPU has it natively)")
+    p.add_argument("--precision", default="auto", choices=("auto", "float32", "bfloat16", "int8"),
+                   help="network compute precision (default auto: measured, bfloat16 where the CPU has it natively, "
+                        "int8 where the model has an int8 twin and it matches float32)")
     p.add_argument("--backend", default="auto", choices=("auto", "torch", "onnxruntime", "openvino"),
                    help="network runtime (auto: the fastest measured here that matches torch)")
     p.add_argument("--uncalibrated", action="store_true", help="score the network's raw sigma, not the checkpoint's "
@@ -103,6 +105,21 @@ def register(subparsers) -> None:
     p.add_argument("--out", required=True, help="checkpoint to write (the input's weights, with the calibration)")
     p.add_argument("--json", help="the fit and the per-band shares before and after, on the fitting data")
     p.set_defaults(func=run_calibrate_sigma)
+
+    p = subparsers.add_parser(
+        "quantize", help="make a network's int8 twin for OpenVINO (NNCF post-training quantization)",
+        description="Calibrate int8 activation ranges on training frames (never validation or test frames) and "
+        "write the quantized logits as an OpenVINO model beside the checkpoint (NAME.int8.xml/.bin), where "
+        "DepthCompleter finds it: `auto` then measures it and takes it only where it is the fastest and matches "
+        "float32 within the accuracy check. Reports how far it moves depth and sigma on other training frames.",
+    )
+    frame_source_arguments(p, "checkpoint path, default or kitti",
+                           "training dataset directory written by `dcr dataset` or `dcr dataset-kitti` (its image "
+                           "and sparse16 are used; --gt only names a truth the directory holds)")
+    p.add_argument("--frames", type=int, default=32, help="calibration frames (default 32), spread over the data")
+    p.add_argument("--check-frames", type=int, default=8, help="further frames for the agreement report")
+    p.add_argument("--out", help="the int8 model's .xml (default: beside the checkpoint)")
+    p.set_defaults(func=run_quantize)
 
     p = subparsers.add_parser(
         "bench-net", help="inference rate and peak memory of the networks",
@@ -248,6 +265,46 @@ def run_calibrate_sigma(args) -> int:
 # CPU targets at 848x480 on 2 cores for the whole step (three cameras at the lidar's 5 Hz for FastDepth*;
 # the paper's mobile GPU: 9.7, 8.3 and 1.4 Hz).
 CPU_TARGET_HZ_848x480 = {"fastdepth": 15.0, "s2d": 5.0, "us2d": 2.5}
+
+
+def run_quantize(args) -> int:
+    import numpy as np
+    import torch
+
+    from .inference import DepthCompleter, int8_path, resolve_checkpoint
+    from .runtimes import DEPTH_TOLERANCE, SIGMA_TOLERANCE, OpenVinoLogits, TorchLogits, _median_relative, quantize_int8
+
+    frames = _frames(args)
+    if args.frames < 1 or args.check_frames < 0:
+        raise ValueError("need --frames >= 1 and --check-frames >= 0")
+    picks = np.unique(np.linspace(0, len(frames) - 1, min(len(frames), args.frames + args.check_frames)).round().astype(int))
+    completer = DepthCompleter(args.model, device="cpu", precision="float32", calibrated=False)
+    net = completer.net
+
+    def prepared(i):
+        image, sparse, _ = frames.frame(int(i))
+        sparse_t = torch.tensor(sparse)[None, None]
+        return net.prepare(torch.tensor(image)[None, None], sparse_t), sparse_t
+
+    calibration, check = picks[::max(1, len(picks) // args.frames)][:args.frames], None
+    check = [i for i in picks if i not in set(calibration)][:args.check_frames]
+    inputs = [prepared(i)[0] for i in calibration]
+    out = Path(args.out) if args.out else int8_path(resolve_checkpoint(args.model))
+    print(f"quantize {args.model}: {len(inputs)} calibration frames of {args.kitti or args.data} -> {out}")
+    path = quantize_int8(net, inputs, out)
+    reference = TorchLogits(net, torch.device("cpu"), torch.float32)
+    worst = [0.0, 0.0]
+    for i in check:
+        (image, depth), sparse = prepared(i)
+        quantized = OpenVinoLogits(path, "float32", torch.get_num_threads(), tuple(image.shape[-2:]))
+        a, b = net.finish(*reference(image, depth), sparse), net.finish(*quantized(image, depth), sparse)
+        worst = [max(worst[0], _median_relative(b[0], a[0])),
+                 max(worst[1], _median_relative(torch.exp(0.5 * b[1]), torch.exp(0.5 * a[1])))]
+    if check:
+        print(f"against float32 on {len(check)} other frames, the worst median relative change: depth {100 * worst[0]:.3f} % "
+              f"(the check allows {100 * DEPTH_TOLERANCE:g} %), sigma {100 * worst[1]:.2f} % (allows {100 * SIGMA_TOLERANCE:g} %)")
+    print(f"wrote {path} and {path.with_suffix('.bin')}")
+    return 0
 
 
 def run_bench_net(args) -> int:

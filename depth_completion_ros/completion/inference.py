@@ -16,7 +16,7 @@ from .checkpoint import load_network
 from .inputs import check_frame
 from .networks import CompletionNet
 from .prefill import RingPrior
-from .runtimes import BACKENDS, Candidate, RuntimeFactory, TorchLogits, candidates, choose, native_bfloat16
+from .runtimes import BACKENDS, Candidate, RuntimeFactory, TorchLogits, candidates, choose, int8_twin, native_bfloat16
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
 BUNDLED_MODELS = {"default": "fastdepth_unc.pt", "kitti": "fastdepth_kitti.pt"}
@@ -38,18 +38,24 @@ def select_device(device: str = "auto") -> torch.device:
     return torch.device(device)
 
 
-PRECISIONS = ("auto", "float32", "bfloat16")
+PRECISIONS = ("auto", "float32", "bfloat16", "int8")
+
+
+def int8_path(checkpoint: Path) -> Path:
+    """Where a checkpoint's int8 twin lives (`dcr quantize` writes it): beside it, NAME.int8.xml/.bin."""
+    return Path(checkpoint).with_suffix(".int8.xml")
 
 
 def resolve_precision(precision: str, device: torch.device) -> torch.dtype:
-    """The compute dtype for the network's convolutions. "auto" picks bfloat16 on CPUs with native
-    bfloat16 dot products (AMX or AVX512-BF16), where oneDNN runs these networks 1.2-3.4x as fast and
-    depth moves by about 0.1 % (median; sigma 1.5 %); float32 everywhere else (including CUDA)."""
+    """The torch compute dtype for the network's convolutions. "auto" picks bfloat16 on CPUs with
+    native bfloat16 dot products (AMX or AVX512-BF16), where oneDNN runs these networks 1.2-3.4x as
+    fast and depth moves by about 0.1 % (median; sigma 1.5 %); float32 everywhere else (including
+    CUDA) and for int8, which only OpenVINO runs."""
     if precision not in PRECISIONS:
         raise ValueError(f"unknown precision {precision!r}; choose one of {', '.join(PRECISIONS)}")
     if precision == "auto":
         return torch.bfloat16 if device.type == "cpu" and native_bfloat16() else torch.float32
-    return getattr(torch, precision)
+    return torch.float32 if precision == "int8" else getattr(torch, precision)
 
 
 def fold_batchnorm(model: nn.Module) -> nn.Module:
@@ -74,18 +80,21 @@ class DepthCompleter:
     `backend` "auto" measures torch, ONNX Runtime and OpenVINO (those installed) on the first frame
     of each size and keeps the fastest that matches torch float32 (a cached choice is reused);
     "torch", "onnxruntime" or "openvino" force one. `precision` "auto" lets the choice include
-    bfloat16 where the CPU computes it natively; "float32" or "bfloat16" fix it. CUDA runs torch.
+    bfloat16 where the CPU computes it natively, and int8 where the model has an int8 twin
+    (`int8_model`, by default the checkpoint's NAME.int8.xml); "float32", "bfloat16" or "int8" fix
+    it. CUDA runs torch.
     A checkpoint's sigma calibration (see calibration.py) is applied to every runtime's sigma unless
     `calibrated` is False (the raw sigma, e.g. to fit a calibration).
     """
 
     def __init__(self, model: str | Path | CompletionNet = "default", device: str = "auto", precision: str = "auto",
-                 backend: str = "auto", calibrated: bool = True):
+                 backend: str = "auto", calibrated: bool = True, int8_model: Path | None = None):
         self.calibration = None
         if isinstance(model, CompletionNet):
             net, self.name = model, model.arch
         else:
             path = resolve_checkpoint(model)
+            int8_model = int8_path(path) if int8_model is None else int8_model
             net, ckpt = load_network(path)
             self.name = str(model)
             if calibrated and ckpt.get("sigma_calibration") is not None:
@@ -101,6 +110,10 @@ class DepthCompleter:
             raise ValueError(f"backend {backend!r} runs on the CPU; device {self.device} runs torch")
         self.dtype = resolve_precision(precision, self.device)
         self.net = fold_batchnorm(net).to(self.device, memory_format=torch.channels_last)
+        self.int8_model = None if int8_model is None or self.device.type != "cpu" else int8_twin(self.net, int8_model)
+        if precision == "int8" and self.int8_model is None:
+            raise ValueError(f"precision int8 needs the model's int8 twin ({int8_model or 'none given'}); make it with "
+                             "`dcr quantize`")
         self.backend, self.precision = backend, precision
         self.runtimes: dict[tuple[int, int], tuple] = {}  # padded size -> (Candidate, runner)
 
@@ -112,9 +125,9 @@ class DepthCompleter:
                 self.runtimes[size] = (Candidate("torch", str(self.dtype).removeprefix("torch.")),
                                        TorchLogits(self.net, self.device, self.dtype))
             else:
-                pool = candidates(self.backend, self.precision)
-                candidate, runner, _ = choose(RuntimeFactory(self.net), pool, self.net.prepare, self.net.finish,
-                                              (image[:1], sparse[:1]))
+                pool = candidates(self.backend, self.precision, int8=self.int8_model is not None)
+                candidate, runner, _ = choose(RuntimeFactory(self.net, int8_model=self.int8_model), pool,
+                                              self.net.prepare, self.net.finish, (image[:1], sparse[:1]))
                 self.runtimes[size] = (candidate, runner)
         return self.runtimes[size]
 

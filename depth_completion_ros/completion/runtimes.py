@@ -1,9 +1,10 @@
 """Deployment runtimes for the networks' convolutional part (`CompletionNet.logits`).
 
 PyTorch eager trains the networks; robots deploy them on a runtime: the logits are exported to ONNX
-once per model and input size and run by ONNX Runtime or OpenVINO (float32, or bfloat16 on CPUs
-with AMX / AVX512-BF16), while the cheap input normalisation, the lidar ring prior and the output
-transform stay in torch. `choose` measures the candidates on the first frame of a size, keeps the
+once per model and input size and run by ONNX Runtime or OpenVINO (float32, bfloat16 on CPUs with
+AMX / AVX512-BF16, or int8 where the model has a quantized twin: `quantize_int8`, NNCF post-training
+quantization), while the cheap input normalisation and output transform stay in torch and the lidar
+ring prior runs in numba. `choose` measures the candidates on the first frame of a size, keeps the
 fastest whose output matches torch float32 within the accuracy check, and caches that choice (keyed
 by CPU, threads, size, model and runtime versions) with the exported and compiled models on disk.
 """
@@ -65,17 +66,77 @@ class _Logits(torch.nn.Module):
         return self.net.logits(image, depth)
 
 
-def export_onnx(net, path: Path, height: int, width: int) -> Path:
-    """The logits of `net` for 1 x 1 x height x width inputs (stride-padded) as an ONNX file, written atomically."""
+def export_onnx(net, path: Path, height: int, width: int, dynamic: bool = False) -> Path:
+    """The logits of `net` for 1 x 1 x height x width inputs (stride-padded) as an ONNX file, written
+    atomically; `dynamic` leaves height and width free (any stride-padded size)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(f".tmp{os.getpid()}.onnx")
     inputs = (torch.zeros(1, 1, height, width), torch.zeros(1, 1, height, width))
+    axes = {name: {2: "height", 3: "width"} for name in ("image", "depth", "depth_logit", "log_var")} if dynamic else None
     with torch.inference_mode(False), torch.no_grad(), warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)  # the TorchScript exporter: no onnxscript needed
-        torch.onnx.export(_Logits(net).eval(), inputs, tmp, opset_version=17, dynamo=False,
+        torch.onnx.export(_Logits(net).eval(), inputs, tmp, opset_version=17, dynamo=False, dynamic_axes=axes,
                           input_names=["image", "depth"], output_names=["depth_logit", "log_var"])
     tmp.replace(path)
+    return path
+
+
+# Layers int8 would move too far from float32 (chosen on training frames of the default model: with
+# them quantized, sigma moved 5-9 % median, against 2.2 % with them in float32): the stems that read
+# the raw image and sparse depth, the encoder's first four stages, the uncertainty decoder and both
+# heads. Patterns match the exported graph's node names, for every architecture.
+INT8_KEPT_FLOAT = (".*stem.*", "/encoder.[0-3]/.*", ".*unc_decoder.*", ".*head.*")
+INT8_DIGEST_KEY = "depth_completion_ros_model_digest"
+
+
+def quantize_int8(net, frames, path: Path) -> Path:
+    """NNCF post-training int8 quantization of the logits of `net` as an OpenVINO model (path.xml
+    and .bin, any stride-padded size), its activation ranges calibrated on `frames`: (image, depth)
+    tensors as `net.prepare` makes them, all of one size. The model digest goes into the file, so a
+    model quantized from other weights is never used."""
+    import nncf
+    import openvino
+
+    nncf.set_log_level(logging.WARNING)  # not a line per layer
+    path = Path(path)
+    if not frames:
+        raise ValueError("int8 quantization needs calibration frames")
+    height, width = frames[0][0].shape[-2:]
+    onnx_path = export_onnx(net, path.with_suffix(f".tmp{os.getpid()}.onnx"), height, width, dynamic=True)
+    try:
+        model = openvino.Core().read_model(str(onnx_path))
+        dataset = nncf.Dataset([(i.numpy(), d.numpy()) for i, d in frames], lambda f: {"image": f[0], "depth": f[1]})
+        quantized = nncf.quantize(model, dataset, subset_size=len(frames), preset=nncf.QuantizationPreset.MIXED,
+                                  fast_bias_correction=True,
+                                  ignored_scope=nncf.IgnoredScope(patterns=list(INT8_KEPT_FLOAT), validate=False))
+    finally:
+        onnx_path.unlink(missing_ok=True)
+    quantized.set_rt_info(model_digest(net), INT8_DIGEST_KEY)
+    tmp = path.with_name(f"{path.stem}.tmp{os.getpid()}.xml")
+    openvino.save_model(quantized, str(tmp))
+    tmp.with_suffix(".bin").replace(path.with_suffix(".bin"))
+    tmp.replace(path.with_suffix(".xml"))
+    return path.with_suffix(".xml")
+
+
+def int8_twin(net, path: Path) -> Path | None:
+    """`path` if it holds the int8 model that quantize_int8 made of these very weights, else None
+    (logged: a missing twin is normal, a stale or unreadable one is worth a warning)."""
+    path = Path(path)
+    if not path.is_file():
+        return None
+    import openvino
+
+    try:
+        digest = openvino.Core().read_model(str(path)).get_rt_info(INT8_DIGEST_KEY).astype(str)
+    except Exception as exc:
+        log.warning("int8 model %s is unreadable (%s); running without int8", path, exc)
+        return None
+    if digest != model_digest(net):
+        log.warning("int8 model %s was quantized from other weights (digest %s, the model's is %s); run "
+                    "`dcr quantize` again; running without int8", path, digest, model_digest(net))
+        return None
     return path
 
 
@@ -104,14 +165,20 @@ class OnnxRuntimeLogits:
 
 
 class OpenVinoLogits:
-    def __init__(self, onnx_path: Path, precision: str, threads: int):
+    """OpenVINO on the exported ONNX model (float32, bfloat16), or on the int8 model of quantize_int8
+    (reshaped to the frame's size; its float layers in float32)."""
+
+    def __init__(self, model_path: Path, precision: str, threads: int, size: tuple[int, int] | None = None):
         import openvino
 
         core = openvino.Core()
         core.set_property({"CACHE_DIR": str(cache_dir() / "openvino")})
         config = {"INFERENCE_PRECISION_HINT": "bf16" if precision == "bfloat16" else "f32",
                   "INFERENCE_NUM_THREADS": threads, "PERFORMANCE_HINT": "LATENCY"}
-        self.compiled = core.compile_model(str(onnx_path), "CPU", config)
+        model = core.read_model(str(model_path))
+        if size is not None:
+            model.reshape({name: [1, 1, *size] for name in ("image", "depth")})
+        self.compiled = core.compile_model(model, "CPU", config)
 
     def __call__(self, image: torch.Tensor, depth: torch.Tensor):
         outputs = [self.compiled([i[None].numpy(), d[None].numpy()]) for i, d in zip(image, depth)]
@@ -121,32 +188,37 @@ class OpenVinoLogits:
 @dataclass(frozen=True)
 class Candidate:
     backend: str
-    precision: str  # float32 | bfloat16
+    precision: str  # float32 | bfloat16 | int8
 
     @property
     def name(self) -> str:
         return f"{self.backend}/{self.precision}"
 
 
-def candidates(backend: str = "auto", precision: str = "auto") -> list[Candidate]:
+def candidates(backend: str = "auto", precision: str = "auto", int8: bool = False) -> list[Candidate]:
     """What `choose` may pick from for a CPU, given the requested backend and precision.
 
     bfloat16 is offered where the CPU computes it natively (AMX or AVX512-BF16), on torch and
     OpenVINO (ONNX Runtime has no bfloat16 path). Asked for by name on any other CPU it runs on
     torch, which emulates it: slowly, but with bfloat16's rounding, so its results can be checked.
+    int8 is offered on OpenVINO when the model has an int8 twin (`int8`).
     """
     native = native_bfloat16()
 
     def offered(c: Candidate) -> bool:
         if c.precision == "float32":
             return True
+        if c.precision == "int8":
+            return int8 and c.backend == "openvino"
         return c.backend != "onnxruntime" and (native or (c.backend == "torch" and precision == "bfloat16"))
 
-    pool = [c for c in (Candidate(b, p) for b in available_backends() for p in ("float32", "bfloat16")) if offered(c)]
+    pool = [c for c in (Candidate(b, p) for b in available_backends() for p in ("float32", "bfloat16", "int8"))
+            if offered(c)]
     pool = [c for c in pool if (backend == "auto" or c.backend == backend) and (precision == "auto" or c.precision == precision)]
     if not pool:
         raise ValueError(f"no runtime for backend {backend!r} and precision {precision!r} here "
-                         f"(available: {', '.join(available_backends())})")
+                         f"(available: {', '.join(available_backends())}"
+                         + ("" if int8 else "; int8 needs the model's int8 twin, made by `dcr quantize`") + ")")
     return pool
 
 
@@ -154,10 +226,11 @@ class RuntimeFactory:
     """Builds the logits runner of a candidate for one stride-padded size, exporting (and re-exporting
     a corrupt cached file) as needed."""
 
-    def __init__(self, net, threads: int | None = None):
+    def __init__(self, net, threads: int | None = None, int8_model: Path | None = None):
         self.net = net
         self.threads = threads or torch.get_num_threads()
         self.digest = model_digest(net)
+        self.int8_model = int8_model
 
     def onnx_path(self, height: int, width: int) -> Path:
         return cache_dir() / "onnx" / f"{self.net.arch}_{self.digest}_{height}x{width}.onnx"
@@ -165,6 +238,8 @@ class RuntimeFactory:
     def build(self, candidate: Candidate, height: int, width: int):
         if candidate.backend == "torch":
             return TorchLogits(self.net, torch.device("cpu"), getattr(torch, candidate.precision))
+        if candidate.precision == "int8":
+            return OpenVinoLogits(self.int8_model, "float32", self.threads, (height, width))
         path = self.onnx_path(height, width)
         if not path.is_file():
             export_onnx(self.net, path, height, width)

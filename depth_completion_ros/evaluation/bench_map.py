@@ -28,11 +28,10 @@ def register(subparsers):
 
 
 def consumers(path: Path, robot_radius: float = 0.3) -> dict:
-    """What a saved map costs its consumers, as the nodes do it: the mapper copies the map, walks its
-    merged leaves into a map_voxels cloud and serialises it; the planner reads the cloud back and
-    builds its collision checker. Wall seconds of each (the best of three), and the leaf counts."""
+    """What a saved map costs its consumers, as the nodes do it: the mapper copies the map and walks its
+    merged leaves into a map_voxels cloud (DDS then sends its one buffer); the planner reads the cloud
+    back and builds its collision checker. Wall seconds of each (the best of three), and the leaf counts."""
     import numpy as np
-    from rclpy.serialization import serialize_message
 
     from ..mapping.octree import OccupancyMap
     from ..msgs import RclpyTypes, cloud_to_leaves, leaves_to_cloud
@@ -52,20 +51,18 @@ def consumers(path: Path, robot_radius: float = 0.3) -> dict:
         snapshot = timed("copy_s", occ_map.copy)
         leaves = timed("merged_leaves_s", lambda: snapshot.leaves(merge_free=True))
         cloud = timed("cloud_s", lambda: leaves_to_cloud(*leaves, "map", 0, types))
-        data = timed("serialise_s", lambda: serialize_message(cloud))
         received = timed("read_cloud_s", lambda: cloud_to_leaves(cloud))
         space = timed("checker_s", lambda: SafeSpace(*received, float(received[1].min()), robot_radius))
     best = {name: float(min(values)) for name, values in timings.items()}
     stored = occ_map.leaves()
     result = {"leaves": len(stored[1]), "finest_leaves": int(np.sum(stored[1] <= occ_map.config.resolution * 1.001)),
-              "merged_leaves": len(leaves[1]), "map_voxels_mb": len(data) / 1e6, "safe_cells": space.safe_cells,
+              "merged_leaves": len(leaves[1]), "map_voxels_mb": len(cloud.data) / 1e6, "safe_cells": space.safe_cells,
               "memory_mb": occ_map.memory_bytes() / 1e6, **best,
-              "map_voxels_s": best["copy_s"] + best["merged_leaves_s"] + best["cloud_s"] + best["serialise_s"],
+              "map_voxels_s": best["copy_s"] + best["merged_leaves_s"] + best["cloud_s"],
               "planner_rebuild_s": best["read_cloud_s"] + best["checker_s"]}
     print(f"map {path}: {result['leaves']} leaves ({result['finest_leaves']} finest), {result['merged_leaves']} merged, "
           f"{result['memory_mb']:.1f} MB; map_voxels {result['map_voxels_mb']:.1f} MB in {result['map_voxels_s']:.2f} s "
-          f"(copy {best['copy_s']:.3f}, leaves {best['merged_leaves_s']:.2f}, cloud {best['cloud_s']:.2f}, serialise "
-          f"{best['serialise_s']:.2f}); planner rebuild {result['planner_rebuild_s']:.2f} s ({result['safe_cells']} safe cells, "
+          f"(copy {best['copy_s']:.3f}, leaves {best['merged_leaves_s']:.2f}, cloud {best['cloud_s']:.2f}); planner rebuild {result['planner_rebuild_s']:.2f} s ({result['safe_cells']} safe cells, "
           f"robot radius {robot_radius} m)")
     return result
 
