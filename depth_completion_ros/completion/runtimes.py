@@ -284,7 +284,7 @@ def choose(factory: RuntimeFactory, pool: list[Candidate], prepare, finish, fram
         known = {}
     rates = dict(known.get(key, {}))
     missing = [c for c in pool if c.name not in rates]
-    runners = {}
+    runners, failed = {}, set()
     if missing:
         reference = finish(*TorchLogits(factory.net, torch.device("cpu"), torch.float32)(image, depth), frame[1])
     for candidate in missing:
@@ -301,6 +301,7 @@ def choose(factory: RuntimeFactory, pool: list[Candidate], prepare, finish, fram
         except Exception as exc:  # a runtime that cannot run this network here is not a candidate
             log.warning("completion runtime %s failed: %s", candidate.name, exc)
             rates[candidate.name] = 0.0
+            failed.add(candidate.name)
     if missing:
         known[key] = rates
         store.parent.mkdir(parents=True, exist_ok=True)
@@ -308,6 +309,15 @@ def choose(factory: RuntimeFactory, pool: list[Candidate], prepare, finish, fram
         tmp.write_text(json.dumps(known, indent=1))
         tmp.replace(store)
     best = max(pool, key=lambda c: rates[c.name])
+    if rates[best.name] == 0.0 and len(pool) == 1 and best.name not in failed:
+        # Asked for by name: run it as asked (unless it cannot run here), saying that it does not match.
+        try:
+            runner = runners.get(best.name) or factory.build(best, height, width)
+            log.warning("completion runtime %s for %dx%d does not match torch float32 within the accuracy check "
+                        "(or could not run here before); running it as asked", best.name, width, height)
+            return best, runner, rates
+        except Exception as exc:
+            log.warning("completion runtime %s failed: %s", best.name, exc)
     if rates[best.name] == 0.0:
         best = Candidate("torch", "float32")
     log.info("completion runtime for %dx%d: %s (%s: %s)", width, height, best.name,
