@@ -99,6 +99,42 @@ def _neighbours_all_passable(n_passable, index, key, whole):
     return True
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _span(d, k):
+    """For a neighbour offset d (-1, 0, 1) along an axis: the source cells in that block and where
+    they start in a window of the block with a halo of k <= BLOCK cells."""
+    if d < 0:
+        return BLOCK - k, BLOCK, 0
+    if d == 0:
+        return 0, BLOCK, k
+    return 0, k, k + BLOCK
+
+
+@njit(cache=True, nogil=True)
+def _gather_window(passable, index, key, k, window):
+    """Copy the passable cells of a block and the k-cell halo from its 26 neighbours into `window`
+    (zeroed: blocks that are not stored are impassable), one slab per neighbour."""
+    for dx in range(-1, 2):
+        bx = key[0] + dx
+        if bx < 0 or bx >= index.shape[0]:
+            continue
+        sx0, sx1, tx = _span(dx, k)
+        for dy in range(-1, 2):
+            by = key[1] + dy
+            if by < 0 or by >= index.shape[1]:
+                continue
+            sy0, sy1, ty = _span(dy, k)
+            for dz in range(-1, 2):
+                bz = key[2] + dz
+                if bz < 0 or bz >= index.shape[2]:
+                    continue
+                n = index[bx, by, bz]
+                if n < 0:
+                    continue
+                sz0, sz1, tz = _span(dz, k)
+                window[tx:tx + sx1 - sx0, ty:ty + sy1 - sy0, tz:tz + sz1 - sz0] = passable[n, sx0:sx1, sy0:sy1, sz0:sz1]
+
+
 @njit(cache=True, nogil=True, parallel=True)
 def _clear_blocks(passable, index, keys, radius_cells):
     """Per stored block, the cells whose centre is farther than `radius_cells` (in cells) from every
@@ -119,12 +155,15 @@ def _clear_blocks(passable, index, keys, radius_cells):
         if k <= BLOCK and _neighbours_all_passable(n_passable, index, keys[b], whole):
             clear[b] = True  # every cell of the window is passable: the coarse free space of the map
             continue
-        x0, y0, z0 = keys[b, 0] * BLOCK - k, keys[b, 1] * BLOCK - k, keys[b, 2] * BLOCK - k
-        window = np.empty((w, w, w), np.bool_)
-        for x in range(w):
-            for y in range(w):
-                for z in range(w):
-                    window[x, y, z] = _passable_at(passable, index, x0 + x, y0 + y, z0 + z)
+        window = np.zeros((w, w, w), np.bool_)
+        if k <= BLOCK:
+            _gather_window(passable, index, keys[b], k, window)
+        else:
+            x0, y0, z0 = keys[b, 0] * BLOCK - k, keys[b, 1] * BLOCK - k, keys[b, 2] * BLOCK - k
+            for x in range(w):
+                for y in range(w):
+                    for z in range(w):
+                        window[x, y, z] = _passable_at(passable, index, x0 + x, y0 + y, z0 + z)
         along_z = np.empty((w, w, BLOCK), np.int32)  # squared distance along z, capped
         for x in range(w):
             for y in range(w):
