@@ -688,6 +688,35 @@ def release_blocks(jobs, job_node, node_child, node_mean, node_weight, block_off
 
 
 @njit(cache=True, nogil=True)
+def _post_order(node_child, roots):
+    """Every node under the roots (leaves, block owners, parents) with its scale, children before their
+    parent, so a bottom-up pass is one loop."""
+    order = np.empty(node_child.shape[0], np.int64)
+    scales = np.empty(node_child.shape[0], np.int64)
+    count = 0
+    depth = 8 * (ROOT_SCALE - BLOCK_SCALE + 1) + 1
+    st_node = np.empty(depth, np.int64)
+    st_scale = np.empty(depth, np.int64)
+    st_done = np.empty(depth, np.bool_)
+    for k in range(roots.shape[0]):
+        st_node[0], st_scale[0], st_done[0] = roots[k], ROOT_SCALE, False
+        top = 1
+        while top > 0:
+            n, s = st_node[top - 1], st_scale[top - 1]
+            c = node_child[n]
+            if c >= 0 and s > BLOCK_SCALE and not st_done[top - 1]:
+                st_done[top - 1] = True
+                for o in range(8):
+                    st_node[top], st_scale[top], st_done[top] = c + o, s - 1, False
+                    top += 1
+                continue
+            top -= 1
+            order[count], scales[count] = n, s
+            count += 1
+    return order[:count], scales[:count]
+
+
+@njit(cache=True, nogil=True)
 def prune(node_child, node_mean, node_weight, counts, roots, l_min):
     """Phase 4: merge children that agree, bottom-up under the given roots (supereight's pruning).
 
@@ -698,32 +727,12 @@ def prune(node_child, node_mean, node_weight, counts, roots, l_min):
     observed. Returns the number of nodes merged.
     """
     threshold = np.float32(SETTLED_FREE * l_min)
-    depth = 8 * (ROOT_SCALE - BLOCK_SCALE + 1) + 1
-    st_node = np.empty(depth, np.int64)
-    st_scale = np.empty(depth, np.int64)
-    st_done = np.empty(depth, np.bool_)
     merged = 0
-    for k in range(roots.shape[0]):
-        st_node[0] = roots[k]
-        st_scale[0] = ROOT_SCALE
-        st_done[0] = False
-        top = 1
-        while top > 0:
-            n = st_node[top - 1]
-            s = st_scale[top - 1]
-            c = node_child[n]
-            if c < 0 or s == BLOCK_SCALE:
-                top -= 1
-                continue
-            if not st_done[top - 1]:
-                st_done[top - 1] = True
-                for o in range(8):
-                    st_node[top] = c + o
-                    st_scale[top] = s - 1
-                    st_done[top] = False
-                    top += 1
-                continue
-            top -= 1
+    order, scales = _post_order(node_child, roots)
+    for q in range(order.shape[0]):
+        n = order[q]
+        c = node_child[n]
+        if c >= 0 and scales[q] > BLOCK_SCALE:
             same = True
             free = True
             least = c
@@ -779,62 +788,6 @@ def lookup(node_child, node_mean, node_weight, block_offset, block_scale, cell_m
 
 
 @njit(cache=True, nogil=True)
-def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
-                roots, root_corners, resolution, l_min, centres, sizes, values):
-    """Visit every observed leaf and cell; returns (count, free volume, occupied volume).
-
-    When `centres` (N x 3), `sizes` and `values` (log-odds) are large enough they are filled too,
-    so callers count first and then fill arrays of the exact size.
-    """
-    fill = centres.shape[0] > 0
-    count = 0
-    free = 0.0
-    occupied = 0.0
-    st_node = np.empty(8 * (ROOT_SCALE - BLOCK_SCALE + 1) + 1, np.int64)
-    st_scale = np.empty_like(st_node)
-    st_corner = np.empty((st_node.shape[0], 3), np.int64)
-    for k in range(roots.shape[0]):
-        st_node[0] = roots[k]
-        st_scale[0] = ROOT_SCALE
-        st_corner[0] = root_corners[k]
-        top = 1
-        while top > 0:
-            top -= 1
-            n = st_node[top]
-            s = st_scale[top]
-            x0, y0, z0 = st_corner[top, 0], st_corner[top, 1], st_corner[top, 2]
-            c = node_child[n]
-            if c >= 0 and s > BLOCK_SCALE:
-                top = _push_children(st_node, st_scale, st_corner, top, c, s, x0, y0, z0, 1 << (s - 1))
-                continue
-            leaf = c < 0
-            if leaf:
-                nb, cs, i = 1, s, n
-            else:
-                nb, cs, i = 8 >> block_scale[c], np.int64(block_scale[c]), block_offset[c]
-            size = (1 << cs) * resolution
-            for kk in range(nb):
-                for jj in range(nb):
-                    for ii in range(nb):
-                        weight = node_weight[i] if leaf else cell_weight[i]
-                        if weight > 0:
-                            value = (node_mean[i] if leaf else decode_mean(cell_mean[i], l_min)) * weight
-                            if value < 0.0:
-                                free += size ** 3
-                            elif value > 0.0:
-                                occupied += size ** 3
-                            if fill:
-                                centres[count, 0] = (x0 + (ii << cs)) * resolution + 0.5 * size
-                                centres[count, 1] = (y0 + (jj << cs)) * resolution + 0.5 * size
-                                centres[count, 2] = (z0 + (kk << cs)) * resolution + 0.5 * size
-                                sizes[count] = size
-                                values[count] = value
-                            count += 1
-                        i += 1
-    return count, free, occupied
-
-
-@njit(cache=True, nogil=True)
 def _block_free_pyramid(cell_mean, cell_weight, off, nb, l_min, pyramid):
     """Per aligned cube of a block's cells (level 0: the cells, then 2^3, 4^3, ... of them), the
     largest log-odds in it if every cell in it is observed free, else +inf. Returns the level count."""
@@ -871,64 +824,60 @@ def _level_index(nb, level):
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _emit(centres, sizes, values, count, fill, x, y, z, size, value):
+def _emit(centres, sizes, values, totals, fill, x, y, z, size, value):
+    """Count one leaf (totals: count, free volume, occupied volume) and, when filling, store it."""
+    count = np.int64(totals[0])
     if fill:
         centres[count, 0] = x + 0.5 * size
         centres[count, 1] = y + 0.5 * size
         centres[count, 2] = z + 0.5 * size
         sizes[count] = size
         values[count] = value
-    return count + 1
+    totals[0] += 1.0
+    if value < 0.0:
+        totals[1] += size ** 3
+    elif value > 0.0:
+        totals[2] += size ** 3
 
 
 @njit(cache=True, nogil=True)
-def walk_merged_leaves(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
-                       roots, root_corners, resolution, l_min, subtree_free, centres, sizes, values):
-    """walk_leaves with every aligned cube whose leaves and cells are all observed free reported as one
-    leaf holding the largest (least free) of their log-odds: the same state for every voxel, in far
-    fewer leaves. `subtree_free` (one float per node) is scratch. Returns the count; fills as
-    walk_leaves does."""
+def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
+                roots, root_corners, resolution, l_min, merge, subtree_free, centres, sizes, values):
+    """Visit every observed leaf and cell; returns (count, free volume, occupied volume).
+
+    With `merge`, every aligned cube whose leaves and cells are all observed free is one leaf holding
+    the largest (least free) of their log-odds: the same state for every voxel in far fewer leaves.
+    `subtree_free` (a float per node) is scratch. When `centres` (N x 3), `sizes` and `values`
+    (log-odds) are large enough they are filled too, so callers count first and then fill arrays of
+    the exact size.
+    """
     fill = centres.shape[0] > 0
+    totals = np.zeros(3)
     depth = 8 * (ROOT_SCALE - BLOCK_SCALE + 1) + 1
     st_node = np.empty(depth, np.int64)
     st_scale = np.empty(depth, np.int64)
-    st_done = np.empty(depth, np.bool_)
     st_corner = np.empty((depth, 3), np.int64)
     pyramid = np.empty(586, np.float64)  # 8^3 + 4^3 + 2^3 + 1 + 1
     group = np.empty((64, 4), np.int64)  # within-block stack: level, i, j, k
-    for k in range(roots.shape[0]):  # pass 1, post-order: which subtrees are wholly free
-        st_node[0] = roots[k]
-        st_scale[0] = ROOT_SCALE
-        st_done[0] = False
-        top = 1
-        while top > 0:
-            n = st_node[top - 1]
-            s = st_scale[top - 1]
+    subtree_free[:] = np.inf
+    if merge:  # pass 1, children first: which subtrees are wholly free
+        order, scales = _post_order(node_child, roots)
+        for q in range(order.shape[0]):
+            n = order[q]
             c = node_child[n]
             if c < 0:
                 value = node_mean[n] * node_weight[n]
                 subtree_free[n] = value if node_weight[n] > 0 and value < 0.0 else np.inf
-                top -= 1
-            elif s == BLOCK_SCALE:
+            elif scales[q] == BLOCK_SCALE:
                 nb = 8 >> block_scale[c]
                 levels = _block_free_pyramid(cell_mean, cell_weight, block_offset[c], nb, l_min, pyramid)
                 subtree_free[n] = pyramid[_level_index(nb, levels - 1)]
-                top -= 1
-            elif not st_done[top - 1]:
-                st_done[top - 1] = True
-                for o in range(8):
-                    st_node[top] = c + o
-                    st_scale[top] = s - 1
-                    st_done[top] = False
-                    top += 1
             else:
                 best = -np.inf
                 for o in range(8):
                     best = max(best, subtree_free[c + o])
                 subtree_free[n] = best
-                top -= 1
-    count = 0
-    for k in range(roots.shape[0]):  # pass 2, pre-order: emit the coarsest free cubes, else what lies below
+    for k in range(roots.shape[0]):  # pass 2, pre-order: the coarsest free cubes, else what lies below
         st_node[0] = roots[k]
         st_scale[0] = ROOT_SCALE
         st_corner[0] = root_corners[k]
@@ -941,8 +890,8 @@ def walk_merged_leaves(node_child, node_mean, node_weight, block_offset, block_s
             c = node_child[n]
             if subtree_free[n] < np.inf or (c < 0 and node_weight[n] > 0):
                 value = subtree_free[n] if subtree_free[n] < np.inf else node_mean[n] * node_weight[n]
-                count = _emit(centres, sizes, values, count, fill, x0 * resolution, y0 * resolution, z0 * resolution,
-                              (1 << s) * resolution, value)
+                _emit(centres, sizes, values, totals, fill, x0 * resolution, y0 * resolution, z0 * resolution,
+                      (1 << s) * resolution, value)
             elif c < 0:
                 continue
             elif s > BLOCK_SCALE:
@@ -951,24 +900,32 @@ def walk_merged_leaves(node_child, node_mean, node_weight, block_offset, block_s
                 bs = np.int64(block_scale[c])
                 nb = 8 >> bs
                 off = block_offset[c]
-                levels = _block_free_pyramid(cell_mean, cell_weight, off, nb, l_min, pyramid)
+                levels = _block_free_pyramid(cell_mean, cell_weight, off, nb, l_min, pyramid) if merge else 1
+                # Depth first through the block's cubes: a free cube is one leaf, else its eight parts.
                 g = 1
                 group[0, 0], group[0, 1], group[0, 2], group[0, 3] = levels - 1, 0, 0, 0
+                if levels == 1:  # nothing to merge: every cell, in storage order
+                    g = 0
+                    for i in range(nb * nb * nb):
+                        if cell_weight[off + i] > 0:
+                            _emit(centres, sizes, values, totals, fill,
+                                  (x0 + (i % nb << bs)) * resolution, (y0 + ((i // nb) % nb << bs)) * resolution,
+                                  (z0 + (i // (nb * nb) << bs)) * resolution, (1 << bs) * resolution,
+                                  decode_mean(cell_mean[off + i], l_min) * cell_weight[off + i])
                 while g > 0:
                     g -= 1
                     level, gi, gj, gk = group[g, 0], group[g, 1], group[g, 2], group[g, 3]
                     n_level = nb >> level
                     v = pyramid[_level_index(nb, level) + gi + n_level * (gj + n_level * gk)]
-                    cells = 1 << (bs + level)  # voxels per edge of this group
+                    cells = 1 << (bs + level)  # voxels per edge of this cube
                     if v < np.inf or level == 0:
                         i = off + gi + nb * (gj + nb * gk)
                         if v == np.inf:
                             if cell_weight[i] == 0:
                                 continue
                             v = decode_mean(cell_mean[i], l_min) * cell_weight[i]
-                        count = _emit(centres, sizes, values, count, fill, (x0 + gi * cells) * resolution,
-                                      (y0 + gj * cells) * resolution, (z0 + gk * cells) * resolution,
-                                      cells * resolution, v)
+                        _emit(centres, sizes, values, totals, fill, (x0 + gi * cells) * resolution,
+                              (y0 + gj * cells) * resolution, (z0 + gk * cells) * resolution, cells * resolution, v)
                         continue
                     for o in range(8):
                         group[g, 0] = level - 1
@@ -976,7 +933,7 @@ def walk_merged_leaves(node_child, node_mean, node_weight, block_offset, block_s
                         group[g, 2] = 2 * gj + ((o >> 1) & 1)
                         group[g, 3] = 2 * gk + (o >> 2)
                         g += 1
-    return count
+    return np.int64(totals[0]), totals[1], totals[2]
 
 
 @njit(cache=True, nogil=True)

@@ -313,9 +313,10 @@ class OccupancyMap:
         """int8 state of N x 3 world points: free -1, unknown 0, occupied 1."""
         return np.nan_to_num(np.sign(self.log_odds(points)), nan=0.0).astype(np.int8)
 
-    def _walk_leaves(self, fill: bool):
+    def _walk_leaves(self, fill: bool, merge_free: bool = False):
         corners = _decode_roots(self._root_codes) * _ROOT_VOXELS
-        args = (*self._arrays, self._root_nodes, corners, self.config.resolution, self.config.l_min)
+        args = (*self._arrays, self._root_nodes, corners, self.config.resolution, self.config.l_min, merge_free,
+                np.empty(max(int(self._counts[0]), 1)))
         count, free, occupied = kernels.walk_leaves(*args, np.empty((0, 3)), np.empty(0), np.empty(0, np.float32))
         if not fill:
             return free, occupied
@@ -329,15 +330,7 @@ class OccupancyMap:
         `merge_free` reports each aligned cube whose leaves are all free as one leaf holding the least
         free of their log-odds (the summary supereight keeps for planning): every voxel keeps its
         state in a fraction of the leaves. It is what planners and the mapper's map_voxels take."""
-        if not merge_free:
-            return self._walk_leaves(fill=True)
-        corners = _decode_roots(self._root_codes) * _ROOT_VOXELS
-        args = (*self._arrays, self._root_nodes, corners, self.config.resolution, self.config.l_min,
-                np.empty(max(int(self._counts[0]), 1)))
-        count = kernels.walk_merged_leaves(*args, np.empty((0, 3)), np.empty(0), np.empty(0, np.float32))
-        out = np.empty((count, 3)), np.empty(count), np.empty(count, np.float32)
-        kernels.walk_merged_leaves(*args, *out)
-        return out
+        return self._walk_leaves(fill=True, merge_free=merge_free)
 
     def occupied_voxels(self) -> np.ndarray:
         """Centres (M x 3) of the finest-resolution voxels inside occupied leaves."""
