@@ -533,14 +533,19 @@ def test_ground_truth_from_dense_360_scans():
     assert 0.95 * room < gt.free_volume() < room
 
 
-def test_bench_map_command_writes_the_comparison(tmp_path):
+def test_bench_map_command_writes_the_comparison(tmp_path, room_maps):
     import json
 
     from depth_completion_ros.cli import main
 
     out = tmp_path / "bench.json"
-    assert main(["bench-map", "--scans", "1", "--json", str(out)]) == 0
+    room_maps[0].save(tmp_path / "room.npz")
+    assert main(["bench-map", "--scans", "1", "--map", str(tmp_path / "room.npz"), "--json", str(out)]) == 0
     result = json.loads(out.read_text())
+    consumers = result["consumers"]
+    assert consumers["leaves"] == len(room_maps[0].leaves()[1]) > consumers["merged_leaves"] > 0
+    assert consumers["map_voxels_mb"] == pytest.approx(20 * consumers["merged_leaves"] / 1e6)  # 5 float32 a leaf
+    assert consumers["safe_cells"] > 0 and 0 < consumers["map_voxels_s"] and 0 < consumers["planner_rebuild_s"]
     for key in ("scan64_s", "scan64_octomap_s", "scan64_speedup", "scan16_s", "scan16_octomap_s", "scan16_speedup",
                 "depth_image_s", "memory_mb", "octomap_memory_mb", "free_volume_ratio", "scan16_to_scan64",
                 "scan64_carve_s", "scan64_update_s", "scan16_cells_updated", "scan16_cells_tested"):
