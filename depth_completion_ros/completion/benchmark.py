@@ -13,6 +13,7 @@ random frames for the timing.
 from __future__ import annotations
 
 import multiprocessing
+import os
 import time
 from concurrent.futures import ProcessPoolExecutor
 
@@ -74,6 +75,9 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
     with open("/proc/self/clear_refs", "w") as f:
         f.write("5")  # resets the peak resident size (VmHWM) to the current one
     scratch = tempfile.TemporaryDirectory()
+    # Measure every runtime afresh: a choice cached on a busier (or another) day is not this run's.
+    cache_before = os.environ.get("DCR_CACHE_DIR")
+    os.environ["DCR_CACHE_DIR"] = str(Path(scratch.name) / "cache")
     if arch == "fastdepth":  # the bundled model (its sigma calibration and int8 twin included)
         net, twin = "default", None
     else:
@@ -94,6 +98,10 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
         result["backends"][candidate.name] = _time_frames(fixed, image, sparse, warmup, repeats)
         result["network_hz"][candidate.name] = _time_network(fixed, image, sparse, warmup, repeats)
     scratch.cleanup()
+    if cache_before is None:
+        os.environ.pop("DCR_CACHE_DIR")
+    else:
+        os.environ["DCR_CACHE_DIR"] = cache_before
     result["cpu_hz_torch_float32"] = result["backends"]["torch/float32"]
     result["cuda_hz"] = result["cuda_peak_memory_mb"] = None
     if torch.cuda.is_available():
