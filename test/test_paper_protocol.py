@@ -134,6 +134,14 @@ def test_calibration_recovers_a_known_error_spread_per_band_and_keeps_the_rankin
         order = np.argsort(sigma2[sel])
         assert np.all(np.diff(calibrated[sel][order]) >= -1e-6)
     assert SigmaCalibration.from_dict(json.loads(json.dumps(calibration.to_dict()))) == calibration
+    # apply() is, per band, np.interp of log(calibrated / predicted) in log sigma, flat beyond the knots.
+    bands = band_index(depth2)
+    for b, (x, y) in enumerate(zip(calibration.sigma_knots, calibration.calibrated_knots)):
+        sel = bands == b
+        lx = np.log(x)
+        expected = sigma2[sel] * np.exp(np.interp(np.log(sigma2[sel]), lx, np.log(y) - lx))
+        np.testing.assert_allclose(calibrated[sel], expected, rtol=1e-5)
+    assert calibration.apply(np.full((2, 3), 7.0), np.full((2, 3), 0.2)).shape == (2, 3)
 
 
 def test_lidar_support_brackets_the_pixels_between_two_returns_of_their_column():
