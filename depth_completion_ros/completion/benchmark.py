@@ -74,34 +74,29 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
     rss_before = _status_kb("VmRSS")
     with open("/proc/self/clear_refs", "w") as f:
         f.write("5")  # resets the peak resident size (VmHWM) to the current one
-    scratch = tempfile.TemporaryDirectory()
-    # Measure every runtime afresh: a choice cached on a busier (or another) day is not this run's.
-    cache_before = os.environ.get("DCR_CACHE_DIR")
-    os.environ["DCR_CACHE_DIR"] = str(Path(scratch.name) / "cache")
-    if arch == "fastdepth":  # the bundled model (its sigma calibration and int8 twin included)
-        net, twin = "default", None
-    else:
-        net = build_network(arch)
-        folded = DepthCompleter(net, device="cpu", precision="float32", backend="torch").net
-        frames = [folded.prepare(torch.tensor(np.roll(image, 97 * k, axis=1))[None, None],
-                                 torch.tensor(np.roll(sparse, 97 * k, axis=1))[None, None]) for k in range(4)]
-        twin = quantize_int8(folded, frames, Path(scratch.name) / f"{arch}.int8.xml")
-    auto = DepthCompleter(net, device="cpu", int8_model=twin)
-    auto.complete(image, sparse)
-    backend, precision = next(iter(auto.chosen.values())).split("/")
-    result = {"size": f"{width}x{height}", "cpu_hz": _time_frames(auto, image, sparse, warmup, repeats),
-              "cpu_backend": backend, "cpu_precision": precision,
-              "peak_memory_mb": (_status_kb("VmHWM") - rss_before) / 1024.0, "backends": {}, "network_hz": {}}
-    for candidate in candidates(int8=auto.int8_model is not None):
-        fixed = DepthCompleter(net, device="cpu", backend=candidate.backend, precision=candidate.precision,
-                               int8_model=twin)
-        result["backends"][candidate.name] = _time_frames(fixed, image, sparse, warmup, repeats)
-        result["network_hz"][candidate.name] = _time_network(fixed, image, sparse, warmup, repeats)
-    scratch.cleanup()
-    if cache_before is None:
-        os.environ.pop("DCR_CACHE_DIR")
-    else:
-        os.environ["DCR_CACHE_DIR"] = cache_before
+    # Every runtime is measured afresh (its own cache): a choice cached on a busier day is not this run's.
+    # measure_network runs in a process of its own (benchmark_networks), so the setting dies with it.
+    with tempfile.TemporaryDirectory() as scratch:
+        os.environ["DCR_CACHE_DIR"] = str(Path(scratch) / "cache")
+        if arch == "fastdepth":  # the bundled model (its sigma calibration and int8 twin included)
+            net, twin = "default", None
+        else:
+            net = build_network(arch)
+            folded = DepthCompleter(net, device="cpu", precision="float32", backend="torch").net
+            frames = [folded.prepare(torch.tensor(np.roll(image, 97 * k, axis=1))[None, None],
+                                     torch.tensor(np.roll(sparse, 97 * k, axis=1))[None, None]) for k in range(4)]
+            twin = quantize_int8(folded, frames, Path(scratch) / f"{arch}.int8.xml")
+        auto = DepthCompleter(net, device="cpu", int8_model=twin)
+        auto.complete(image, sparse)
+        backend, precision = next(iter(auto.chosen.values())).split("/")
+        result = {"size": f"{width}x{height}", "cpu_hz": _time_frames(auto, image, sparse, warmup, repeats),
+                  "cpu_backend": backend, "cpu_precision": precision,
+                  "peak_memory_mb": (_status_kb("VmHWM") - rss_before) / 1024.0, "backends": {}, "network_hz": {}}
+        for candidate in candidates(int8=auto.int8_model is not None):
+            fixed = DepthCompleter(net, device="cpu", backend=candidate.backend, precision=candidate.precision,
+                                   int8_model=twin)
+            result["backends"][candidate.name] = _time_frames(fixed, image, sparse, warmup, repeats)
+            result["network_hz"][candidate.name] = _time_network(fixed, image, sparse, warmup, repeats)
     result["cpu_hz_torch_float32"] = result["backends"]["torch/float32"]
     result["cuda_hz"] = result["cuda_peak_memory_mb"] = None
     if torch.cuda.is_available():

@@ -272,35 +272,37 @@ def run_quantize(args) -> int:
     import torch
 
     from .inference import DepthCompleter, int8_path, resolve_checkpoint
-    from .runtimes import DEPTH_TOLERANCE, SIGMA_TOLERANCE, OpenVinoLogits, TorchLogits, _median_relative, quantize_int8
+    from .runtimes import DEPTH_TOLERANCE, SIGMA_TOLERANCE, OpenVinoLogits, TorchLogits, agreement, quantize_int8
 
     frames = _frames(args)
     if args.frames < 1 or args.check_frames < 0:
         raise ValueError("need --frames >= 1 and --check-frames >= 0")
+    # Frames spread over the data, alternately for calibration and the check, the calibration first.
     picks = np.unique(np.linspace(0, len(frames) - 1, min(len(frames), args.frames + args.check_frames)).round().astype(int))
-    completer = DepthCompleter(args.model, device="cpu", precision="float32", calibrated=False)
-    net = completer.net
+    calibration = picks[::max(1, len(picks) // args.frames)][:args.frames]
+    check = [i for i in picks if i not in set(calibration)][:args.check_frames]
+    net = DepthCompleter(args.model, device="cpu", precision="float32", calibrated=False).net
 
     def prepared(i):
         image, sparse, _ = frames.frame(int(i))
         sparse_t = torch.tensor(sparse)[None, None]
         return net.prepare(torch.tensor(image)[None, None], sparse_t), sparse_t
 
-    calibration, check = picks[::max(1, len(picks) // args.frames)][:args.frames], None
-    check = [i for i in picks if i not in set(calibration)][:args.check_frames]
     inputs = [prepared(i)[0] for i in calibration]
     out = Path(args.out) if args.out else int8_path(resolve_checkpoint(args.model))
     print(f"quantize {args.model}: {len(inputs)} calibration frames of {args.kitti or args.data} -> {out}")
     path = quantize_int8(net, inputs, out)
-    reference = TorchLogits(net, torch.device("cpu"), torch.float32)
-    worst = [0.0, 0.0]
-    for i in check:
-        (image, depth), sparse = prepared(i)
-        quantized = OpenVinoLogits(path, "float32", torch.get_num_threads(), tuple(image.shape[-2:]))
-        a, b = net.finish(*reference(image, depth), sparse), net.finish(*quantized(image, depth), sparse)
-        worst = [max(worst[0], _median_relative(b[0], a[0])),
-                 max(worst[1], _median_relative(torch.exp(0.5 * b[1]), torch.exp(0.5 * a[1])))]
     if check:
+        reference = TorchLogits(net, torch.device("cpu"), torch.float32)
+        quantized, changes = {}, []  # one compiled twin per frame size
+        for i in check:
+            (image, depth), sparse = prepared(i)
+            size = tuple(image.shape[-2:])
+            if size not in quantized:
+                quantized[size] = OpenVinoLogits(path, "float32", torch.get_num_threads(), size)
+            changes.append(agreement(net.finish(*quantized[size](image, depth), sparse),
+                                     net.finish(*reference(image, depth), sparse)))
+        worst = np.max(changes, axis=0)
         print(f"against float32 on {len(check)} other frames, the worst median relative change: depth {100 * worst[0]:.3f} % "
               f"(the check allows {100 * DEPTH_TOLERANCE:g} %), sigma {100 * worst[1]:.2f} % (allows {100 * SIGMA_TOLERANCE:g} %)")
     print(f"wrote {path} and {path.with_suffix('.bin')}")

@@ -270,6 +270,13 @@ def _median_relative(a: torch.Tensor, b: torch.Tensor) -> float:
     return float(torch.median(torch.abs(a - b) / torch.abs(b).clamp(min=1e-6)))
 
 
+def agreement(out: tuple, reference: tuple) -> tuple[float, float]:
+    """How far a runtime's (depth, log variance) moves from the reference's: the median relative
+    change of depth and of sigma, which the accuracy check holds to DEPTH_ and SIGMA_TOLERANCE."""
+    return (_median_relative(out[0], reference[0]),
+            _median_relative(torch.exp(0.5 * out[1]), torch.exp(0.5 * reference[1])))
+
+
 def choose(factory: RuntimeFactory, pool: list[Candidate], prepare, finish, frame, frames: int = 3):
     """(candidate, runner, {name: Hz}) of the fastest candidate in `pool` that passes the accuracy check
     on `frame` (image, sparse tensors). Rates measured before on this machine, for this size and
@@ -291,8 +298,8 @@ def choose(factory: RuntimeFactory, pool: list[Candidate], prepare, finish, fram
         try:
             runner = factory.build(candidate, height, width)
             out = finish(*runner(image, depth), frame[1])
-            accurate = (_median_relative(out[0], reference[0]) <= DEPTH_TOLERANCE
-                        and _median_relative(torch.exp(0.5 * out[1]), torch.exp(0.5 * reference[1])) <= SIGMA_TOLERANCE)
+            depth_change, sigma_change = agreement(out, reference)
+            accurate = depth_change <= DEPTH_TOLERANCE and sigma_change <= SIGMA_TOLERANCE
             start = time.perf_counter()
             for _ in range(frames):
                 finish(*runner(image, depth), frame[1])

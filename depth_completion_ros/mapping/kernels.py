@@ -840,6 +840,44 @@ def _emit(centres, sizes, values, totals, fill, x, y, z, size, value):
         totals[2] += size ** 3
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _emit_block(cell_mean, cell_weight, off, bs, x0, y0, z0, resolution, l_min, merge, pyramid, group, centres, sizes,
+                values, totals, fill):
+    """walk_leaves for one block: every observed cell, or with `merge` each free cube of cells as one leaf."""
+    nb = 8 >> bs
+    if not merge or nb == 1:
+        for i in range(nb * nb * nb):
+            if cell_weight[off + i] > 0:
+                _emit(centres, sizes, values, totals, fill, (x0 + (i % nb << bs)) * resolution,
+                      (y0 + ((i // nb) % nb << bs)) * resolution, (z0 + (i // (nb * nb) << bs)) * resolution,
+                      (1 << bs) * resolution, decode_mean(cell_mean[off + i], l_min) * cell_weight[off + i])
+        return
+    levels = _block_free_pyramid(cell_mean, cell_weight, off, nb, l_min, pyramid)
+    group[0, 0], group[0, 1], group[0, 2], group[0, 3] = levels - 1, 0, 0, 0
+    g = 1
+    while g > 0:  # depth first through the block's cubes: a free cube is one leaf, else its eight parts
+        g -= 1
+        level, gi, gj, gk = group[g, 0], group[g, 1], group[g, 2], group[g, 3]
+        n_level = nb >> level
+        v = pyramid[_level_index(nb, level) + gi + n_level * (gj + n_level * gk)]
+        if v == np.inf and level > 0:
+            for o in range(8):
+                group[g, 0] = level - 1
+                group[g, 1] = 2 * gi + (o & 1)
+                group[g, 2] = 2 * gj + ((o >> 1) & 1)
+                group[g, 3] = 2 * gk + (o >> 2)
+                g += 1
+            continue
+        i = off + gi + nb * (gj + nb * gk)
+        if v == np.inf:  # a cell that is not free: itself, if observed
+            if cell_weight[i] == 0:
+                continue
+            v = decode_mean(cell_mean[i], l_min) * cell_weight[i]
+        cells = 1 << (bs + level)  # voxels per edge of this cube
+        _emit(centres, sizes, values, totals, fill, (x0 + gi * cells) * resolution, (y0 + gj * cells) * resolution,
+              (z0 + gk * cells) * resolution, cells * resolution, v)
+
+
 @njit(cache=True, nogil=True)
 def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
                 roots, root_corners, resolution, l_min, merge, subtree_free, centres, sizes, values):
@@ -847,7 +885,7 @@ def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, c
 
     With `merge`, every aligned cube whose leaves and cells are all observed free is one leaf holding
     the largest (least free) of their log-odds: the same state for every voxel in far fewer leaves.
-    `subtree_free` (a float per node) is scratch. When `centres` (N x 3), `sizes` and `values`
+    `subtree_free` (a float per node when merging) is scratch. When `centres` (N x 3), `sizes` and `values`
     (log-odds) are large enough they are filled too, so callers count first and then fill arrays of
     the exact size.
     """
@@ -859,7 +897,6 @@ def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, c
     st_corner = np.empty((depth, 3), np.int64)
     pyramid = np.empty(586, np.float64)  # 8^3 + 4^3 + 2^3 + 1 + 1
     group = np.empty((64, 4), np.int64)  # within-block stack: level, i, j, k
-    subtree_free[:] = np.inf
     if merge:  # pass 1, children first: which subtrees are wholly free
         order, scales = _post_order(node_child, roots)
         for q in range(order.shape[0]):
@@ -888,51 +925,16 @@ def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, c
             s = st_scale[top]
             x0, y0, z0 = st_corner[top, 0], st_corner[top, 1], st_corner[top, 2]
             c = node_child[n]
-            if subtree_free[n] < np.inf or (c < 0 and node_weight[n] > 0):
-                value = subtree_free[n] if subtree_free[n] < np.inf else node_mean[n] * node_weight[n]
+            whole = merge and subtree_free[n] < np.inf
+            if whole or (c < 0 and node_weight[n] > 0):
+                value = subtree_free[n] if whole else node_mean[n] * node_weight[n]
                 _emit(centres, sizes, values, totals, fill, x0 * resolution, y0 * resolution, z0 * resolution,
                       (1 << s) * resolution, value)
-            elif c < 0:
-                continue
-            elif s > BLOCK_SCALE:
+            elif c >= 0 and s > BLOCK_SCALE:
                 top = _push_children(st_node, st_scale, st_corner, top, c, s, x0, y0, z0, 1 << (s - 1))
-            else:
-                bs = np.int64(block_scale[c])
-                nb = 8 >> bs
-                off = block_offset[c]
-                levels = _block_free_pyramid(cell_mean, cell_weight, off, nb, l_min, pyramid) if merge else 1
-                # Depth first through the block's cubes: a free cube is one leaf, else its eight parts.
-                g = 1
-                group[0, 0], group[0, 1], group[0, 2], group[0, 3] = levels - 1, 0, 0, 0
-                if levels == 1:  # nothing to merge: every cell, in storage order
-                    g = 0
-                    for i in range(nb * nb * nb):
-                        if cell_weight[off + i] > 0:
-                            _emit(centres, sizes, values, totals, fill,
-                                  (x0 + (i % nb << bs)) * resolution, (y0 + ((i // nb) % nb << bs)) * resolution,
-                                  (z0 + (i // (nb * nb) << bs)) * resolution, (1 << bs) * resolution,
-                                  decode_mean(cell_mean[off + i], l_min) * cell_weight[off + i])
-                while g > 0:
-                    g -= 1
-                    level, gi, gj, gk = group[g, 0], group[g, 1], group[g, 2], group[g, 3]
-                    n_level = nb >> level
-                    v = pyramid[_level_index(nb, level) + gi + n_level * (gj + n_level * gk)]
-                    cells = 1 << (bs + level)  # voxels per edge of this cube
-                    if v < np.inf or level == 0:
-                        i = off + gi + nb * (gj + nb * gk)
-                        if v == np.inf:
-                            if cell_weight[i] == 0:
-                                continue
-                            v = decode_mean(cell_mean[i], l_min) * cell_weight[i]
-                        _emit(centres, sizes, values, totals, fill, (x0 + gi * cells) * resolution,
-                              (y0 + gj * cells) * resolution, (z0 + gk * cells) * resolution, cells * resolution, v)
-                        continue
-                    for o in range(8):
-                        group[g, 0] = level - 1
-                        group[g, 1] = 2 * gi + (o & 1)
-                        group[g, 2] = 2 * gj + ((o >> 1) & 1)
-                        group[g, 3] = 2 * gk + (o >> 2)
-                        g += 1
+            elif c >= 0:
+                _emit_block(cell_mean, cell_weight, block_offset[c], np.int64(block_scale[c]), x0, y0, z0, resolution,
+                            l_min, merge, pyramid, group, centres, sizes, values, totals, fill)
     return np.int64(totals[0]), totals[1], totals[2]
 
 

@@ -316,7 +316,7 @@ class OccupancyMap:
     def _walk_leaves(self, fill: bool, merge_free: bool = False):
         corners = _decode_roots(self._root_codes) * _ROOT_VOXELS
         args = (*self._arrays, self._root_nodes, corners, self.config.resolution, self.config.l_min, merge_free,
-                np.empty(max(int(self._counts[0]), 1)))
+                np.empty(max(int(self._counts[0]), 1) if merge_free else 1))
         count, free, occupied = kernels.walk_leaves(*args, np.empty((0, 3)), np.empty(0), np.empty(0, np.float32))
         if not fill:
             return free, occupied
