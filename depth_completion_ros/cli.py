@@ -17,9 +17,9 @@ COMMAND_MODULES = (
     "depth_completion_ros.evaluation.commands",
     "depth_completion_ros.evaluation.experiments",
     "depth_completion_ros.planning.commands",
-    "depth_completion_ros.nodes.launch",
-    "depth_completion_ros.nodes.benchmark",
-    "depth_completion_ros.nodes.demo",
+    "depth_completion_ros.graph.launch",
+    "depth_completion_ros.graph.benchmark",
+    "depth_completion_ros.graph.demo",
 )
 
 

@@ -57,7 +57,7 @@ def test_import_kitti_writes_a_bag_with_the_kitti_rig_topics_that_dcr_map_reads(
     from rosbags.highlevel import AnyReader
     from rosbags.typesys import Stores, get_typestore
 
-    from depth_completion_ros.bagio.poses import read_poses_csv
+    from depth_completion_ros.recordings.poses import read_poses_csv
     from depth_completion_ros.sensors.calibration import load_calibration
     from depth_completion_ros.sim.rigs import get_rig
 
@@ -142,8 +142,8 @@ def test_import_kitti_reads_kittis_own_layout_with_its_timestamps_and_oxts_poses
     inverting the devkit's Mercator projection here: the imported bag has those poses and stamps."""
     from scipy.spatial.transform import Rotation
 
-    from depth_completion_ros.bagio.kitti import EARTH_RADIUS_M, KittiDrive
-    from depth_completion_ros.bagio.poses import read_poses_csv
+    from depth_completion_ros.recordings.kitti_raw import EARTH_RADIUS_M, KittiDrive
+    from depth_completion_ros.recordings.poses import read_poses_csv
 
     n = 6
     calib = yaml.safe_load((kitti_sample_dir / "calib.yaml").read_text())

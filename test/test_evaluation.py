@@ -134,7 +134,7 @@ def test_an_empty_map_scores_no_free_space_and_no_completeness(raw_maps):
 def test_contact_sheet_draws_the_bag_read_back(simulated_bags, tmp_path):
     from matplotlib.image import imread
 
-    from depth_completion_ros.evaluation.contact_sheet import write_contact_sheet
+    from depth_completion_ros.bagio.contact_sheet import write_contact_sheet
     from depth_completion_ros.sensors.calibration import load_calibration
 
     bag = simulated_bags["sqlite3"]

@@ -19,7 +19,7 @@ def test_player_replays_ros1_messages_as_stored_with_poses_remaps_and_a_window(r
     from rosgraph_msgs.msg import Clock
     from sensor_msgs.msg import PointCloud2
 
-    from depth_completion_ros.bagio.poses import read_poses_csv
+    from depth_completion_ros.recordings.poses import read_poses_csv
     from depth_completion_ros.bagio.reader import open_bag, read_messages
     from depth_completion_ros.msgs import pose_msg_to_matrix, stamp_to_ns
     from depth_completion_ros.nodes.bag_player import BagPlayer
@@ -172,7 +172,7 @@ def test_the_whole_graph_in_lockstep_builds_the_offline_map_and_plans_in_it(ros,
     from depth_completion_ros.mapping import OccupancyMap
     from depth_completion_ros.msgs import RclpyTypes, matrix_to_pose_stamped, stamp_to_ns
     from depth_completion_ros.nodes.common import LATCHED_QOS
-    from depth_completion_ros.nodes.launch import CLASSES, plan_graph
+    from depth_completion_ros.graph.launch import CLASSES, plan_graph
 
     bag = simulated_bags["mcap"]  # maths3cam: three cameras
     config = Path(__file__).resolve().parents[1] / "config" / "sim_campus.yaml"
@@ -370,7 +370,7 @@ def test_dcr_demo_runs_the_graph_plans_through_the_service_records_and_reuses(si
 def test_launch_niceness_defaults_to_the_launcher_table_and_refuses_bad_values(tmp_path):
     import pytest
 
-    from depth_completion_ros.nodes.launch import NICENESS, node_niceness
+    from depth_completion_ros.graph.launch import NICENESS, node_niceness
 
     config = tmp_path / "rig.yaml"
     config.write_text("occupancy_mapper:\n  ros__parameters:\n    niceness: 3\n")

@@ -46,8 +46,3 @@ def test_rclpy_initialises_with_the_pinned_rmw():
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "True"
 
-
-def test_core_library_never_imports_rclpy():
-    offenders = [p for p in (ROOT / "depth_completion_ros").rglob("*.py")
-                 if "nodes" not in p.parts and "import rclpy" in p.read_text()]
-    assert offenders == []

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..bagio.kitti import KittiDrive
+from ..recordings.kitti_raw import KittiDrive
 from ..sensors import beam_mask, project_to_depth, rings_from_scan_order
 
 KEEP_EVERY = 4

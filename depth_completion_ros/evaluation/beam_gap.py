@@ -93,7 +93,7 @@ def simulated_scans(rig_name: str, seed: int, duration: float, speed: float | No
 def kitti_scans(raw: Path, poses: Path | None, every: int):
     """(lidar, frame count, (range image, T_world_lidar) per frame) of a real KITTI drive, every
     `every`-th frame."""
-    from ..bagio.kitti import KittiDrive
+    from ..recordings.kitti_raw import KittiDrive
     from ..sensors import HDL_64E, range_image_from_points, rings_from_scan_order
 
     drive = KittiDrive(raw)

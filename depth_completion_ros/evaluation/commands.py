@@ -59,7 +59,7 @@ def _map(args) -> int:
 
 def _camera_views(map_dir: Path, camera: str, max_range: float):
     """inside() of the named camera's views along the drive of the bag a `dcr map` directory was built from."""
-    from ..bagio.poses import read_poses_csv
+    from ..recordings.poses import read_poses_csv
     from ..sensors.calibration import load_calibration
     from .map_metrics import in_camera_views
 

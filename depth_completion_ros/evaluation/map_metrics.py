@@ -17,7 +17,7 @@ import numpy as np
 import trimesh
 from scipy.spatial import cKDTree
 
-from ..bagio.poses import read_poses_csv
+from ..recordings.poses import read_poses_csv
 from ..mapping import OccupancyMap
 from .ground_truth import ground_truth_map
 from ..mapping.mesh import occupancy_mesh

@@ -9,7 +9,7 @@ import numpy as np
 from tqdm import tqdm
 
 from ..bagio.frames import read_odometry, scan_frames
-from ..bagio.poses import read_poses_csv
+from ..recordings.poses import read_poses_csv
 from ..results import write_json
 from ..mapping import MapConfig, OccupancyMap
 from ..mapping.sensor_model import linear_sigma

@@ -31,7 +31,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Header
 
-from ..bagio.poses import read_poses_csv
+from ..recordings.poses import read_poses_csv
 from ..bagio.reader import open_bag
 from ..msgs import RclpyTypes, matrix_to_odometry, ns_to_stamp, stamp_to_ns
 from .common import RELAY_QOS, RIG_PARAMETERS, Diagnostics, declare_parameters, spin_forever, use_graph_transport

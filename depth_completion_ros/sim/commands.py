@@ -49,7 +49,7 @@ def register(sub: argparse._SubParsersAction):
 
 
 def _simulate(args) -> int:
-    from ..evaluation.contact_sheet import write_contact_sheet
+    from ..bagio.contact_sheet import write_contact_sheet
     from ..sensors.calibration import load_calibration
     from .rigs import get_rig
     from .simulate import simulate

@@ -12,7 +12,7 @@ from numpy.lib.format import open_memmap
 from scipy.spatial import cKDTree
 from tqdm import tqdm
 
-from ..bagio.poses import write_poses_csv
+from ..recordings.poses import write_poses_csv
 from ..bagio.writer import BagWriter
 from ..machine import in_order, usable_cpus
 from ..msgs import OUSTER_POINT_DTYPE, array_to_cloud, array_to_image, camera_to_camera_info, matrix_to_odometry

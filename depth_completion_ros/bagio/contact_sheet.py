@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..bagio.reader import open_bag, read_messages
+from .reader import open_bag, read_messages
 from ..msgs import cloud_to_array, image_to_array, pose_msg_to_matrix, stamp_to_ns
 from ..plotting import plt, save_figure
 from ..sensors.lidar import beam_mask, range_image_from_organised

@@ -19,7 +19,7 @@ import time
 from pathlib import Path
 
 from ..pipeline import INPUTS
-from .graph_session import GraphListener
+from .session import GraphListener
 from .launch import NODES
 
 
@@ -68,7 +68,7 @@ def launch(args, pacing: str, extra: list[str]) -> subprocess.Popen:
 
 def run(args) -> int:
     from ..results import write_json
-    from .common import use_graph_transport, use_private_domain
+    from ..nodes.common import use_graph_transport, use_private_domain
 
     use_graph_transport()
     use_private_domain()

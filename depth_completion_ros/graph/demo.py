@@ -69,7 +69,7 @@ def run(args) -> int:
 
 
 def ensure_bag(args) -> Path:
-    from ..evaluation.contact_sheet import write_contact_sheet
+    from ..bagio.contact_sheet import write_contact_sheet
     from ..sensors.calibration import load_calibration
     from ..sim.rigs import get_rig
     from ..sim.simulate import simulate
@@ -97,7 +97,7 @@ def graph_run(args, kind: str, query: dict) -> dict:
     from tqdm import tqdm
 
     from ..bagio.reader import open_bag
-    from .graph_session import GraphSession
+    from .session import GraphSession
     from .launch import shared_parameters
 
     run_dir = args.out / kind
@@ -185,7 +185,7 @@ def frames_figure(args, gt_dir: Path):
     from ..bagio.reader import open_bag, read_messages
     from ..completion.figure import write_frames_figure
     from ..msgs import image_to_array, stamp_to_ns
-    from .graph_session import CAMERA_TOPICS
+    from .session import CAMERA_TOPICS
 
     topics = {topic: topic.rsplit("/", 1)[1] for topic in CAMERA_TOPICS}  # the front camera's, as recorded
     by_stamp: dict[int, dict] = {}

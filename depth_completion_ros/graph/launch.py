@@ -163,7 +163,7 @@ def calibration_overrides(calibration: Path, params: dict) -> dict:
 
 
 def run(args) -> int:
-    from .common import use_graph_transport
+    from ..nodes.common import use_graph_transport
 
     # Ctrl-C, and SIGTERM from a supervisor, stop the graph cleanly; a launcher started in the
     # background inherits SIGINT ignored, so the handler is set, not assumed.

@@ -94,7 +94,7 @@ class GraphListener:
         from diagnostic_msgs.msg import DiagnosticArray
         from std_msgs.msg import Header
 
-        from .common import RELAY_QOS
+        from ..nodes.common import RELAY_QOS
 
         self.integrated_at: list[float] = []  # time.monotonic() of each /integrated message
         self.diagnostics: dict[str, dict[str, str]] = {}
@@ -141,7 +141,7 @@ class GraphSession:
 
     # ------------------------------------------------------------------ lifetime
     def __enter__(self) -> "GraphSession":
-        from .common import use_graph_transport, use_private_domain
+        from ..nodes.common import use_graph_transport, use_private_domain
 
         use_graph_transport()
         use_private_domain()
@@ -174,7 +174,7 @@ class GraphSession:
         from rclpy.qos import QoSProfile, ReliabilityPolicy
 
         from ..msgs import RclpyTypes
-        from .common import LATCHED_QOS, RELAY_QOS
+        from ..nodes.common import LATCHED_QOS, RELAY_QOS
 
         for topic, msgtype in RECORDED_TYPES.items():
             if topic in FINAL_ONLY or topic == "/planned_path":

@@ -1,0 +1,1 @@
+"""Recorded datasets' own files, apart from bags: Newer College pose files and KITTI raw drives."""
