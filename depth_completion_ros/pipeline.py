@@ -10,6 +10,10 @@ range image, and completed adds the cameras' completed depth on top. The paper's
 sparse64, completed_only) fuses depth images in the cameras' view only: the kept returns projected into
 each camera as a sparse depth image with the linear sigma model, or the completed images alone.
 
+A completion keeps what it was given: where the sparse image holds a lidar return, the map fuses
+that return with the sensor's sigma(d), not the network's estimate of it (the replacement step of
+CSPN, Cheng et al. 2018), so the rho gate never rejects depth the lidar measured.
+
 Two kinds of completed pixel have errors heavy-tailed far beyond any calibrated sigma, and they are
 where completed depth carves free space through surfaces: pixels the lidar does not bracket (no kept
 return above and below them in their column: the ground below the lowest ring, the tops of buildings
@@ -31,10 +35,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from .mapping import OccupancyMap
+from .mapping.sensor_model import linear_sigma as map_sigma
 from .sensors.camera import PinholeCamera
 from .sensors.lidar import SphericalLidar, beam_mask, range_image_from_points
 from .sensors.projection import lidar_support, project_to_depth
 from .sensors.se3 import check_rigid, invert
+from .sensors.sigma import linear_sigma
 
 INPUTS = ("raw16", "raw64", "completed", "sparse16", "sparse64", "completed_only")
 FULL_BEAM_INPUTS = ("raw64", "sparse64")  # the inputs that keep all 64 beams
@@ -105,9 +111,18 @@ def trusted_pixels(depth: np.ndarray, sparse: np.ndarray) -> np.ndarray:
     return lidar_support(sparse) & (span <= EDGE_RELATIVE_SPAN)
 
 
-def reject_untrusted(depth: np.ndarray, sigma: np.ndarray, sparse: np.ndarray) -> np.ndarray:
-    """sigma with infinity where a completed pixel is not trusted: the map casts no ray there."""
-    return np.where(trusted_pixels(depth, sparse), sigma, np.float32(np.inf)).astype(np.float32)
+def completion_for_map(depth: np.ndarray, sigma: np.ndarray, sparse: np.ndarray, fuse_untrusted: bool = False,
+                       sensor_sigma=linear_sigma) -> tuple[np.ndarray, np.ndarray]:
+    """The completed depth and sigma the map fuses: the lidar's own returns kept as measured, with the
+    sensor's sigma(d), and sigma infinite (no ray) where a completed pixel is not trusted, unless
+    `fuse_untrusted` (see the module docstring)."""
+    sparse = np.asarray(sparse, np.float32)
+    sigma = np.asarray(sigma, np.float32)
+    if not fuse_untrusted:
+        sigma = np.where(trusted_pixels(depth, sparse), sigma, np.float32(np.inf))
+    measured = sparse > 0
+    return (np.where(measured, sparse, depth).astype(np.float32),
+            np.where(measured, sensor_sigma(np.where(measured, sparse, 1.0)), sigma).astype(np.float32))
 
 
 class ReconstructionPipeline:
@@ -160,8 +175,8 @@ class ReconstructionPipeline:
         fused = []
         completions = self.completer.complete_batch([image for image, _, _ in views], sparses)
         for (_, camera, T_world_cam), sparse, (depth, sigma) in zip(views, sparses, completions):
-            if not self.config.fuse_untrusted:
-                sigma = reject_untrusted(depth, sigma, sparse)
+            depth, sigma = completion_for_map(depth, sigma, sparse, self.config.fuse_untrusted,
+                                              lambda d: map_sigma(d, self.map.config))
             self.fuse_completion(depth, sigma, camera, T_world_cam)
             fused.append((sparse, depth, sigma))
         return fused

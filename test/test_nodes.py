@@ -260,10 +260,14 @@ def test_completion_node_batches_the_cameras_of_a_stamp_and_counts_what_it_drops
         depth, sigma = (image_to_array(outs[("/b", k)][0], "32FC1") for k in ("depth", "depth_uncertainty"))
         expected_depth, expected_sigma = DepthCompleter("default", device="cpu").complete(image, sparse)
         assert depth.shape == (48, 64) and np.all(sigma > 0)
-        np.testing.assert_allclose(depth, expected_depth, rtol=1e-4, atol=1e-4)
-        # Where the completion is not trusted (extrapolated, or on a depth edge), sigma is infinite.
-        trusted = trusted_pixels(expected_depth, sparse)
-        assert 0 < trusted.sum() < trusted.size and np.all(np.isinf(sigma[~trusted]))
+        np.testing.assert_allclose(depth[sparse == 0], expected_depth[sparse == 0], rtol=1e-4, atol=1e-4)
+        # The lidar's returns come back as measured; where the completion is not trusted (extrapolated,
+        # or on a depth edge), sigma is infinite.
+        measured = sparse > 0
+        np.testing.assert_array_equal(depth[measured], sparse[measured])
+        np.testing.assert_allclose(sigma[measured], np.clip(0.052 * sparse[measured], 0.06, 0.2), rtol=1e-6)
+        trusted = trusted_pixels(expected_depth, sparse) & ~measured
+        assert 0 < trusted.sum() < trusted.size and np.all(np.isinf(sigma[~trusted & ~measured]))
         np.testing.assert_allclose(sigma[trusted], expected_sigma[trusted], rtol=1e-4, atol=1e-4)
         assert node.diagnostics.counts["completed"] == 2 and outs[("/a", "depth")][0].header.stamp.sec == T0 // 10**9
 

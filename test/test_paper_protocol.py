@@ -11,7 +11,7 @@ from depth_completion_ros.completion.calibration import BandStats, SigmaCalibrat
 from depth_completion_ros.completion.checkpoint import read_checkpoint, write_checkpoint
 from depth_completion_ros.completion.inference import DepthCompleter, make_completer, resolve_checkpoint
 from depth_completion_ros.mapping import MapConfig, OccupancyMap
-from depth_completion_ros.pipeline import PipelineConfig, ReconstructionPipeline, reject_untrusted, trusted_pixels
+from depth_completion_ros.pipeline import PipelineConfig, ReconstructionPipeline, completion_for_map, trusted_pixels
 from depth_completion_ros.sensors.camera import PinholeCamera
 from depth_completion_ros.sensors.lidar import OS1_64
 from depth_completion_ros.sensors.projection import lidar_support, project_to_depth
@@ -180,8 +180,17 @@ def test_completed_pixels_are_trusted_between_the_rings_and_off_depth_edges():
     expected[:, 12:16] = False  # within 2 columns of the edge, the 5 x 5 window spans 5-9 m (80 %)
     np.testing.assert_array_equal(trusted, expected)
     sigma = np.full((12, 20), 0.1, np.float32)
-    rejected = reject_untrusted(depth, sigma, sparse)
-    assert np.all(np.isinf(rejected[~expected])) and np.all(rejected[expected] == np.float32(0.1))
+    sparse[9, 13] = 7.0  # one ring's return inside the edge's window
+    fused_depth, fused_sigma = completion_for_map(depth, sigma, sparse)
+    measured = sparse > 0
+    # The lidar's returns are kept as measured, with the sensor's sigma(d) = clamp(0.052 d, 0.06, 0.2) ...
+    np.testing.assert_array_equal(fused_depth[measured], sparse[measured])
+    np.testing.assert_allclose(fused_sigma[measured], np.clip(0.052 * sparse[measured], 0.06, 0.2), rtol=1e-6)
+    # ... the other trusted pixels keep the completion, and the untrusted are rejected (sigma infinite).
+    np.testing.assert_array_equal(fused_depth[~measured], depth[~measured])
+    assert np.all(np.isinf(fused_sigma[~expected & ~measured])) and np.all(fused_sigma[expected & ~measured] == np.float32(0.1))
+    _, untrusted_too = completion_for_map(depth, sigma, sparse, fuse_untrusted=True)
+    assert np.all(untrusted_too[~measured] == np.float32(0.1))
 
 
 def test_the_checkpoints_calibration_is_applied_to_every_runtimes_sigma(tmp_path, torch_one_thread):

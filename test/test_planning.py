@@ -113,6 +113,30 @@ def test_blocked_grid_clearance_equals_a_dense_distance_transform():
     np.testing.assert_array_equal(space.is_valid(points), inside & reference[tuple(idx.T)])
 
 
+def test_a_coarser_planning_cell_is_free_only_where_all_its_voxels_are(room):
+    """Planning cells of 2 x 2 x 2 voxels (leaves of 1 and 4 voxels cross them): FREE where every voxel
+    is known free, OCCUPIED where any is occupied, UNKNOWN else; and never unsafe by brute force."""
+    voxels = dict(room[0])
+    del voxels[(10, 10, 10)]  # one unknown voxel in a coarse leaf's place
+    space = space_of(voxels, resolution=2 * RES)
+    state = space.dense("state")
+    expected = np.zeros(space.shape, np.int8)
+    cells = np.array(list(voxels)) // 2 - space.origin_cell
+    values = np.array(list(voxels.values()))
+    counts = np.zeros(space.shape, int)
+    np.add.at(counts, tuple(cells[values < 0].T), 1)
+    occupied = np.zeros(space.shape, bool)
+    occupied[tuple(cells[values > 0].T)] = True
+    expected[counts == 8] = -1
+    expected[occupied] = 1
+    np.testing.assert_array_equal(state, expected)
+    assert state[tuple(np.array([5, 5, 5]) - space.origin_cell)] == 0
+    rng = np.random.default_rng(1)
+    points = rng.uniform([-0.2, -0.2, -0.2], [6.2, 4.2, 2.2], size=(2000, 3))
+    valid = space.is_valid(points)
+    assert 0.1 < valid.mean() and np.all(brute_force_valid(voxels, points[valid], RADIUS))
+
+
 def test_checker_agrees_with_a_brute_force_sphere_test(room):
     voxels, space = room
     rng = np.random.default_rng(0)

@@ -3,9 +3,10 @@
 Pairs `<ns>/image_sync` with `<ns>/sparse_depth` by exact stamp and completes the cameras of one
 stamp in one batch with the network (the bundled `default` unless `model` names a checkpoint) or a
 baseline (`linear`, `ipbasic`), publishing `<ns>/depth` and `<ns>/depth_uncertainty` (32FC1,
-metres; sigma). Unless `fuse_untrusted`, sigma is infinite where the completion is not trusted:
-pixels the lidar does not bracket and pixels on depth edges (pipeline.reject_untrusted, as `dcr map`
-does), so the map rejects them. Each camera holds only its newest pair: when pairs come faster than the network
+metres; sigma) as the map fuses them (pipeline.completion_for_map, as `dcr map` does): the lidar's own
+returns kept as measured with the sensor's sigma, and, unless `fuse_untrusted`, sigma infinite where
+the completion is not trusted (pixels the lidar does not bracket, pixels on depth edges), so the map
+rejects them. Each camera holds only its newest pair: when pairs come faster than the network
 completes them, the older ones are dropped and counted, so no queue grows.
 """
 
@@ -19,7 +20,7 @@ from sensor_msgs.msg import Image
 
 from ..msgs import RclpyTypes, array_to_image, image_to_array, stamp_to_ns
 from ..msgs.sync import ExactPairs
-from ..pipeline import reject_untrusted
+from ..pipeline import completion_for_map
 from .common import RELAY_QOS, RIG_PARAMETERS, Diagnostics, declare_parameters, spin
 
 PARAMETERS = {
@@ -121,8 +122,7 @@ class DepthCompletion(Node):
             if not self.context.ok():
                 return
             for (ns, (stamp, image_msg, _, sparse, _)), (depth, sigma) in zip(batch, results):
-                if not self.p["fuse_untrusted"]:
-                    sigma = reject_untrusted(depth, sigma, sparse)
+                depth, sigma = completion_for_map(depth, sigma, sparse, self.p["fuse_untrusted"])
                 frame = image_msg.header.frame_id
                 depth_pub, sigma_pub = self.publishers_[ns]
                 depth_pub.publish(array_to_image(depth, "32FC1", frame, stamp, self.types))

@@ -49,6 +49,26 @@ def _touch_blocks(first, extent, origin, factor, shape, touched):
 
 
 @njit(cache=True, nogil=True)
+def _paint_voxel_cells(first, extent, is_free, origin, shape, index, state):
+    """Planning cells that are the map's voxels: each leaf fills whole cells (leaves are disjoint), so
+    it is painted FREE or OCCUPIED one box per block it overlaps, with no per-voxel count."""
+    lo = np.empty(3, np.int64)
+    c0 = np.empty(3, np.int64)
+    c1 = np.empty(3, np.int64)
+    for i in range(len(first)):
+        _cell_range(first[i], extent[i], origin, 1, shape, c0, c1, lo)
+        value = FREE if is_free[i] else OCCUPIED
+        for bx in range(c0[0] // BLOCK, (c1[0] - 1) // BLOCK + 1):
+            x0, x1 = max(c0[0] - bx * BLOCK, 0), min(c1[0] - bx * BLOCK, BLOCK)
+            for by in range(c0[1] // BLOCK, (c1[1] - 1) // BLOCK + 1):
+                y0, y1 = max(c0[1] - by * BLOCK, 0), min(c1[1] - by * BLOCK, BLOCK)
+                for bz in range(c0[2] // BLOCK, (c1[2] - 1) // BLOCK + 1):
+                    z0, z1 = max(c0[2] - bz * BLOCK, 0), min(c1[2] - bz * BLOCK, BLOCK)
+                    if x1 > x0 and y1 > y0 and z1 > z0:
+                        state[index[bx, by, bz], x0:x1, y0:y1, z0:z1] = value
+
+
+@njit(cache=True, nogil=True)
 def _rasterise(first, extent, is_free, origin, factor, shape, index, free_count, occupied):
     """Add every leaf to the planning cells it overlaps: the overlap volume (in voxels) to
     free_count for free leaves, a flag for occupied ones (both stored per block)."""
@@ -164,38 +184,45 @@ def _clear_blocks(passable, index, keys, radius_cells):
                 for y in range(w):
                     for z in range(w):
                         window[x, y, z] = _passable_at(passable, index, x0 + x, y0 + y, z0 + z)
-        along_z = np.empty((w, w, BLOCK), np.int32)  # squared distance along z, capped
+        # Each pass runs over whole contiguous rows of cells at a time (a plane, or a row along z),
+        # which the compiler turns into vector instructions; a scalar loop per cell cost several times more.
+        cap = (k + 1) * (k + 1)
+        along_x = np.empty((BLOCK, w, w), np.int32)  # squared distance along x, capped at k + 1 cells
+        run = np.full((w, w), k + 1, np.int32)
         for x in range(w):
             for y in range(w):
-                d = k + 1
                 for z in range(w):
-                    d = 0 if not window[x, y, z] else min(d + 1, k + 1)
-                    if k <= z < k + BLOCK:
-                        along_z[x, y, z - k] = d
-                d = k + 1
-                for z in range(w - 1, -1, -1):
-                    d = 0 if not window[x, y, z] else min(d + 1, k + 1)
-                    if k <= z < k + BLOCK:
-                        along_z[x, y, z - k] = min(along_z[x, y, z - k], d) ** 2
-        in_yz = np.empty((w, BLOCK, BLOCK), np.int32)
-        for x in range(w):
-            for y in range(BLOCK):
-                for z in range(BLOCK):
-                    best = (k + 1) * (k + 1)
-                    for dy in range(-k, k + 1):
-                        v = along_z[x, y + k + dy, z] + dy * dy
-                        if v < best:
-                            best = v
-                    in_yz[x, y, z] = best
+                    run[y, z] = min(run[y, z] + 1, k + 1) if window[x, y, z] else 0
+            if k <= x < k + BLOCK:
+                along_x[x - k] = run
+        run[:] = k + 1
+        for x in range(w - 1, -1, -1):
+            for y in range(w):
+                for z in range(w):
+                    run[y, z] = min(run[y, z] + 1, k + 1) if window[x, y, z] else 0
+            if k <= x < k + BLOCK:
+                plane = along_x[x - k]
+                for y in range(w):
+                    for z in range(w):
+                        plane[y, z] = min(plane[y, z], run[y, z]) ** 2
+        in_xy = np.full((BLOCK, BLOCK, w), cap, np.int32)
         for x in range(BLOCK):
             for y in range(BLOCK):
+                row = in_xy[x, y]
+                for dy in range(-k, k + 1):
+                    source = along_x[x, y + k + dy]
+                    for z in range(w):
+                        row[z] = min(row[z], source[z] + dy * dy)
+        best = np.empty(BLOCK, np.int32)
+        for x in range(BLOCK):
+            for y in range(BLOCK):
+                best[:] = cap
+                source = in_xy[x, y]
+                for dz in range(-k, k + 1):
+                    for z in range(BLOCK):
+                        best[z] = min(best[z], source[z + k + dz] + dz * dz)
                 for z in range(BLOCK):
-                    best = (k + 1) * (k + 1)
-                    for dx in range(-k, k + 1):
-                        v = in_yz[x + k + dx, y, z] + dx * dx
-                        if v < best:
-                            best = v
-                    clear[b, x, y, z] = best > limit
+                    clear[b, x, y, z] = best[z] > limit
     return clear
 
 
@@ -304,14 +331,17 @@ class SafeSpace:
                              f"in its box {self.shape}; limit the height with a z range or plan at a coarser resolution")
         self.block_index = np.full(touched.shape, -1, np.int32)
         self.block_index[tuple(self.block_keys.T)] = np.arange(len(self.block_keys), dtype=np.int32)
-        free_count = np.zeros((len(self.block_keys),) + (BLOCK,) * 3, np.int32)
-        occupied = np.zeros(free_count.shape, np.bool_)
-        _rasterise(first, extent, log_odds < 0, origin, factor, np.array(self.shape), self.block_index, free_count,
-                   occupied)
-        self.state = np.full(free_count.shape, UNKNOWN, np.int8)  # per stored block
-        self.state[free_count == factor ** 3] = FREE
-        self.state[occupied] = OCCUPIED
-        del free_count, occupied
+        self.state = np.full((len(self.block_keys),) + (BLOCK,) * 3, UNKNOWN, np.int8)  # per stored block
+        if factor == 1:
+            _paint_voxel_cells(first, extent, log_odds < 0, origin, np.array(self.shape), self.block_index, self.state)
+        else:  # a cell is free only if free leaves cover every voxel of it
+            free_count = np.zeros(self.state.shape, np.int32)
+            occupied = np.zeros(self.state.shape, np.bool_)
+            _rasterise(first, extent, log_odds < 0, origin, factor, np.array(self.shape), self.block_index, free_count,
+                       occupied)
+            self.state[free_count == factor ** 3] = FREE
+            self.state[occupied] = OCCUPIED
+            del free_count, occupied
         passable = self.state != OCCUPIED if unknown_is_free else self.state == FREE
         inner = [(1 <= c) & (c < n - 1) for c, n in zip(self._axis_cells(), self.shape)]  # not the padding
         passable &= self._stored_cells(*inner)
