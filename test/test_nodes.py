@@ -1,9 +1,11 @@
 """Nodes in-process, over the real DDS on an isolated domain: crafted inputs in, outputs checked."""
 
 from contextlib import contextmanager
+from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from test_planning import GOAL, START, as_leaves, brute_force_path_ok, room_voxels
 
@@ -660,3 +662,29 @@ def test_completion_node_keeps_to_its_target_rate_per_camera(ros, spin_until, to
             spin_until(executor, lambda: not node.newest)
         spin_until(executor, lambda: len(depths) == 2)
         assert [d.header.stamp.nanosec for d in depths] == [0, 500 * MS] and node.diagnostics.counts["skipped_for_rate"] == 3
+
+
+@pytest.mark.parametrize("config", sorted((Path(__file__).resolve().parents[1] / "config").glob("*.yaml")),
+                         ids=lambda p: p.name)
+def test_every_shipped_config_lets_the_robot_plan_from_its_own_pose(ros, config):
+    """Read by the real nodes from the parameter file: the planner follows the rig's odometry topic
+    (an empty start plans from the latest pose there), and the mapper fuses the robot's body free with
+    every 360-degree scan, so that pose is a valid start (the node test above plans from it)."""
+    from depth_completion_ros.nodes.occupancy_mapper import OccupancyMapper
+    from depth_completion_ros.nodes.rrt_star_planner import RrtStarPlanner
+    from depth_completion_ros.pipeline import PipelineConfig
+
+    args = ["--ros-args", "--params-file", str(config)]
+    if "camera_extrinsics" not in config.read_text():  # the launcher takes them from the bag's calibration
+        cameras = yaml.safe_load(config.read_text())["/**"]["ros__parameters"]["camera_namespaces"]
+        args += ["-p", f"camera_extrinsics:={[float(v) for v in np.eye(4).ravel()] * len(cameras)}"]
+    mapper = OccupancyMapper(context=ros, cli_args=args)
+    planner = RrtStarPlanner(context=ros, cli_args=args)
+    try:
+        odometry = mapper.p["odometry_topic"]
+        assert odometry.startswith("/") and planner.p["odometry_topic"] == odometry
+        assert odometry in [s.topic_name for s in planner.subscriptions]
+        assert PipelineConfig(mapper.p["input"]).fuses_scan and mapper.p["body_radius"] > planner.p["robot_radius"]
+    finally:
+        mapper.destroy_node()
+        planner.destroy_node()
