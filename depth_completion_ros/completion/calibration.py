@@ -16,6 +16,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 
 import numpy as np
+from numba import njit, prange
 
 from ..sensors.sigma import linear_sigma
 
@@ -32,6 +33,31 @@ def band_labels(edges=BAND_EDGES_M) -> list[str]:
 def band_index(depth: np.ndarray, edges=BAND_EDGES_M) -> np.ndarray:
     """The band of each predicted depth; depths beyond the last edge fall in the last band."""
     return np.clip(np.searchsorted(np.asarray(edges[1:-1]), depth, side="right"), 0, len(edges) - 2)
+
+
+@njit(cache=True, nogil=True, parallel=True)
+def _apply(depth, sigma, inner_edges, log_x, log_ratio, counts, out):
+    """SigmaCalibration.apply per pixel (one pass on every core; numpy's masks per band and float64
+    interpolation took 13 ms of a 62 ms completion step at 848x480)."""
+    for i in prange(len(depth)):
+        band = 0
+        if depth[i] != depth[i]:  # NaN: the last band, as np.searchsorted places it
+            band = len(inner_edges)
+        while band < len(inner_edges) and depth[i] >= inner_edges[band]:
+            band += 1
+        s = np.log(max(np.float64(sigma[i]), 1e-6))
+        n = counts[band]
+        x, r = log_x[band], log_ratio[band]
+        if s <= x[0]:
+            ratio = r[0]
+        elif s >= x[n - 1]:
+            ratio = r[n - 1]
+        else:
+            j = 1
+            while x[j] < s:
+                j += 1
+            ratio = r[j - 1] + (r[j] - r[j - 1]) * (s - x[j - 1]) / (x[j] - x[j - 1])
+        out[i] = np.exp(s + ratio)
 
 
 @dataclass(frozen=True)
@@ -57,16 +83,22 @@ class SigmaCalibration:
                 raise ValueError("sigma calibration knots must increase")
 
     def apply(self, depth: np.ndarray, sigma: np.ndarray) -> np.ndarray:
-        """Calibrated sigma (float32, the shape of `sigma`) for predicted depth and sigma."""
-        depth, sigma = np.asarray(depth), np.asarray(sigma, dtype=np.float32)
-        bands = band_index(depth, self.band_edges)
-        log_sigma = np.log(np.maximum(sigma, 1e-6))
-        out = np.empty_like(sigma)
+        """Calibrated sigma (float32, the shape of `sigma`) for predicted depth and sigma: per band,
+        log(calibrated / predicted) interpolated in log sigma, flat beyond the end knots."""
+        depth = np.ascontiguousarray(depth, dtype=np.float32)
+        sigma = np.ascontiguousarray(sigma, dtype=np.float32)
+        if depth.shape != sigma.shape:
+            raise ValueError(f"depth and sigma differ in shape: {depth.shape} and {sigma.shape}")
+        knots = max(len(x) for x in self.sigma_knots)
+        log_x = np.full((len(self.sigma_knots), knots), np.inf)  # padded: a band's unused knots lie beyond all
+        log_ratio = np.zeros_like(log_x)
         for b, (x, y) in enumerate(zip(self.sigma_knots, self.calibrated_knots)):
-            sel = bands == b
-            lx, ly = np.log(x), np.log(y)
-            ratio = np.interp(log_sigma[sel], lx, ly - lx)  # log(calibrated / predicted), flat beyond the knots
-            out[sel] = np.exp(log_sigma[sel] + ratio)
+            log_x[b, :len(x)] = np.log(x)
+            log_ratio[b, :len(x)] = np.log(y) - np.log(x)
+        counts = np.array([len(x) for x in self.sigma_knots], np.int64)
+        out = np.empty_like(sigma)
+        _apply(depth.reshape(-1), sigma.reshape(-1), np.asarray(self.band_edges[1:-1], np.float64), log_x, log_ratio,
+               counts, out.reshape(-1))
         return out
 
     def to_dict(self) -> dict:
