@@ -386,8 +386,8 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
     band_rows += _band_rows("completed pixels of the held-out bag, 3 cameras", t2[ABLATED]["completed_pixels_by_band"])
     parts.append("## σ by band of predicted depth, and the share that passes ρ = 2\n\nA calibrated σ holds 68.3 / 95.4 / "
                  "99.7 % of the errors within 1 / 2 / 3σ. The last rows are every completed pixel of Table II's completed-only "
-                 "3-camera map (no truth per pixel there); a pixel passes there when it is trusted (bracketed by the lidar, "
-                 "off depth edges) and its σ ≤ 2 σ(d).\n\n" + _table(
+                 "3-camera map (no truth per pixel there); a pixel passes there when it is one of the lidar's own returns (fused "
+                 "as measured) or trusted (bracketed by the lidar, off depth edges) with σ ≤ 2 σ(d).\n\n" + _table(
                      ["σ", "band", "pixels %", "1σ %", "2σ %", "3σ %", "pass ρ = 2 %"], band_rows))
 
     def map_rows(keys, reference):
