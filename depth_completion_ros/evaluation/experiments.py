@@ -439,7 +439,10 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
         g = rt["lockstep_graph"]
         rows += [["lockstep graph (completed, 3 cameras)", f"{g['graph_frames_per_s']:.2f} frames/s against {g['offline_frames_per_s']:.2f} "
                   f"offline ({g['graph_over_offline']:.2f}x), {100 * (g['share_outside_core'] or 0):.1f} % of core CPU outside the core"]]
-        parts.append("## Runtime (this machine, measured in this run)\n\n" + _table(["what", "measured"], rows))
+        parts.append("## Runtime (this machine)\n\nThe completion and lockstep-graph rows are what `dcr bench-net` and "
+                     "`dcr bench-graph` wrote when their step last ran (a step whose output exists is not run again: "
+                     "delete it to measure afresh); the mapping rows are the means of this report's maps, timed while "
+                     "they were built.\n\n" + _table(["what", "measured"], rows))
     parts.append("## Figures\n\n" + "\n".join(f"- `{f.name}`" for f in figures))
     parts.append("## Commands (in order; each one's log is in `" + str(args.work / "logs") + "`)\n\n"
                  + "\n".join(f"    {c}" for c in results["commands"]))
