@@ -204,9 +204,13 @@ def test_the_whole_graph_in_lockstep_builds_the_offline_map_and_plans_in_it(ros,
             np.testing.assert_array_equal(mapper.pipeline.map.occupied_voxels(), reference.occupied_voxels())
             assert mapper.pipeline.map.free_volume() == pytest.approx(reference.free_volume(), rel=1e-12)
 
+        # The planner holds the checker of the map the mapper published last (its stamp, not the last one the
+        # tester happens to have received: a newer map may still be on its way).
+        published = mapper.diagnostics.counts
         spin_until(executor, lambda: all(outs[n] for n in ("occupied_cells", "occupied_cells_vis_array", "map_voxels"))
-                   and mapper.published.get("map_voxels") == mapper.version
-                   and planner.map_stamp_ns == stamp_to_ns(outs["map_voxels"][-1].header.stamp), timeout_s=120)
+                   and published.get("map_voxels_version") == mapper.version
+                   and planner.map_stamp_ns == published.get("map_voxels_stamp_ns")
+                   and stamp_to_ns(outs["map_voxels"][-1].header.stamp) == planner.map_stamp_ns, timeout_s=120)
         # Plan between two places of the largest connected safe region of the final map, as far apart as
         # a few hundred samples of it give.
         from scipy import ndimage
