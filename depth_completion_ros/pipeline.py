@@ -34,13 +34,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .mapping import OccupancyMap
-from .mapping.sensor_model import linear_sigma as map_sigma
+from .mapping import MapConfig, OccupancyMap
+from .mapping.sensor_model import linear_sigma
 from .sensors.camera import PinholeCamera
 from .sensors.lidar import SphericalLidar, beam_mask, range_image_from_points
 from .sensors.projection import lidar_support, project_to_depth
 from .sensors.se3 import check_rigid, invert
-from .sensors.sigma import linear_sigma
 
 INPUTS = ("raw16", "raw64", "completed", "sparse16", "sparse64", "completed_only")
 FULL_BEAM_INPUTS = ("raw64", "sparse64")  # the inputs that keep all 64 beams
@@ -112,17 +111,19 @@ def trusted_pixels(depth: np.ndarray, sparse: np.ndarray) -> np.ndarray:
 
 
 def completion_for_map(depth: np.ndarray, sigma: np.ndarray, sparse: np.ndarray, fuse_untrusted: bool = False,
-                       sensor_sigma=linear_sigma) -> tuple[np.ndarray, np.ndarray]:
+                       map_config: MapConfig = MapConfig()) -> tuple[np.ndarray, np.ndarray]:
     """The completed depth and sigma the map fuses: the lidar's own returns kept as measured, with the
-    sensor's sigma(d), and sigma infinite (no ray) where a completed pixel is not trusted, unless
+    map's sensor sigma(d), and sigma infinite (no ray) where a completed pixel is not trusted, unless
     `fuse_untrusted` (see the module docstring)."""
     sparse = np.asarray(sparse, np.float32)
-    sigma = np.asarray(sigma, np.float32)
+    depth = np.array(depth, np.float32)
+    sigma = np.array(sigma, np.float32)
     if not fuse_untrusted:
-        sigma = np.where(trusted_pixels(depth, sparse), sigma, np.float32(np.inf))
+        sigma[~trusted_pixels(depth, sparse)] = np.inf
     measured = sparse > 0
-    return (np.where(measured, sparse, depth).astype(np.float32),
-            np.where(measured, sensor_sigma(np.where(measured, sparse, 1.0)), sigma).astype(np.float32))
+    depth[measured] = sparse[measured]
+    sigma[measured] = linear_sigma(sparse[measured], map_config)
+    return depth, sigma
 
 
 class ReconstructionPipeline:
@@ -175,8 +176,7 @@ class ReconstructionPipeline:
         fused = []
         completions = self.completer.complete_batch([image for image, _, _ in views], sparses)
         for (_, camera, T_world_cam), sparse, (depth, sigma) in zip(views, sparses, completions):
-            depth, sigma = completion_for_map(depth, sigma, sparse, self.config.fuse_untrusted,
-                                              lambda d: map_sigma(d, self.map.config))
+            depth, sigma = completion_for_map(depth, sigma, sparse, self.config.fuse_untrusted, self.map.config)
             self.fuse_completion(depth, sigma, camera, T_world_cam)
             fused.append((sparse, depth, sigma))
         return fused

@@ -184,8 +184,8 @@ def _clear_blocks(passable, index, keys, radius_cells):
                 for y in range(w):
                     for z in range(w):
                         window[x, y, z] = _passable_at(passable, index, x0 + x, y0 + y, z0 + z)
-        # Each pass runs over whole contiguous rows of cells at a time (a plane, or a row along z),
-        # which the compiler turns into vector instructions; a scalar loop per cell cost several times more.
+        # Each pass runs over whole contiguous rows of cells at a time (a plane, or a row along z), so
+        # the innermost loop is a plain elementwise minimum the compiler can vectorise.
         cap = (k + 1) * (k + 1)
         along_x = np.empty((BLOCK, w, w), np.int32)  # squared distance along x, capped at k + 1 cells
         run = np.full((w, w), k + 1, np.int32)
