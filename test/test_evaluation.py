@@ -168,9 +168,16 @@ def test_reference_scoring_counts_every_class_voxel_by_voxel(tmp_path):
     expected = np.array([np.sum(ours_free & (theirs < 0)), np.sum(ours_free & (theirs > 0)),
                          np.sum(ours_free & (theirs == 0))]) * res ** 3
     assert np.all(expected > 0)  # every class occurs: confirmed, contradicted (the near wall), unseen
+    # Away from the boundary: no face neighbour (brute force over the same grid) is free in the reference.
+    grid = {tuple(k): v for k, v in zip(np.floor(centres / res).astype(int), theirs)}
+    wrong = np.floor(centres[ours_free & (theirs > 0)] / res).astype(int)
+    faces = np.concatenate([np.eye(3, dtype=int), -np.eye(3, dtype=int)])
+    deep = sum(all(grid.get(tuple(k + f), 0) >= 0 for f in faces) for k in wrong) * res ** 3
+    assert 0 < deep < expected[1]  # the wall's band is thicker than a voxel: both kinds occur
     scores = compare_to_reference(ours, reference)
     np.testing.assert_allclose([scores["free_confirmed_m3"], scores["free_contradicted_m3"], scores["free_unseen_m3"]],
                                expected, rtol=1e-9)
+    assert scores["free_contradicted_inside_m3"] == pytest.approx(deep)
     assert scores["free_m3"] == pytest.approx(ours.free_volume())
     assert scores["free_contradicted_pct"] == pytest.approx(100 * expected[1] / expected.sum())
     # Only inside the camera's view up to 2.5 m.

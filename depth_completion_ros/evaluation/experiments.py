@@ -275,7 +275,9 @@ def claims(results: dict) -> list[dict]:
         out.append({"claim": "real KITTI: completed only (ρ 2) >= 1.5x the free space of sparse 16 that raw 64 confirms, "
                              "with no larger share that raw 64 calls occupied",
                     "value": f"{gain:.2f}x ({completed['free_confirmed_m3']:.1f} vs {sparse['free_confirmed_m3']:.1f} m³), contradicted "
-                             f"{completed['free_contradicted_pct']:.2f} vs {sparse['free_contradicted_pct']:.2f} %",
+                             f"{completed['free_contradicted_pct']:.2f} vs {sparse['free_contradicted_pct']:.2f} % (sparse 64: "
+                             f"{kitti['sparse64']['free_contradicted_pct']:.2f} %); away from raw 64's surface boundary "
+                             f"{completed['free_contradicted_inside_pct']:.2f} vs {sparse['free_contradicted_inside_pct']:.2f} %",
                     "holds": gain >= 1.5 and completed["free_contradicted_pct"] <= sparse["free_contradicted_pct"]})
     robot = t2["completed_3cam"]
     out.append({"claim": "robot's protocol: 360° raw 16 + completed holds >= 1.1x the correct free space of raw 16, "
@@ -410,12 +412,20 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
                   "completed": "360° raw 16 + completed, ρ 2"}
         parts.append(f"## Real KITTI maps: frames {KITTI_TEST_FRAMES} at 5 Hz, inside image_02's view, against the 360° raw 64 map\n\n"
                      "No survey exists for real data: `dcr eval-map --reference` counts the free space the 64-beam map of the "
-                     "same frames confirms, calls occupied (certainly wrong) and never saw. The kitti model.\n\n" + _table(
-                         ["map", "free m³", "confirmed m³", "x sparse 16 confirmed", "raw 64 calls occupied", "raw 64 never saw m³"],
+                     "same frames confirms, calls occupied (certainly wrong) and never saw. The kitti model. *Away from the "
+                     "boundary*: the occupied voxels none of whose faces touch raw 64's free space. Most contradicted voxels "
+                     "lie on that boundary, where two maps of the same lidar already disagree by a voxel: on the validation "
+                     "frames 20-29, sparse 64 (the reference lidar itself, in the cameras' view) is contradicted on 1.64 % of "
+                     "its free space and sparse 16 on 1.04 %, 59-60 % of it on the boundary, so the share grows with the free "
+                     "space carved near surfaces, whichever sensor carves it.\n\n" + _table(
+                         ["map", "free m³", "confirmed m³", "x sparse 16 confirmed", "raw 64 calls occupied",
+                          "away from the boundary", "raw 64 never saw m³"],
                          [[labels.get(key) or f"completed only, ρ {_rho_cell(key.rsplit('_', 1)[1])}",
                            f"{r['free_m3']:.1f}", f"{r['free_confirmed_m3']:.1f}",
                            f"{r['free_confirmed_m3'] / max(kitti['sparse16']['free_confirmed_m3'], 1e-9):.2f}",
-                           f"{r['free_contradicted_m3']:.2f} m³ ({r['free_contradicted_pct']:.2f} %)", f"{r['free_unseen_m3']:.1f}"]
+                           f"{r['free_contradicted_m3']:.2f} m³ ({r['free_contradicted_pct']:.2f} %)",
+                           f"{r['free_contradicted_inside_m3']:.2f} m³ ({r['free_contradicted_inside_pct']:.2f} %)",
+                           f"{r['free_unseen_m3']:.1f}"]
                           for key, r in kitti.items()]))
     passage = results["passage_query"]
     coverage = "" if passage["goal_inside_bag"] else (

@@ -103,7 +103,10 @@ def compare_to_reference(occ_map: OccupancyMap, reference: OccupancyMap, inside=
 
     Each finest voxel the map calls free is confirmed (the reference calls it free), contradicted
     (the reference calls it occupied: certainly wrong) or unseen (the reference never observed it),
-    reported apart in m^3. `inside(points) -> bool mask` restricts the count to a region.
+    reported apart in m^3. A contradicted voxel with a face neighbour the reference calls free lies
+    on the reference's surface boundary, where two maps of the same lidar already disagree by a
+    voxel (rays cast through other pixels); the rest are counted apart as `free_contradicted_inside`.
+    `inside(points) -> bool mask` restricts the count to a region.
     """
     if occ_map.config.resolution != reference.config.resolution:
         raise ValueError(f"map resolution {occ_map.config.resolution} differs from the reference's "
@@ -111,20 +114,28 @@ def compare_to_reference(occ_map: OccupancyMap, reference: OccupancyMap, inside=
     res = occ_map.config.resolution
     centres, sizes, log_odds = occ_map.leaves()
     free = log_odds < 0
-    counts = np.zeros(3, np.int64)  # confirmed, contradicted, unseen
+    faces = np.concatenate([np.eye(3), -np.eye(3)]) * res
+    counts = np.zeros(4, np.int64)  # confirmed, contradicted, unseen, contradicted away from the boundary
     for chunk in finest_voxels(centres[free], sizes[free], res):
         if inside is not None:
             chunk = chunk[inside(chunk)]
         state = reference.classify(chunk)
-        counts += [np.count_nonzero(state < 0), np.count_nonzero(state > 0), np.count_nonzero(state == 0)]
-    confirmed, contradicted, unseen = counts * res ** 3
+        wrong = chunk[state > 0]
+        on_boundary = np.zeros(len(wrong), bool)
+        for face in faces:
+            on_boundary |= reference.classify(wrong + face) < 0
+        counts += [np.count_nonzero(state < 0), len(wrong), np.count_nonzero(state == 0),
+                   np.count_nonzero(~on_boundary)]
+    confirmed, contradicted, unseen, contradicted_inside = counts * res ** 3
     total = confirmed + contradicted + unseen
     return {
         "free_m3": total,
         "free_confirmed_m3": confirmed,
         "free_contradicted_m3": contradicted,
+        "free_contradicted_inside_m3": contradicted_inside,
         "free_unseen_m3": unseen,
         "free_contradicted_pct": 100.0 * contradicted / total if total else 0.0,
+        "free_contradicted_inside_pct": 100.0 * contradicted_inside / total if total else 0.0,
         "free_unseen_pct": 100.0 * unseen / total if total else 0.0,
     }
 
