@@ -428,3 +428,60 @@ def test_stamps_and_headers(types):
 def test_rosbags_types_rejects_unknown_field():
     with pytest.raises(ValueError, match="sensor_msgs/msg/Image has no field 'pixels'"):
         FLAVOURS["rosbags-jazzy"].new("sensor_msgs/msg/Image", pixels=np.zeros(3, np.uint8))
+
+
+def test_map_voxels_updates_carry_whole_changed_tiles_and_rebuild_the_map(types):
+    from depth_completion_ros.msgs.map_voxels import (MapVoxelsAssembler, MapVoxelsDiff, cloud_to_update,
+                                                      leaves_to_cloud, split_to_tiles)
+
+    tile = 1.0  # voxels of 0.25 m: four a tile
+    # Map 1: a 2 m free cube (larger than a tile: it travels as 8 tile pieces) and two voxels in tile (3, 0, 0).
+    c1 = np.array([[1.0, 1.0, 1.0], [3.125, 0.125, 0.125], [3.375, 0.125, 0.125]])
+    s1, v1 = np.array([2.0, 0.25, 0.25]), np.array([-5.0, 2.0, -1.0], np.float32)
+    pieces = split_to_tiles(c1, s1, v1, tile)
+    assert len(pieces[1]) == 10 and set(pieces[1][:2]) == {0.25} and np.all(pieces[1][2:] == 1.0)
+    np.testing.assert_array_equal(np.sort(pieces[0][2:], axis=0)[[0, -1]], [[0.5, 0.5, 0.5], [1.5, 1.5, 1.5]])
+    # Map 2: one voxel of tile (3, 0, 0) changes; a voxel appears in tile (5, 0, 0); the cube is as it was.
+    c2 = np.vstack([c1, [[5.125, 0.125, 0.125]]])
+    s2, v2 = np.append(s1, 0.25), np.array([-5.0, 2.0, -2.0, 1.0], np.float32)
+    diff = MapVoxelsDiff(tile)
+    first = diff.changes(c1, s1, v1)
+    assert len(first[1]) == 10  # every tile is new
+    second = diff.changes(c2, s2, v2)
+    np.testing.assert_array_equal(second[0], [[3.125, 0.125, 0.125], [3.375, 0.125, 0.125], [5.125, 0.125, 0.125]])
+    np.testing.assert_array_equal(second[2], [2.0, -2.0, 1.0])  # the unchanged voxel of a changed tile comes too
+    assert len(diff.changes(c2, s2, v2)[1]) == 0  # nothing changed
+    assert len(diff.changes(c2, s2, v2, everything=True)[1]) == 11
+    emptied = diff.changes(c2[:1], s2[:1], v2[:1])  # the voxels are gone (a reset): their tiles become unknown
+    np.testing.assert_array_equal(emptied[0], [[3.5, 0.5, 0.5], [5.5, 0.5, 0.5]])
+    np.testing.assert_array_equal(emptied[1], [1.0, 1.0])
+    np.testing.assert_array_equal(emptied[2], [0.0, 0.0])
+
+    # Through the message; the assembler holds map 2, then the cube alone. Updates no newer than its
+    # full map are already in it; one that comes before any full map waits for it.
+    update = cloud_to_update(leaves_to_cloud(*second, "map", 20, types, tile=tile))
+    np.testing.assert_allclose(update[0], second[0])
+    assert update[3] == tile
+    assembler = MapVoxelsAssembler()
+    assembler.update(*update, 20)
+    assembler.full(c1, s1, v1, 10)
+    assert assembler.stamp_ns == 20
+    assembler.update(*update, 15)
+    held = assembler.leaves()
+    assert len(held[1]) == 11 and sorted(held[2].tolist()) == sorted([-5.0] * 8 + [2.0, -2.0, 1.0])
+    assembler.update(*emptied, tile, 30)
+    assert sorted(assembler.leaves()[2].tolist()) == [-5.0] * 8 and assembler.stamp_ns == 30
+
+
+def test_map_voxels_update_malformed_raises(types):
+    from depth_completion_ros.msgs.map_voxels import MAP_UPDATE_DTYPE, cloud_to_update, leaves_to_cloud
+
+    with pytest.raises(ValueError, match="lacks field"):
+        cloud_to_update(leaves_to_cloud(np.zeros((1, 3)), np.ones(1), np.ones(1), "map", 0, types))
+    points = np.zeros(2, MAP_UPDATE_DTYPE)
+    points["size"], points["tile"] = 0.25, [1.0, 2.0]
+    with pytest.raises(ValueError, match="one positive tile edge"):
+        cloud_to_update(array_to_cloud(points, "map", 0, types))
+    points["tile"] = 0.125
+    with pytest.raises(ValueError, match="larger than its tile"):
+        cloud_to_update(array_to_cloud(points, "map", 0, types))

@@ -341,6 +341,7 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
         outs = {name: inbox(tester, kind, name, LATCHED_QOS) for name, kind in (
             ("occupied_cells", PointCloud2), ("map_voxels", PointCloud2), ("occupied_cells_vis_array", MarkerArray),
             ("free_cells_vis_array", MarkerArray))}
+        updates = inbox(tester, PointCloud2, "map_voxels_updates", RELAY_QOS)
         publishers = (scans, odom) + ((infos, depths, sigmas) if completing else (infos,) if projected else ())
         spin_until(executor, lambda: all(p.get_subscription_count() for p in publishers))
         counts = node.diagnostics.counts
@@ -404,6 +405,8 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
         for ours, theirs in zip(node.pipeline.map.leaves(), core.map.leaves()):
             np.testing.assert_array_equal(ours, theirs)
         assert counts["scans_without_cameras"] == (1 if completing else 0)
+        # The first full map and every update since rebuild the newest full map, leaf for leaf.
+        assert_updates_rebuild_the_map(executor, spin_until, node, outs["map_voxels"], updates)
 
         # ~/save_map writes a map file and a mesh; ~/reset empties the map, and that is published.
         saver = tester.create_client(Trigger, "/occupancy_mapper/save_map")
@@ -415,6 +418,33 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
         call(executor, spin_until, tester.create_client(Empty, "/occupancy_mapper/reset"), Empty.Request())
         spin_until(executor, lambda: len(cloud_to_leaves(outs["map_voxels"][-1])[1]) == 0)
         assert node.pipeline.map.free_volume() == 0
+        assert_updates_rebuild_the_map(executor, spin_until, node, outs["map_voxels"], updates)
+
+
+def assert_updates_rebuild_the_map(executor, spin_until, mapper, fulls, updates):
+    """MapVoxelsAssembler on the first map_voxels and every map_voxels_updates since holds the
+    newest map_voxels, once the mapper has published its current map."""
+    from depth_completion_ros.msgs import cloud_to_leaves, stamp_to_ns
+    from depth_completion_ros.msgs.map_voxels import MapVoxelsAssembler, cloud_to_update, split_to_tiles
+
+    spin_until(executor, lambda: mapper.published.get("map_voxels_updates") == mapper.version and fulls and updates
+               and stamp_to_ns(updates[-1].header.stamp) == stamp_to_ns(fulls[-1].header.stamp))
+    assert len(updates) >= 2 and len(fulls) >= 2, "an update after the first map"
+    assembler = MapVoxelsAssembler()
+    for update in updates[:1]:  # an update that comes before any full map waits for it
+        assembler.update(*cloud_to_update(update), stamp_to_ns(update.header.stamp))
+    assembler.full(*cloud_to_leaves(fulls[0]), stamp_to_ns(fulls[0].header.stamp))
+    for update in updates[1:]:
+        assembler.update(*cloud_to_update(update), stamp_to_ns(update.header.stamp))
+    assert assembler.stamp_ns == stamp_to_ns(fulls[-1].header.stamp)
+
+    def canonical(leaves):
+        c, s, v = split_to_tiles(*leaves, mapper.map_diff.tile)
+        order = np.lexsort((s, c[:, 2], c[:, 1], c[:, 0]))
+        return np.round(c[order], 4), s[order], v[order]
+
+    for ours, theirs in zip(canonical(assembler.leaves()), canonical(cloud_to_leaves(fulls[-1]))):
+        np.testing.assert_array_equal(ours, theirs)
 
 
 def test_the_same_pose_twice_is_a_duplicate_not_a_restart(ros, spin_until):

@@ -12,7 +12,10 @@ lockstep replay can stop with the cause instead of waiting. Every `publish_perio
 listens, a publisher thread takes a copy of the map (the only moment it holds up fusion) and
 publishes latched: `occupied_cells` (PointCloud2 of occupied voxel centres),
 `occupied_cells_vis_array` (MarkerArray, one CUBE_LIST per octree depth), optionally
-`free_cells_vis_array`, and `map_voxels` (every known leaf, all-free cubes merged, for planners). Services: `~/save_map`
+`free_cells_vis_array`, and `map_voxels` (every known leaf, all-free cubes merged, for planners); and,
+not latched (the last 10 kept for late joiners), `map_voxels_updates`: the whole content of every
+`update_tile`-voxel tile that changed since the previous publication (msgs.map_voxels says how to
+apply them; MapVoxelsAssembler does it). Services: `~/save_map`
 (map file and mesh into `map_dir`) and `~/reset`. With `map_file`, the map saved there is loaded at
 start (and published) and, every `autosave_period` seconds when it changed, saved there atomically
 with the stamp of the last scan fused, so a mapper that is killed and started again on the same
@@ -42,6 +45,7 @@ from ..mapping.kernels import ROOT_SCALE
 from ..mapping.octree import finest_voxels
 from ..msgs import (XYZ_DTYPE, RclpyTypes, array_to_cloud, camera_info_to_camera, image_to_array, leaves_to_cloud,
                     make_header, pose_msg_to_matrix, stamp_to_ns)
+from ..msgs.map_voxels import MapVoxelsDiff
 from ..msgs.markers import leaves_to_markers
 from ..msgs.sync import ExactPairs, ScanAssembler
 from ..pipeline import BODY_RADIUS_M, PipelineConfig, ReconstructionPipeline
@@ -61,6 +65,7 @@ PARAMETERS = {
     "map_threads": (2, "threads for one frame's voxel updates"),
     "publish_period": (1.0, "seconds between map publications (when the map changed)"),
     "publish_free_cells": (False, "also publish free_cells_vis_array"),
+    "update_tile": (32, "voxels: the edge of the tiles map_voxels_updates replaces whole (a power of two)"),
     "colour_by_height": (True, "colour the markers by height (else one colour)"),
     "camera_timeout": (0.0, "seconds a scan waits for its cameras' completed depth (0: every scan is fused as soon "
                             "as its pose is known and each view when it comes; lockstep sets lockstep_timeout, so a "
@@ -82,6 +87,8 @@ class OccupancyMapper(Node):
         self.p = p = declare_parameters(self, PARAMETERS)
         if p["lidar_model"] not in LIDARS:
             raise ValueError(f"lidar_model must be one of {sorted(LIDARS)}, got {p['lidar_model']!r}")
+        if p["update_tile"] < 1 or p["update_tile"] & (p["update_tile"] - 1) or p["update_tile"] > 1 << ROOT_SCALE:
+            raise ValueError(f"update_tile must be a power of two from 1 to {1 << ROOT_SCALE} voxels, got {p['update_tile']}")
         if not p["publish_period"] > 0:
             raise ValueError(f"publish_period must be positive, got {p['publish_period']}")
         if p["autosave_period"] < 0 or (p["autosave_period"] > 0 and not p["map_file"]):
@@ -118,6 +125,9 @@ class OccupancyMapper(Node):
         self.map_publishers = {name: self.create_publisher(kind, name, LATCHED_QOS) for name, kind in (
             ("occupied_cells", PointCloud2), ("occupied_cells_vis_array", MarkerArray), ("map_voxels", PointCloud2),
             *((("free_cells_vis_array", MarkerArray),) if p["publish_free_cells"] else ()))}
+        self.map_publishers["map_voxels_updates"] = self.create_publisher(PointCloud2, "map_voxels_updates", RELAY_QOS)
+        self.map_diff = MapVoxelsDiff(p["update_tile"] * config.resolution)
+        self.diff_current = False  # whether map_diff holds the last map published (else the next update is whole)
         self.create_subscription(PointCloud2, "lidar_kept", self.on_scan, RELAY_QOS)
         self.create_subscription(Odometry, p["odometry_topic"], self.on_odom, POSE_QOS)
         for ns in self.view_namespaces:
@@ -397,6 +407,8 @@ class OccupancyMapper(Node):
     def publish_map(self):
         wanted = [name for name, pub in self.map_publishers.items()
                   if pub.get_subscription_count() > 0 and self.published.get(name, 0) != self.version]
+        if "map_voxels_updates" not in wanted and self.published.get("map_voxels_updates", 0) != self.version:
+            self.diff_current = False  # changes go out unseen: the next update must carry every tile
         if not wanted:
             return
         t0 = time.perf_counter()
@@ -410,6 +422,11 @@ class OccupancyMapper(Node):
                 return
             if name == "map_voxels":
                 msg = leaves_to_cloud(centres, sizes, log_odds, frame, stamp, self.types)
+            elif name == "map_voxels_updates":
+                changed = self.map_diff.changes(centres, sizes, log_odds, everything=not self.diff_current)
+                self.diff_current = True
+                self.diagnostics.gauge("last_update_leaves", len(changed[1]))
+                msg = leaves_to_cloud(*changed, frame, stamp, self.types, tile=self.map_diff.tile)
             elif name == "occupied_cells":
                 voxels = np.concatenate([np.empty((0, 3)), *finest_voxels(centres[occupied], sizes[occupied], res)])
                 points = np.empty(len(voxels), XYZ_DTYPE)
