@@ -620,6 +620,46 @@ def test_merged_free_leaves_keep_every_voxel_state_in_fewer_leaves(room_maps):
     np.testing.assert_array_equal(occ_map.classify(points), np.sign(merged_values[pick]).astype(np.int8))
 
 
+def box_voxels(lo, hi):
+    """Centres of every voxel that overlaps the box [lo, hi)."""
+    first = np.floor(lo / RES).astype(int)
+    last = np.maximum(np.ceil(hi / RES).astype(int), first + 1)
+    axes = [np.arange(a, b) for a, b in zip(first, last)]
+    return (np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3) + 0.5) * RES
+
+
+def test_box_bounds_give_the_least_and_largest_log_odds_of_every_voxel_in_the_box(room_maps):
+    """Every node keeps its subtree's least and largest log-odds (unknown as 0); a box query answers
+    from them and from the leaves and cells it cuts, exactly as the voxels it overlaps, brute force."""
+    occ_map = room_maps[0].copy()
+    rng = np.random.default_rng(7)
+    lo_room, hi_room = np.array(ROOM[0]) - 0.6, np.array(ROOM[1]) + 0.6
+    corners = lo_room + rng.random((60, 3)) * (hi_room - lo_room)
+    edges = rng.choice([0.03, RES, 0.2, 0.5, 1.3], size=(60, 1)) * rng.uniform(0.5, 1.5, (60, 3))
+    lo, hi = corners, corners + edges
+    # The coarsest leaves whole (answered by one node), a box beyond every root, and the whole room.
+    centres, sizes, values = occ_map.leaves()
+    big = np.argsort(sizes)[-3:]
+    lo = np.vstack([lo, centres[big] - sizes[big, None] / 2, [[500.0, 500.0, 500.0]], [lo_room]])
+    hi = np.vstack([hi, centres[big] + sizes[big, None] / 2, [[501.0, 501.0, 501.0]], [hi_room]])
+
+    def brute_force(k):
+        truth = np.nan_to_num(occ_map.log_odds(box_voxels(lo[k], hi[k])), nan=0.0)
+        return truth.min(), truth.max()
+
+    least, largest = occ_map.box_bounds(lo, hi)
+    for k in range(len(lo)):
+        assert (least[k], largest[k]) == brute_force(k), k
+    assert least[-1] < 0 < largest[-1] and (least[-2], largest[-2]) == (0.0, 0.0)
+    assert np.any(largest < 0) and np.any(least > 0)  # boxes wholly free and wholly occupied both occur
+    # The bounds follow the map: after another frame they answer for the new state.
+    occ_map.integrate_scan(render_ranges(LIDAR_POSES[0]), OS1_64, LIDAR_POSES[0])
+    least, largest = occ_map.box_bounds(lo, hi)
+    assert (least[-1], largest[-1]) == brute_force(len(lo) - 1)
+    with pytest.raises(ValueError, match="lo < hi"):
+        occ_map.box_bounds(hi[:1], lo[:1])
+
+
 def test_the_body_ball_frees_exactly_the_cells_wholly_inside_it_and_marks_nothing_occupied():
     res = 0.065
     occupancy = OccupancyMap(MapConfig(resolution=res))

@@ -447,6 +447,24 @@ def assert_updates_rebuild_the_map(executor, spin_until, mapper, fulls, updates)
         np.testing.assert_array_equal(ours, theirs)
 
 
+def test_a_float_parameter_takes_an_integer_and_refuses_a_string(ros):
+    """`-p rebuild_period:=0` or `publish_period: 1` in a file reach the node as integers, which ROS
+    would refuse for a float parameter: the node takes them as floats, and names a wrong one."""
+    from rclpy.parameter import Parameter
+
+    from depth_completion_ros.nodes.rrt_star_planner import RrtStarPlanner
+
+    planner = RrtStarPlanner(context=ros, parameter_overrides=[Parameter("rebuild_period", value=0),
+                                                               Parameter("time_budget", value=2)])
+    try:
+        assert planner.p["rebuild_period"] == 0.0 and isinstance(planner.p["rebuild_period"], float)
+        assert planner.p["time_budget"] == 2.0 and isinstance(planner.p["time_budget"], float)
+    finally:
+        planner.destroy_node()
+    with pytest.raises(ValueError, match="parameter map_wait must be a number, got 'soon'"):
+        RrtStarPlanner(context=ros, parameter_overrides=[Parameter("map_wait", value="soon")])
+
+
 def test_the_same_pose_twice_is_a_duplicate_not_a_restart(ros, spin_until):
     """Two sources of one trajectory (a bag's odometry and its poses CSV) send each pose twice: the
     mapper and the sync node keep their poses and the mapper still fuses the scan."""

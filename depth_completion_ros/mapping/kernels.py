@@ -879,15 +879,97 @@ def _emit_block(cell_mean, cell_weight, off, bs, x0, y0, z0, resolution, l_min, 
 
 
 @njit(cache=True, nogil=True)
+def subtree_bounds(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight, roots, l_min,
+                   low, high):
+    """Per node under the roots, the least (`low`) and the largest (`high`) log-odds in its subtree, a
+    voxel never observed counting as 0 (supereight's min and max occupancy): a node is known free
+    throughout where high < 0 and known occupied throughout where low > 0, with one lookup."""
+    order, scales = _post_order(node_child, roots)
+    for q in range(order.shape[0]):
+        n = order[q]
+        c = node_child[n]
+        if c < 0:
+            value = node_mean[n] * np.float32(node_weight[n]) if node_weight[n] > 0 else np.float32(0.0)
+            low[n] = value
+            high[n] = value
+        elif scales[q] == BLOCK_SCALE:
+            off = block_offset[c]
+            nb = 8 >> block_scale[c]
+            least, largest = np.float32(np.inf), np.float32(-np.inf)
+            for i in range(nb * nb * nb):
+                w = cell_weight[off + i]
+                value = decode_mean(cell_mean[off + i], l_min) * np.float32(w) if w > 0 else np.float32(0.0)
+                least = min(least, value)
+                largest = max(largest, value)
+            low[n] = least
+            high[n] = largest
+        else:
+            least, largest = low[c], high[c]
+            for o in range(1, 8):
+                least = min(least, low[c + o])
+                largest = max(largest, high[c + o])
+            low[n] = least
+            high[n] = largest
+
+
+@njit(cache=True, nogil=True)
+def box_bounds(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight, low, high, l_min,
+               pair_box, pair_root, pair_corner, box_lo, box_hi, out_low, out_high):
+    """Least and largest log-odds (unknown counting as 0) over voxel boxes [box_lo, box_hi), given as
+    (box, root node or -1, root corner) pairs for every root a box overlaps; out_low/out_high hold
+    each box's running result. A node wholly inside a box answers from subtree_bounds."""
+    depth = 8 * (ROOT_SCALE - BLOCK_SCALE + 1) + 1
+    st_node = np.empty(depth, np.int64)
+    st_scale = np.empty(depth, np.int64)
+    st_corner = np.empty((depth, 3), np.int64)
+    for p in range(pair_box.shape[0]):
+        b = pair_box[p]
+        lo0, lo1, lo2 = box_lo[b, 0], box_lo[b, 1], box_lo[b, 2]
+        hi0, hi1, hi2 = box_hi[b, 0], box_hi[b, 1], box_hi[b, 2]
+        if pair_root[p] < 0:  # a root never allocated: all unknown
+            out_low[b] = min(out_low[b], np.float32(0.0))
+            out_high[b] = max(out_high[b], np.float32(0.0))
+            continue
+        st_node[0], st_scale[0] = pair_root[p], ROOT_SCALE
+        st_corner[0, 0], st_corner[0, 1], st_corner[0, 2] = pair_corner[p, 0], pair_corner[p, 1], pair_corner[p, 2]
+        top = 1
+        while top > 0:
+            top -= 1
+            n, s = st_node[top], st_scale[top]
+            x0, y0, z0 = st_corner[top, 0], st_corner[top, 1], st_corner[top, 2]
+            e = np.int64(1) << s
+            if x0 >= hi0 or y0 >= hi1 or z0 >= hi2 or x0 + e <= lo0 or y0 + e <= lo1 or z0 + e <= lo2:
+                continue
+            c = node_child[n]
+            if c < 0 or (x0 >= lo0 and y0 >= lo1 and z0 >= lo2 and x0 + e <= hi0 and y0 + e <= hi1 and z0 + e <= hi2):
+                out_low[b] = min(out_low[b], low[n])
+                out_high[b] = max(out_high[b], high[n])
+            elif s > BLOCK_SCALE:
+                top = _push_children(st_node, st_scale, st_corner, top, c, s, x0, y0, z0, e >> 1)
+            else:
+                bs = np.int64(block_scale[c])
+                nb = 8 >> bs
+                off = block_offset[c]
+                for k in range(max(lo2 - z0, 0) >> bs, ((min(hi2 - z0, 8) - 1) >> bs) + 1):
+                    for j in range(max(lo1 - y0, 0) >> bs, ((min(hi1 - y0, 8) - 1) >> bs) + 1):
+                        for i in range(max(lo0 - x0, 0) >> bs, ((min(hi0 - x0, 8) - 1) >> bs) + 1):
+                            w = cell_weight[off + i + nb * (j + nb * k)]
+                            value = decode_mean(cell_mean[off + i + nb * (j + nb * k)], l_min) * np.float32(w) \
+                                if w > 0 else np.float32(0.0)
+                            out_low[b] = min(out_low[b], value)
+                            out_high[b] = max(out_high[b], value)
+
+
+@njit(cache=True, nogil=True)
 def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
-                roots, root_corners, resolution, l_min, merge, subtree_free, centres, sizes, values):
+                roots, root_corners, resolution, l_min, merge, high, centres, sizes, values):
     """Visit every observed leaf and cell; returns (count, free volume, occupied volume).
 
     With `merge`, every aligned cube whose leaves and cells are all observed free is one leaf holding
     the largest (least free) of their log-odds: the same state for every voxel in far fewer leaves.
-    `subtree_free` (a float per node when merging) is scratch. When `centres` (N x 3), `sizes` and `values`
-    (log-odds) are large enough they are filled too, so callers count first and then fill arrays of
-    the exact size.
+    `high` is subtree_bounds' largest log-odds per node (used only when merging). When `centres`
+    (N x 3), `sizes` and `values` (log-odds) are large enough they are filled too, so callers count
+    first and then fill arrays of the exact size.
     """
     fill = centres.shape[0] > 0
     totals = np.zeros(3)
@@ -897,24 +979,7 @@ def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, c
     st_corner = np.empty((depth, 3), np.int64)
     pyramid = np.empty(586, np.float64)  # 8^3 + 4^3 + 2^3 + 1 + 1
     group = np.empty((64, 4), np.int64)  # within-block stack: level, i, j, k
-    if merge:  # pass 1, children first: which subtrees are wholly free
-        order, scales = _post_order(node_child, roots)
-        for q in range(order.shape[0]):
-            n = order[q]
-            c = node_child[n]
-            if c < 0:
-                value = node_mean[n] * node_weight[n]
-                subtree_free[n] = value if node_weight[n] > 0 and value < 0.0 else np.inf
-            elif scales[q] == BLOCK_SCALE:
-                nb = 8 >> block_scale[c]
-                levels = _block_free_pyramid(cell_mean, cell_weight, block_offset[c], nb, l_min, pyramid)
-                subtree_free[n] = pyramid[_level_index(nb, levels - 1)]
-            else:
-                best = -np.inf
-                for o in range(8):
-                    best = max(best, subtree_free[c + o])
-                subtree_free[n] = best
-    for k in range(roots.shape[0]):  # pass 2, pre-order: the coarsest free cubes, else what lies below
+    for k in range(roots.shape[0]):  # pre-order: the coarsest free cubes, else what lies below
         st_node[0] = roots[k]
         st_scale[0] = ROOT_SCALE
         st_corner[0] = root_corners[k]
@@ -925,9 +990,9 @@ def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, c
             s = st_scale[top]
             x0, y0, z0 = st_corner[top, 0], st_corner[top, 1], st_corner[top, 2]
             c = node_child[n]
-            whole = merge and subtree_free[n] < np.inf
+            whole = merge and high[n] < 0.0
             if whole or (c < 0 and node_weight[n] > 0):
-                value = subtree_free[n] if whole else node_mean[n] * node_weight[n]
+                value = high[n] if whole else node_mean[n] * node_weight[n]
                 _emit(centres, sizes, values, totals, fill, x0 * resolution, y0 * resolution, z0 * resolution,
                       (1 << s) * resolution, value)
             elif c >= 0 and s > BLOCK_SCALE:

@@ -95,6 +95,7 @@ class OccupancyMap:
         self._counts = np.zeros(6, np.int64)
         self._root_codes = np.empty(0, np.int64)
         self._root_nodes = np.empty(0, np.int64)
+        self._bounds = None  # subtree_bounds() of this state, until the map changes
 
     def copy(self) -> "OccupancyMap":
         """An independent copy, cheap next to a walk of the leaves: readers (publishing, saving) take
@@ -104,6 +105,7 @@ class OccupancyMap:
         other._counts = self._counts.copy()
         other._root_codes = self._root_codes.copy()
         other._root_nodes = self._root_nodes.copy()
+        other._bounds = self._bounds
         return other
 
     def memory_bytes(self) -> int:
@@ -207,6 +209,7 @@ class OccupancyMap:
         valid = np.isfinite(pm.measurement)
         if not valid.any():
             return
+        self._bounds = None
         reach = float(np.max(pm.measurement[valid] + pm.tau[valid])) * ray_factor
         fp, bp, offsets = kernels.build_pyramid(pm.front, pm.back, height, width)
         roots, corners = self._roots_around(T_world_sensor[:3, 3], reach)
@@ -280,6 +283,7 @@ class OccupancyMap:
             self._compact()
 
     def _compact(self):
+        self._bounds = None  # nodes are renumbered
         self._arrays = list(kernels.compact(*self._arrays, self._counts, self._root_nodes))
         self._root_nodes = np.arange(len(self._root_codes), dtype=np.int64)
 
@@ -313,10 +317,50 @@ class OccupancyMap:
         """int8 state of N x 3 world points: free -1, unknown 0, occupied 1."""
         return np.nan_to_num(np.sign(self.log_odds(points)), nan=0.0).astype(np.int8)
 
+    def subtree_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per node, the least and the largest log-odds (float32) in its subtree, unknown counting as
+        0: supereight's min and max occupancy, so a node answers "known free throughout" (largest < 0)
+        or "known occupied throughout" (least > 0) at once. Kept with the map and refreshed, in one
+        pass over the tree, at the first call after the map changed (not in every frame's integration,
+        where the pass would cost each frame as much as a query asks once)."""
+        if self._bounds is None:
+            n = max(int(self._counts[0]), 1)
+            low, high = np.zeros(n, np.float32), np.zeros(n, np.float32)
+            kernels.subtree_bounds(*self._arrays, self._root_nodes, self.config.l_min, low, high)
+            self._bounds = (low, high)
+        return self._bounds
+
+    def box_bounds(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Least and largest log-odds over every voxel that overlaps each axis-aligned box (M x 3 world
+        corners lo < hi), unknown counting as 0: a box is known free where the largest is < 0 and holds
+        something occupied where it is > 0. Nodes wholly inside a box answer from subtree_bounds."""
+        lo, hi = _points(lo), _points(hi)
+        if lo.shape != hi.shape or np.any(hi <= lo):
+            raise ValueError(f"boxes need lo < hi on every axis, of equal shapes, got {lo.shape} and {hi.shape}")
+        res = self.config.resolution
+        box_lo = np.floor(lo / res).astype(np.int64)
+        box_hi = np.maximum(np.ceil(hi / res).astype(np.int64), box_lo + 1)
+        root_lo, root_hi = box_lo >> kernels.ROOT_SCALE, (box_hi - 1) >> kernels.ROOT_SCALE
+        extent = root_hi - root_lo + 1
+        per_box = np.prod(extent, axis=1)
+        pair_box = np.repeat(np.arange(len(lo)), per_box)
+        j = np.arange(len(pair_box)) - np.repeat(np.cumsum(per_box) - per_box, per_box)  # index within its box
+        ex = extent[pair_box]
+        keys = root_lo[pair_box] + np.stack([j % ex[:, 0], (j // ex[:, 0]) % ex[:, 1], j // (ex[:, 0] * ex[:, 1])], 1)
+        codes = _encode_roots(keys)
+        at = np.minimum(np.searchsorted(self._root_codes, codes), max(len(self._root_codes) - 1, 0))
+        found = (self._root_codes[at] == codes) if len(self._root_codes) else np.zeros(len(codes), bool)
+        pair_root = np.where(found, self._root_nodes[at] if len(self._root_nodes) else -1, -1).astype(np.int64)
+        low, high = self.subtree_bounds()
+        out_low, out_high = np.full(len(lo), np.inf, np.float32), np.full(len(lo), -np.inf, np.float32)
+        kernels.box_bounds(*self._arrays, low, high, self.config.l_min, pair_box, pair_root, keys * _ROOT_VOXELS,
+                           box_lo, box_hi, out_low, out_high)
+        return out_low, out_high
+
     def _walk_leaves(self, fill: bool, merge_free: bool = False):
         corners = _decode_roots(self._root_codes) * _ROOT_VOXELS
         args = (*self._arrays, self._root_nodes, corners, self.config.resolution, self.config.l_min, merge_free,
-                np.empty(max(int(self._counts[0]), 1) if merge_free else 1))
+                self.subtree_bounds()[1] if merge_free else np.empty(1, np.float32))
         count, free, occupied = kernels.walk_leaves(*args, np.empty((0, 3)), np.empty(0), np.empty(0, np.float32))
         if not fill:
             return free, occupied

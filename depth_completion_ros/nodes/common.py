@@ -81,11 +81,20 @@ def run_in_background():
 def declare_parameters(node, parameters: dict) -> dict:
     """Declare {name: (default, description)} with descriptors and return their values.
 
-    A None default declares a dynamically typed parameter that may stay unset."""
+    A None default declares a dynamically typed parameter that may stay unset. A float parameter
+    takes an integer too (`-p rebuild_period:=0`, `publish_period: 1` in a file), which ROS would
+    refuse as the wrong type; anything else there is a ValueError naming the parameter."""
+    values = {}
     for name, (default, description) in parameters.items():
+        real = isinstance(default, float)
         node.declare_parameter(name, default, ParameterDescriptor(description=description,
-                                                                  dynamic_typing=default is None))
-    return {name: node.get_parameter(name).value for name in parameters}
+                                                                  dynamic_typing=default is None or real))
+        values[name] = node.get_parameter(name).value
+        if real:
+            if isinstance(values[name], bool) or not isinstance(values[name], (int, float)):
+                raise ValueError(f"parameter {name} must be a number, got {values[name]!r}")
+            values[name] = float(values[name])
+    return values
 
 
 def camera_extrinsics(namespaces: list[str], flat, calibration_file: str) -> dict[str, np.ndarray]:
