@@ -28,9 +28,11 @@ def register(subparsers):
 
 
 def consumers(path: Path, robot_radius: float = 0.3) -> dict:
-    """What a saved map costs its consumers, as the nodes do it: the mapper copies the map and walks its
-    merged leaves into a map_voxels cloud (DDS then sends its one buffer); the planner reads the cloud
-    back and builds its collision checker. Wall seconds of each (the best of three), and the leaf counts."""
+    """What a saved map costs its consumers, as the nodes do it: the mapper copies the map, refreshes
+    every node's least and largest log-odds and walks its merged leaves into a map_voxels cloud (DDS
+    then sends its one buffer); the planner reads the cloud back and builds its collision checker.
+    And 10,000 robot-sized box queries ("known free?") around free leaves, on the tree. Wall seconds of each (the best of
+    three), and the leaf counts."""
     import numpy as np
 
     from ..mapping.octree import OccupancyMap
@@ -49,21 +51,30 @@ def consumers(path: Path, robot_radius: float = 0.3) -> dict:
 
     for _ in range(3):
         snapshot = timed("copy_s", occ_map.copy)
+        timed("subtree_bounds_s", snapshot.subtree_bounds)
         leaves = timed("merged_leaves_s", lambda: snapshot.leaves(merge_free=True))
         cloud = timed("cloud_s", lambda: leaves_to_cloud(*leaves, "map", 0, types))
         received = timed("read_cloud_s", lambda: cloud_to_leaves(cloud))
         space = timed("checker_s", lambda: SafeSpace(*received, float(received[1].min()), robot_radius))
+    free = np.flatnonzero(leaves[2] < 0)  # a planner asks about boxes around free space
+    picked = np.random.default_rng(0).choice(free, min(10_000, len(free)), replace=False)
+    lo, hi = leaves[0][picked] - robot_radius, leaves[0][picked] + robot_radius
+    for _ in range(3):
+        box_high = timed("box_queries_s", lambda: snapshot.box_bounds(lo, hi))[1]
     best = {name: float(min(values)) for name, values in timings.items()}
     stored = occ_map.leaves()
     result = {"leaves": len(stored[1]), "finest_leaves": int(np.sum(stored[1] <= occ_map.config.resolution * 1.001)),
               "merged_leaves": len(leaves[1]), "map_voxels_mb": len(cloud.data) / 1e6, "safe_cells": space.safe_cells,
               "memory_mb": occ_map.memory_bytes() / 1e6, **best,
-              "map_voxels_s": best["copy_s"] + best["merged_leaves_s"] + best["cloud_s"],
+              "boxes_known_free": float(np.mean(box_high < 0)),
+              "map_voxels_s": best["copy_s"] + best["subtree_bounds_s"] + best["merged_leaves_s"] + best["cloud_s"],
               "planner_rebuild_s": best["read_cloud_s"] + best["checker_s"]}
     print(f"map {path}: {result['leaves']} leaves ({result['finest_leaves']} finest), {result['merged_leaves']} merged, "
           f"{result['memory_mb']:.1f} MB; map_voxels {result['map_voxels_mb']:.1f} MB in {result['map_voxels_s']:.2f} s "
-          f"(copy {best['copy_s']:.3f}, leaves {best['merged_leaves_s']:.2f}, cloud {best['cloud_s']:.2f}); planner rebuild {result['planner_rebuild_s']:.2f} s ({result['safe_cells']} safe cells, "
-          f"robot radius {robot_radius} m)")
+          f"(copy {best['copy_s']:.3f}, node bounds {best['subtree_bounds_s']:.3f}, leaves {best['merged_leaves_s']:.2f}, "
+          f"cloud {best['cloud_s']:.2f}); planner rebuild {result['planner_rebuild_s']:.2f} s ({result['safe_cells']} safe "
+          f"cells, robot radius {robot_radius} m); {len(lo)} box queries {best['box_queries_s'] * 1e3:.1f} ms "
+          f"({100 * result['boxes_known_free']:.0f} % known free)")
     return result
 
 
