@@ -385,3 +385,17 @@ def test_launch_niceness_defaults_to_the_launcher_table_and_refuses_bad_values(t
         config.write_text(f"occupancy_mapper:\n  ros__parameters:\n    niceness: {bad}\n")
         with pytest.raises(ValueError, match="occupancy_mapper.niceness must be an integer in"):
             node_niceness(config, "occupancy_mapper")
+
+
+def test_realtime_memory_is_the_median_of_the_first_and_last_minute_and_plotted(tmp_path):
+    from depth_completion_ros.graph.benchmark import plot_memory, steady_memory
+
+    # One sample in each minute lands inside a publication (+300 MB); the medians ignore it, the peak does not.
+    samples = [(float(t), {"mapper": (400.0 if t < 90 else 420.0) + (300.0 if t in (10, 170) else 0.0),
+                           "planner": 300.0}) for t in range(0, 185, 5)]
+    start, end, peak = steady_memory(samples)
+    assert start == {"mapper": 400.0, "planner": 300.0}
+    assert end == {"mapper": 420.0, "planner": 300.0}
+    assert peak == {"mapper": 720.0, "planner": 300.0}
+    png = plot_memory(samples, 30.0, tmp_path / "memory.png")
+    assert png.stat().st_size > 10_000

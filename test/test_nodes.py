@@ -448,16 +448,16 @@ def assert_updates_rebuild_the_map(executor, spin_until, mapper, fulls, updates)
 
 
 def test_a_float_parameter_takes_an_integer_and_refuses_a_string(ros):
-    """`-p rebuild_period:=0` or `publish_period: 1` in a file reach the node as integers, which ROS
+    """`-p rebuild_share:=1` or `publish_period: 1` in a file reach the node as integers, which ROS
     would refuse for a float parameter: the node takes them as floats, and names a wrong one."""
     from rclpy.parameter import Parameter
 
     from depth_completion_ros.nodes.rrt_star_planner import RrtStarPlanner
 
-    planner = RrtStarPlanner(context=ros, parameter_overrides=[Parameter("rebuild_period", value=0),
+    planner = RrtStarPlanner(context=ros, parameter_overrides=[Parameter("rebuild_share", value=1),
                                                                Parameter("time_budget", value=2)])
     try:
-        assert planner.p["rebuild_period"] == 0.0 and isinstance(planner.p["rebuild_period"], float)
+        assert planner.p["rebuild_share"] == 1.0 and isinstance(planner.p["rebuild_share"], float)
         assert planner.p["time_budget"] == 2.0 and isinstance(planner.p["time_budget"], float)
     finally:
         planner.destroy_node()

@@ -35,6 +35,7 @@ def register(sub):
     p.add_argument("-p", "--param", action="append", default=[], metavar="NAME:=VALUE",
                    help="parameter override for the graph's nodes (as dcr launch -p)")
     p.add_argument("--json", type=Path, help="write the results here")
+    p.add_argument("--plot", type=Path, help="realtime: draw every node's resident memory over the run here (PNG)")
     p.set_defaults(func=run)
 
 
@@ -138,7 +139,10 @@ def realtime(args) -> dict:
     steady = [sample for sample in samples if sample[0] - launched >= first_pass_s]
     if len(steady) < 4:
         raise ValueError(f"the graph stopped before the measurement was done (run longer than {first_pass_s:.0f} s)")
-    (t_start, start, d_start), (t_end, end, d_end) = steady[0], steady[-1]
+    (t_start, _, d_start), (t_end, _, d_end) = steady[0], steady[-1]
+    start, end, peak = steady_memory([(t, rss) for t, rss, _ in steady])
+    if args.plot:
+        plot_memory([(t - launched, rss) for t, rss, _ in samples], first_pass_s, args.plot)
     span = t_end - t_start
     in_span = [t for t in listener.integrated_at if t_start <= t <= t_end]
     d = listener.numbers()
@@ -146,7 +150,11 @@ def realtime(args) -> dict:
     return {
         "bag": str(args.bag), "input": args.input, "rate": args.rate, "minutes": args.minutes,
         "memory_window_s": [round(t_start - launched), round(t_end - launched)],
+        # Medians over the window's first and last minute: a single sample can land inside a map
+        # publication or a checker rebuild, which holds a few hundred MB for a moment.
         "rss_mb_start": {k: round(v) for k, v in start.items()}, "rss_mb_end": {k: round(v) for k, v in end.items()},
+        "rss_mb_peak": {k: round(v) for k, v in peak.items()},
+        "rss_growth_pct": {k: round(100.0 * (end[k] / start[k] - 1.0), 1) for k in start if k in end and start[k]},
         # The map itself grows while later passes fuse views the first pass missed; the rest of the
         # mapper's growth is the process's.
         "mapper_map_mb_start": d_start.get("occupancy_mapper", {}).get("map_mb"),
@@ -171,3 +179,33 @@ def realtime(args) -> dict:
         "view_lag_ms_max": mapper.get("view_lag_ms_max"),
         "mapper_scans_fused": d.get("occupancy_mapper", {}).get("scans_fused", 0),
     }
+
+
+def steady_memory(samples: list[tuple[float, dict[str, float]]], minute_s: float = 60.0):
+    """Per node, the median resident MB over the first and over the last `minute_s` of the samples
+    ((time, {node: MB}) in time order), and the largest sample."""
+    import numpy as np
+
+    t_first, t_last = samples[0][0], samples[-1][0]
+    nodes = sorted({k for _, rss in samples for k in rss})
+
+    def median(keep):
+        return {k: float(np.median(v)) for k in nodes if (v := [rss[k] for t, rss in samples if keep(t) and k in rss])}
+
+    return (median(lambda t: t <= t_first + minute_s), median(lambda t: t >= t_last - minute_s),
+            {k: max(rss.get(k, 0.0) for _, rss in samples) for k in nodes})
+
+
+def plot_memory(samples: list[tuple[float, dict[str, float]]], window_start_s: float, path: Path):
+    """Resident MB of every node against seconds since launch, the measured window shaded."""
+    from ..plotting import plt, save_figure
+
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for node in sorted({k for _, rss in samples for k in rss}):
+        points = [(t, rss[node]) for t, rss in samples if node in rss]
+        ax.plot([t for t, _ in points], [m for _, m in points], label=node)
+    ax.axvspan(window_start_s, samples[-1][0], color="0.9", zorder=0, label="measured window")
+    ax.set_xlabel("seconds since launch")
+    ax.set_ylabel("resident memory, MB")
+    ax.legend(fontsize=8)
+    return save_figure(fig, path, "dcr bench-graph --realtime: resident memory per node")

@@ -82,7 +82,7 @@ def declare_parameters(node, parameters: dict) -> dict:
     """Declare {name: (default, description)} with descriptors and return their values.
 
     A None default declares a dynamically typed parameter that may stay unset. A float parameter
-    takes an integer too (`-p rebuild_period:=0`, `publish_period: 1` in a file), which ROS would
+    takes an integer too (`-p rebuild_share:=1`, `publish_period: 1` in a file), which ROS would
     refuse as the wrong type; anything else there is a ValueError naming the parameter."""
     values = {}
     for name, (default, description) in parameters.items():

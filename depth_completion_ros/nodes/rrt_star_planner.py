@@ -1,9 +1,10 @@
 """rrt_star_planner: the RRT* planning service on the mapper's known free space.
 
 Subscribes to `map_voxels` (latched) and rebuilds the safe-space checker from the newest map when
-one arrives, never per request, on a background thread at low priority that idles `rebuild_period`
-seconds, or twice as long as the last rebuild took if longer, so a mapper that publishes every
-second does not keep a core busy with checkers nobody asks for; the rig's
+one arrives, never per request, on a background thread at low priority that idles after each
+rebuild so that rebuilding takes at most `rebuild_share` of a core: a mapper that publishes every
+second does not keep a core busy with checkers nobody asks for, and a small map is still rebuilt
+often; the rig's
 `odometry_topic` gives the robot's latest pose. A request answers from the checker of the newest map
 received: when a newer map has not been turned into a checker yet, it waits for it (at most
 `map_wait` seconds, the idle between rebuilds cut short), and its log line and the diagnostics
@@ -36,8 +37,8 @@ PARAMETERS = {  # name: (default, description)
     "iterations": (0, "stop RRT* after this many iterations if sooner (0: time only); reproducible for a seed"),
     "seed": (0, "OMPL random seed"),
     "map_wait": (5.0, "seconds a request waits for the checker of a map newer than the one in use"),
-    "rebuild_period": (5.0, "seconds at least between background rebuilds of the checker (a request that finds a "
-                            "newer map rebuilds at once)"),
+    "rebuild_share": (0.1, "the share of one core background rebuilds of the checker may take: each idles "
+                           "(1 / share - 1) times as long as it took (a request that finds a newer map rebuilds at once)"),
     "start_tolerance": (1.0, "metres the start may move to the nearest valid state: the robot's own pose lies in "
                              "the lidar's blind zone, which the map never sees free"),
     "range": (0.0, "RRT* range in metres (0: 5 % of the space's extent)"),
@@ -53,8 +54,8 @@ class RrtStarPlanner(Node):
     def __init__(self, **node_options):
         super().__init__("rrt_star_planner", **node_options)
         self.p = declare_parameters(self, PARAMETERS)
-        if not self.p["rebuild_period"] >= 0:
-            raise ValueError(f"rebuild_period must be >= 0, got {self.p['rebuild_period']}")
+        if not 0 < self.p["rebuild_share"] <= 1:
+            raise ValueError(f"rebuild_share must be in (0, 1], got {self.p['rebuild_share']}")
         if not self.p["robot_radius"] >= 0 or not self.p["time_budget"] > 0:
             raise ValueError(f"robot_radius must be >= 0 and time_budget > 0, got {self.p['robot_radius']}, "
                              f"{self.p['time_budget']}")
@@ -84,8 +85,8 @@ class RrtStarPlanner(Node):
             self.map_arrived.notify_all()
 
     def rebuild_loop(self):
-        """Build the checker from the newest map; the next waits rebuild_period, or twice as long as
-        this one took if longer, unless a request cuts the wait short."""
+        """Build the checker from the newest map; the next waits (1 / rebuild_share - 1) times as long
+        as this one took, unless a request cuts the wait short."""
         run_in_background()
         while True:
             with self.map_arrived:
@@ -111,7 +112,7 @@ class RrtStarPlanner(Node):
             took = time.perf_counter() - t0
             self.diagnostics.latency(took)
             self.get_logger().info(f"checker rebuilt from {len(sizes)} leaves in {took:.2f} s ({space.safe_cells} safe cells)")
-            self.wake.wait(max(self.p["rebuild_period"], 2.0 * took))
+            self.wake.wait(took * (1.0 / self.p["rebuild_share"] - 1.0))
             self.wake.clear()
             if self.stopping.is_set():
                 return
