@@ -261,6 +261,28 @@ def test_no_node_keeps_children_that_agree(room_maps):
     assert share > 0.3, share
 
 
+def test_nodes_that_pruning_frees_are_reused_so_repeated_frames_leave_no_garbage():
+    """Each frame splits the nodes it walks and pruning merges most of them back: the freed groups of
+    8 go on a free list that the next split takes first, so seeing the same place again allocates no
+    nodes and never makes the map compact itself (which copies the whole map)."""
+    occ_map = OccupancyMap()
+    compactions = []
+    occ_map._compact = lambda original=occ_map._compact: (compactions.append(1), original())[1]
+    counts = []
+    for _ in range(3):
+        for T in LIDAR_POSES:
+            occ_map.integrate_scan(render_ranges(T), OS1_64, T)
+        counts.append(occ_map._counts.copy())
+    assert counts[1][6] >= 0, "pruning freed groups that wait on the free list"
+    assert counts[2][0] == counts[1][0], "the third pass split only into freed groups"
+    assert compactions == []
+    live = occ_map.leaves()
+    occ_map._compact()  # compaction drops the free list with the rest of the garbage: the same map
+    assert occ_map._counts[6] == -1 and occ_map._counts[0] < counts[2][0]
+    for ours, theirs in zip(occ_map.leaves(), live):
+        np.testing.assert_array_equal(ours, theirs)
+
+
 def test_rejected_pixels_change_nothing_accepted_ones_update():
     T = CAMERA_POSES[0]
     depth = render_depth(T)

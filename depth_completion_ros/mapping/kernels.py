@@ -17,7 +17,12 @@ Storage is a set of flat arrays that the kernels grow by doubling and hand back:
 
 The fused value is supereight's weighted mean with a weight cap; weight 0 means never observed
 and the log-odds is mean * weight. counts = [nodes, blocks, cells] used followed by the same
-three counts of garbage left by pruning and block refinement; compact() reclaims it.
+three counts of garbage left by freeing subtrees and block refinement, which compact() reclaims,
+and then the first group of 8 nodes that prune() freed (-1: none): the node_child of a freed
+group's first node links to the next, and carve() splits into those groups before it grows the
+arrays. A node that one frame splits and prune merges back (most of what a frame walks) then costs
+no garbage, where it used to fill the node arrays and set off a compaction of the whole map nearly
+every frame. The pool stays with the map (a few bytes a node) until a compaction drops it.
 
 Integration is projective, in two phases as in supereight2: carve() walks the tree top-down
 against a min/max pyramid of the image, frees whole nodes that lie in front of every surface
@@ -399,6 +404,8 @@ def carve(node_child, node_mean, node_weight, block_offset, block_scale, cell_me
     Returns the (possibly reallocated) storage arrays followed by the jobs for update_blocks():
     block ids, their nodes and their min-corner voxel coordinates (N x 3). Jobs come in
     allocation order: blocks and cells allocated by this call have increasing ids and offsets.
+    Last come the parents it walked into, in the order it reached them (each before its
+    descendants): the only nodes whose children this frame can change, for prune().
     """
     R = T_sw[:3, :3]
     t = T_sw[:3, 3]
@@ -410,6 +417,8 @@ def carve(node_child, node_mean, node_weight, block_offset, block_scale, cell_me
     job_node = np.empty(1024, np.int64)
     job_corner = np.empty((1024, 3), np.int64)
     n_jobs = 0
+    parents = np.empty(1024, np.int64)
+    n_parents = 0
     top = 0
     for k in range(roots.shape[0]):
         st_node[top] = roots[k]
@@ -439,16 +448,23 @@ def carve(node_child, node_mean, node_weight, block_offset, block_scale, cell_me
         if s > BLOCK_SCALE:
             c = node_child[n]
             if c < 0:
-                c = counts[0]
-                node_child = grown(node_child, c + 8)
-                node_mean = grown(node_mean, c + 8)
-                node_weight = grown(node_weight, c + 8)
+                if counts[6] >= 0:  # a group that pruning freed
+                    c = counts[6]
+                    counts[6] = node_child[c]
+                else:
+                    c = counts[0]
+                    node_child = grown(node_child, c + 8)
+                    node_mean = grown(node_mean, c + 8)
+                    node_weight = grown(node_weight, c + 8)
+                    counts[0] = c + 8
                 for o in range(8):
                     node_child[c + o] = -1
                     node_mean[c + o] = node_mean[n]
                     node_weight[c + o] = node_weight[n]
                 node_child[n] = c
-                counts[0] = c + 8
+            parents = grown(parents, n_parents + 1)
+            parents[n_parents] = n
+            n_parents += 1
             top = _push_children(st_node, st_scale, st_corner, top, c, s, x0, y0, z0, size >> 1)
             continue
         si = _integration_scale(math.sqrt(px * px + py * py + pz * pz), sp[2], resolution)
@@ -496,7 +512,7 @@ def carve(node_child, node_mean, node_weight, block_offset, block_scale, cell_me
         job_corner[n_jobs, 2] = z0
         n_jobs += 1
     return (node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
-            jobs[:n_jobs], job_node[:n_jobs], job_corner[:n_jobs])
+            jobs[:n_jobs], job_node[:n_jobs], job_corner[:n_jobs], parents[:n_parents])
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -717,8 +733,10 @@ def _post_order(node_child, roots):
 
 
 @njit(cache=True, nogil=True)
-def prune(node_child, node_mean, node_weight, counts, roots, l_min):
-    """Phase 4: merge children that agree, bottom-up under the given roots (supereight's pruning).
+def prune(node_child, node_mean, node_weight, counts, parents, l_min):
+    """Phase 4: merge children that agree, bottom-up over the parents carve() walked into this
+    frame, last reached first (supereight's pruning). No other node's children changed, so the
+    cost follows the frame, not the map.
 
     A node whose 8 children are leaves becomes one leaf when they hold one value (lossless: the
     unknown or untouched octants carve split off) or are all settled free (at most SETTLED_FREE *
@@ -728,11 +746,10 @@ def prune(node_child, node_mean, node_weight, counts, roots, l_min):
     """
     threshold = np.float32(SETTLED_FREE * l_min)
     merged = 0
-    order, scales = _post_order(node_child, roots)
-    for q in range(order.shape[0]):
-        n = order[q]
+    for q in range(parents.shape[0] - 1, -1, -1):
+        n = parents[q]
         c = node_child[n]
-        if c >= 0 and scales[q] > BLOCK_SCALE:
+        if c >= 0:
             same = True
             free = True
             least = c
@@ -753,7 +770,8 @@ def prune(node_child, node_mean, node_weight, counts, roots, l_min):
                 node_child[n] = -1
                 node_mean[n] = node_mean[least]
                 node_weight[n] = node_weight[least]
-                counts[3] += 8
+                node_child[c] = counts[6]  # the group goes on the free list for the next split, not to garbage
+                counts[6] = c
                 merged += 1
     return merged
 
@@ -1058,7 +1076,7 @@ def compact(node_child, node_mean, node_weight, block_offset, block_scale, cell_
                 tail += 1
             next_node += 8
     counts[0], counts[1], counts[2] = next_node, next_block, next_cell
-    counts[3], counts[4], counts[5] = 0, 0, 0
+    counts[3], counts[4], counts[5], counts[6] = 0, 0, 0, -1
     return nc[:next_node].copy(), nm[:next_node].copy(), nw[:next_node].copy(), bo[:next_block].copy(), \
         bs[:next_block].copy(), cm[:next_cell].copy(), cw[:next_cell].copy()
 

@@ -92,7 +92,7 @@ class OccupancyMap:
     def reset(self):
         """Forget everything: the whole world is unknown again."""
         self._arrays = [np.empty(0, dtype) for dtype in _DTYPES]
-        self._counts = np.zeros(6, np.int64)
+        self._counts = np.array([0, 0, 0, 0, 0, 0, -1], np.int64)  # see kernels: used, garbage, free nodes
         self._root_codes = np.empty(0, np.int64)
         self._root_nodes = np.empty(0, np.int64)
         self._bounds = None  # subtree_bounds() of this state, until the map changes
@@ -110,7 +110,7 @@ class OccupancyMap:
 
     def memory_bytes(self) -> int:
         """Bytes the live map occupies (nodes, blocks, cells and the root table)."""
-        live = self._counts[:3] - self._counts[3:]
+        live = self._counts[:3] - self._counts[3:6]
         per_item = [sum(a.itemsize for a in self._arrays[0:3]), sum(a.itemsize for a in self._arrays[3:5]),
                     sum(a.itemsize for a in self._arrays[5:7])]
         return int(np.dot(live, per_item) + 16 * len(self._root_codes))
@@ -218,7 +218,7 @@ class OccupancyMap:
         sensor = (kind, sp, sin_edges, T_sw, res, pm.measurement, pm.sigma, pm.tau)
         first_block, first_cell = int(self._counts[1]), int(self._counts[2])
         t_carve = time.perf_counter()
-        *arrays, jobs, job_node, job_corner = kernels.carve(*self._arrays, self._counts, roots, corners, *sensor,
+        *arrays, jobs, job_node, job_corner, parents = kernels.carve(*self._arrays, self._counts, roots, corners, *sensor,
                                                             fp, bp, offsets, l_min, cap)
         self._arrays = arrays
         row_rays = valid.reshape(height, width).any(axis=1).astype(np.uint8)
@@ -228,7 +228,7 @@ class OccupancyMap:
                                       sensor[:3] + (ring_lut,) + sensor[3:] + (l_min, cap, row_rays))
         t_release = time.perf_counter()
         kernels.release_blocks(jobs, job_node, *self._arrays, self._counts, first_block, first_cell, l_min)
-        kernels.prune(*self._arrays[:3], self._counts, roots, l_min)
+        kernels.prune(*self._arrays[:3], self._counts, parents, l_min)
         self.last_integration = IntegrationStats(t_update - t_carve, t_release - t_update,
                                                  time.perf_counter() - t_release, len(jobs),
                                                  int(cumulative_cells[-1]) if len(jobs) else 0, updated)
@@ -278,7 +278,7 @@ class OccupancyMap:
         return nodes, keys * _ROOT_VOXELS
 
     def _compact_if_wasteful(self):
-        garbage, used = self._counts[3:], self._counts[:3]
+        garbage, used = self._counts[3:6], self._counts[:3]
         if np.any((garbage > 4096) & (garbage > used // 4)):
             self._compact()
 
