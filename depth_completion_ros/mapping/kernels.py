@@ -896,6 +896,13 @@ def _emit_block(cell_mean, cell_weight, off, bs, x0, y0, z0, resolution, l_min, 
               (z0 + gk * cells) * resolution, cells * resolution, v)
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _cell_log_odds(cell_mean, cell_weight, i, l_min):
+    """Fused log-odds of cell i, 0 where never observed (the bounds' convention for unknown)."""
+    w = cell_weight[i]
+    return decode_mean(cell_mean[i], l_min) * np.float32(w) if w > 0 else np.float32(0.0)
+
+
 @njit(cache=True, nogil=True)
 def subtree_bounds(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight, roots, l_min,
                    low, high):
@@ -915,8 +922,7 @@ def subtree_bounds(node_child, node_mean, node_weight, block_offset, block_scale
             nb = 8 >> block_scale[c]
             least, largest = np.float32(np.inf), np.float32(-np.inf)
             for i in range(nb * nb * nb):
-                w = cell_weight[off + i]
-                value = decode_mean(cell_mean[off + i], l_min) * np.float32(w) if w > 0 else np.float32(0.0)
+                value = _cell_log_odds(cell_mean, cell_weight, off + i, l_min)
                 least = min(least, value)
                 largest = max(largest, value)
             low[n] = least
@@ -971,9 +977,7 @@ def box_bounds(node_child, node_mean, node_weight, block_offset, block_scale, ce
                 for k in range(max(lo2 - z0, 0) >> bs, ((min(hi2 - z0, 8) - 1) >> bs) + 1):
                     for j in range(max(lo1 - y0, 0) >> bs, ((min(hi1 - y0, 8) - 1) >> bs) + 1):
                         for i in range(max(lo0 - x0, 0) >> bs, ((min(hi0 - x0, 8) - 1) >> bs) + 1):
-                            w = cell_weight[off + i + nb * (j + nb * k)]
-                            value = decode_mean(cell_mean[off + i + nb * (j + nb * k)], l_min) * np.float32(w) \
-                                if w > 0 else np.float32(0.0)
+                            value = _cell_log_odds(cell_mean, cell_weight, off + i + nb * (j + nb * k), l_min)
                             out_low[b] = min(out_low[b], value)
                             out_high[b] = max(out_high[b], value)
 

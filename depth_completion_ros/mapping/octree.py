@@ -288,13 +288,17 @@ class OccupancyMap:
         self._root_nodes = np.arange(len(self._root_codes), dtype=np.int64)
 
     # ---------------------------------------------------------------- queries
+    def _root_nodes_at(self, keys: np.ndarray) -> np.ndarray:
+        """The root node (int64) of each root key (N x 3 root coordinates), -1 where none is allocated."""
+        codes = _encode_roots(keys)
+        idx = np.minimum(np.searchsorted(self._root_codes, codes), max(len(self._root_codes) - 1, 0))
+        found = (self._root_codes[idx] == codes) if len(self._root_codes) else np.zeros(len(codes), bool)
+        return np.where(found, self._root_nodes[idx] if len(self._root_nodes) else -1, -1).astype(np.int64)
+
     def _lookup(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         pts = _points(points)
         vox = np.floor(pts / self.config.resolution).astype(np.int64)
-        codes = _encode_roots(vox >> kernels.ROOT_SCALE)
-        idx = np.minimum(np.searchsorted(self._root_codes, codes), max(len(self._root_codes) - 1, 0))
-        found = (self._root_codes[idx] == codes) if len(self._root_codes) else np.zeros(len(codes), bool)
-        point_root = np.where(found, self._root_nodes[idx] if len(self._root_nodes) else -1, -1)
+        point_root = self._root_nodes_at(vox >> kernels.ROOT_SCALE)
         return kernels.lookup(*self._arrays, point_root, vox, self.config.l_min)
 
     def log_odds(self, points: np.ndarray) -> np.ndarray:
@@ -347,10 +351,7 @@ class OccupancyMap:
         j = np.arange(len(pair_box)) - np.repeat(np.cumsum(per_box) - per_box, per_box)  # index within its box
         ex = extent[pair_box]
         keys = root_lo[pair_box] + np.stack([j % ex[:, 0], (j // ex[:, 0]) % ex[:, 1], j // (ex[:, 0] * ex[:, 1])], 1)
-        codes = _encode_roots(keys)
-        at = np.minimum(np.searchsorted(self._root_codes, codes), max(len(self._root_codes) - 1, 0))
-        found = (self._root_codes[at] == codes) if len(self._root_codes) else np.zeros(len(codes), bool)
-        pair_root = np.where(found, self._root_nodes[at] if len(self._root_nodes) else -1, -1).astype(np.int64)
+        pair_root = self._root_nodes_at(keys)
         low, high = self.subtree_bounds()
         out_low, out_high = np.full(len(lo), np.inf, np.float32), np.full(len(lo), -np.inf, np.float32)
         kernels.box_bounds(*self._arrays, low, high, self.config.l_min, pair_box, pair_root, keys * _ROOT_VOXELS,
