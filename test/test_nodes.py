@@ -230,7 +230,7 @@ def test_sync_node_projects_the_kept_beams_with_the_motion_between_scan_and_imag
         assert counts["pairs_without_motion_compensation"] == 1  # only the first, before any odometry
 
 
-def test_completion_node_batches_the_cameras_of_a_stamp_and_counts_what_it_drops(ros, spin_until, torch_one_thread):
+def test_completion_node_completes_every_camera_and_counts_what_it_drops(ros, spin_until, torch_one_thread):
     from rclpy.parameter import Parameter
     from sensor_msgs.msg import Image
 

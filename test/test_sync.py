@@ -4,7 +4,7 @@ scan assembly, and the live pose buffer."""
 import numpy as np
 import pytest
 
-from depth_completion_ros.msgs.sync import ApproximateTimeSynchronizer, ScanAssembler
+from depth_completion_ros.msgs.sync import ApproximateTimeSynchronizer, NewestRoundRobin, ScanAssembler
 from depth_completion_ros.sensors.se3 import PoseBuffer, PoseTrajectory, make_pose
 
 MS = 1_000_000
@@ -144,6 +144,31 @@ def _poses(n=20):
     rotations = Rotation.from_euler("z", np.linspace(0, 1.0, n)[:, None]).as_matrix()
     poses = np.stack([make_pose(R, (0.1 * i, 0.02 * i * i, 0.0)) for i, R in enumerate(rotations)])
     return stamps, poses
+
+
+def test_round_robin_serves_every_camera_in_turn_with_its_newest_frame():
+    rr = NewestRoundRobin(["a", "b", "c"])
+    assert rr.pop() is None
+    # Camera a floods: only its newest frame waits, each replaced one is a drop.
+    assert [rr.offer("a", k) for k in range(4)] == [False, True, True, True]
+    rr.offer("c", 10)
+    assert rr.pop() == ("a", 3) and len(rr) == 1
+    # a comes again at once, but c, after it in turn, goes first; then b, which never came, is skipped.
+    rr.offer("a", 4)
+    rr.offer("b", 20)
+    assert [rr.pop() for _ in range(4)] == [("b", 20), ("c", 10), ("a", 4), None]
+    # However fast one camera offers, another waits at most one frame of each other camera.
+    served = []
+    rr.offer("c", 11)
+    for k in range(5):
+        rr.offer("a", 100 + k)
+        rr.offer("b", 200 + k)
+        served.append(rr.pop()[0])
+    assert served[:3] == ["b", "c", "a"] and "c" not in served[3:]
+    with pytest.raises(ValueError, match="unknown source"):
+        rr.offer("d", 0)
+    with pytest.raises(ValueError, match="distinct"):
+        NewestRoundRobin(["a", "a"])
 
 
 def test_pose_buffer_interpolates_like_the_trajectory_and_keeps_the_newest():

@@ -2,7 +2,8 @@
 
 `ApproximateTimeSynchronizer` follows the rules of message_filters' Python implementation (not on
 PyPI here); `ScanAssembler` gathers each kept scan with the completed depth its cameras send for
-it, so the mapper fuses a scan and its views together, in order, without waiting forever.
+it, so the mapper fuses a scan and its views together, in order, without waiting forever;
+`NewestRoundRobin` hands a worker slower than its inputs the newest frame of each source in turn.
 """
 
 from __future__ import annotations
@@ -82,6 +83,41 @@ class ExactPairs:
             del mine[min(mine)]
             self.dropped += 1
         return None
+
+
+class NewestRoundRobin:
+    """The newest item of each source (a camera), handed out one at a time, the sources in turn: a
+    worker slower than its inputs always takes fresh data, no source starves, and nothing queues up.
+
+    `offer` keeps only the newest item per source (returns whether it replaced one, a drop);
+    `pop` returns (source, item) of the next source in `sources` order, after the one served last,
+    that holds an item, or None."""
+
+    def __init__(self, sources):
+        self.sources = list(sources)
+        if len(set(self.sources)) != len(self.sources) or not self.sources:
+            raise ValueError(f"sources must be distinct and at least one, got {self.sources}")
+        self.pending: dict = {}
+        self.next_index = 0
+
+    def offer(self, source, item) -> bool:
+        if source not in self.sources:
+            raise ValueError(f"unknown source {source!r} (have {self.sources})")
+        replaced = source in self.pending
+        self.pending[source] = item
+        return replaced
+
+    def pop(self):
+        for k in range(len(self.sources)):
+            index = (self.next_index + k) % len(self.sources)
+            source = self.sources[index]
+            if source in self.pending:
+                self.next_index = index + 1
+                return source, self.pending.pop(source)
+        return None
+
+    def __len__(self) -> int:
+        return len(self.pending)
 
 
 @dataclass

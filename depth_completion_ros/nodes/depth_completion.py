@@ -1,17 +1,20 @@
 """depth_completion: dense depth and its uncertainty from every camera's image and sparse depth.
 
-Pairs `<ns>/image_sync` with `<ns>/sparse_depth` by exact stamp and completes the cameras of one
-stamp in one batch with the network (the bundled `default` unless `model` names a checkpoint) or a
+Pairs `<ns>/image_sync` with `<ns>/sparse_depth` by exact stamp and completes them with the network (the bundled `default` unless `model` names a checkpoint) or a
 baseline (`linear`, `ipbasic`), publishing `<ns>/depth` and `<ns>/depth_uncertainty` (32FC1,
 metres; sigma) as the map fuses them (pipeline.completion_for_map, as `dcr map` does): the lidar's own
 returns kept as measured with the sensor's sigma, and, unless `fuse_untrusted`, sigma infinite where
 the completion is not trusted (pixels the lidar does not bracket, pixels on depth edges), so the map
-rejects them. Each camera holds only its newest pair: when pairs come faster than the network
-completes them, the older ones are dropped and counted, so no queue grows.
+rejects them. Each camera holds only its newest pair, and the cameras are served one frame at a time,
+in turn (msgs.sync.NewestRoundRobin): when pairs come faster than the network completes them, the
+older ones are dropped and counted, no queue grows, no camera starves, and every view leaves one
+network step after it was taken up (a batch of all the cameras would hold each back for the others,
+for about 5 % more frames a second on a CPU).
 """
 
 from __future__ import annotations
 
+import os
 import threading
 import time
 
@@ -19,7 +22,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import Image
 
 from ..msgs import RclpyTypes, array_to_image, image_to_array, stamp_to_ns
-from ..msgs.sync import ExactPairs
+from ..msgs.sync import ExactPairs, NewestRoundRobin
 from ..pipeline import completion_for_map
 from .common import RELAY_QOS, RIG_PARAMETERS, Diagnostics, declare_parameters, spin
 
@@ -29,7 +32,8 @@ PARAMETERS = {
     "device": ("auto", "torch device for networks: auto | cpu | cuda"),
     "precision": ("auto", "network precision: auto | float32 | bfloat16"),
     "backend": ("auto", "network runtime: auto (the fastest measured here that matches torch) | torch | onnxruntime | openvino"),
-    "batch_wait": (0.5, "seconds to wait for the other cameras of a stamp before completing without them"),
+    "threads": (0, "CPU threads for the network (0: half of this computer's cores, the rest left to the mapper; on 2 "
+                   "cores one thread completes as many frames a second as two)"),
     "target_rate": (0.0, "Hz per camera to complete at most (sensor time; 0: as fast as the CPU allows): the frames "
                          "between are skipped and counted, leaving the CPU to the mapper"),
     "fuse_untrusted": RIG_PARAMETERS["fuse_untrusted"],
@@ -41,14 +45,19 @@ class DepthCompletion(Node):
     def __init__(self, **node_options):
         super().__init__("depth_completion", **node_options)
         self.p = declare_parameters(self, PARAMETERS)
-        from ..completion.inference import make_completer  # torch loads here, not at import
+        if self.p["threads"] < 0:
+            raise ValueError(f"threads must be >= 0, got {self.p['threads']}")
+        import torch  # loads here, not at import
 
+        from ..completion.inference import make_completer
+
+        torch.set_num_threads(self.p["threads"] or max(1, len(os.sched_getaffinity(0)) // 2))
         self.completer = make_completer(self.p["model"], self.p["device"], self.p["precision"], self.p["backend"])
         self.types = RclpyTypes()
         self.diagnostics = Diagnostics(self)
         self.namespaces = list(self.p["camera_namespaces"])
         self.pairs = {ns: ExactPairs(PAIR_BUFFER) for ns in self.namespaces}  # image_sync + sparse_depth
-        self.newest = {}  # ns -> (stamp, image msg, sparse array, arrived_s): the next pair to complete
+        self.newest = NewestRoundRobin(self.namespaces)  # ns -> (stamp, image msg, image, sparse): the next pairs
         self.last_completed_ns = {}  # ns -> stamp of the last pair taken for completion (for target_rate)
         self.condition = threading.Condition()
         self.running = True
@@ -60,7 +69,8 @@ class DepthCompletion(Node):
             self.create_subscription(Image, f"{ns}/sparse_depth", lambda m, ns=ns: self.on_half(ns, 1, m), RELAY_QOS)
         self.worker = threading.Thread(target=self.complete_loop, name="depth_completion", daemon=True)
         self.worker.start()
-        self.get_logger().info(f"completing {self.namespaces} with {self.p['model']!r}")
+        self.get_logger().info(f"completing {self.namespaces} with {self.p['model']!r} on {torch.get_num_threads()} "
+                               "threads")
 
     def on_half(self, ns: str, which: int, msg: Image):
         stamp = stamp_to_ns(msg.header.stamp)
@@ -87,47 +97,41 @@ class DepthCompletion(Node):
             if self.p["target_rate"] > 0 and last is not None and stamp > last and stamp - last < 1e9 / self.p["target_rate"]:
                 self.diagnostics.count("skipped_for_rate")
                 return
-            if ns in self.newest:
+            if self.newest.offer(ns, (stamp, image_msg, image, sparse)):
                 self.diagnostics.count("dropped")
-            self.newest[ns] = (stamp, image_msg, image, sparse, time.monotonic())
             self.condition.notify()
 
-    def next_batch(self) -> list:
-        """The pending cameras of the oldest pending stamp, once all cameras have it or moved past it."""
+    def next_frame(self):
+        """(ns, pair) of the next camera in turn that holds a pair (None once stopped); marks it taken up."""
         with self.condition:
             while self.running:
-                if self.newest:
-                    stamp = min(item[0] for item in self.newest.values())
-                    batch = [ns for ns in self.namespaces if ns in self.newest and self.newest[ns][0] == stamp]
-                    waited = time.monotonic() - min(self.newest[ns][4] for ns in batch)
-                    others_done = all(ns in self.newest for ns in self.namespaces)
-                    if others_done or waited >= self.p["batch_wait"]:
-                        for ns in batch:
-                            self.last_completed_ns[ns] = stamp
-                        return [(ns, self.newest.pop(ns)) for ns in batch]
+                taken = self.newest.pop()
+                if taken is not None:
+                    self.last_completed_ns[taken[0]] = taken[1][0]
+                    return taken
                 self.condition.wait(timeout=0.05)
-        return []
+        return None
 
     def complete_loop(self):
         while self.running:
-            batch = self.next_batch()
-            if not batch:
+            taken = self.next_frame()
+            if taken is None:
                 continue
+            ns, (stamp, image_msg, image, sparse) = taken
             t0 = time.perf_counter()
             try:
-                results = self.completer.complete_batch([item[2] for _, item in batch], [item[3] for _, item in batch])
+                depth, sigma = self.completer.complete(image, sparse)
             except (ValueError, RuntimeError) as exc:  # the network refusing a frame must not stop the node
                 self.diagnostics.malformed("frame", exc)
                 continue
             if not self.context.ok():
                 return
-            for (ns, (stamp, image_msg, _, sparse, _)), (depth, sigma) in zip(batch, results):
-                depth, sigma = completion_for_map(depth, sigma, sparse, self.p["fuse_untrusted"])
-                frame = image_msg.header.frame_id
-                depth_pub, sigma_pub = self.publishers_[ns]
-                depth_pub.publish(array_to_image(depth, "32FC1", frame, stamp, self.types))
-                sigma_pub.publish(array_to_image(sigma, "32FC1", frame, stamp, self.types))
-            self.diagnostics.count("completed", len(batch))
+            depth, sigma = completion_for_map(depth, sigma, sparse, self.p["fuse_untrusted"])
+            frame = image_msg.header.frame_id
+            depth_pub, sigma_pub = self.publishers_[ns]
+            depth_pub.publish(array_to_image(depth, "32FC1", frame, stamp, self.types))
+            sigma_pub.publish(array_to_image(sigma, "32FC1", frame, stamp, self.types))
+            self.diagnostics.count("completed")
             self.diagnostics.latency(time.perf_counter() - t0)
 
     def destroy_node(self):
