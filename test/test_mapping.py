@@ -634,6 +634,11 @@ def test_merged_free_leaves_keep_every_voxel_state_in_fewer_leaves(room_maps):
     np.testing.assert_allclose(merged_sizes[order], expected[1][expected_order], rtol=1e-12)
     np.testing.assert_array_equal(merged_values[order], expected[2][expected_order])
     assert len(merged_sizes) < 0.7 * len(sizes)
+    # The rows map_voxels sends are the same walk, written as float32 x, y, z, edge, log-odds.
+    for merge, (c, s, v) in ((True, (merged_centres, merged_sizes, merged_values)), (False, (centres, sizes, log_odds))):
+        rows = occ_map.leaf_records(merge_free=merge)
+        assert rows.dtype == np.float32 and rows.flags.c_contiguous and rows.shape == (len(s), 5)
+        np.testing.assert_array_equal(rows, np.column_stack([c, s, v]).astype(np.float32))
     for sign in (-1, 1):
         assert np.sum(merged_sizes[np.sign(merged_values) == sign] ** 3) == pytest.approx(
             np.sum(sizes[np.sign(log_odds) == sign] ** 3), rel=1e-9)

@@ -485,3 +485,15 @@ def test_map_voxels_update_malformed_raises(types):
     points["tile"] = 0.125
     with pytest.raises(ValueError, match="larger than its tile"):
         cloud_to_update(array_to_cloud(points, "map", 0, types))
+
+
+def test_map_voxels_rows_go_out_as_they_lie_and_read_back_as_leaves(types):
+    from depth_completion_ros.msgs.map_voxels import cloud_to_leaves, cloud_to_update, records_to_cloud
+
+    rows = np.array([[0.5, -1.25, 2.0, 0.065, -0.4], [1e3, 2e3, -3e3, 4.16, 1.5]], np.float32)
+    centres, sizes, log_odds = cloud_to_leaves(records_to_cloud(rows, "map", 0, types))
+    np.testing.assert_array_equal(np.column_stack([centres, sizes, log_odds]), rows)
+    update = cloud_to_update(records_to_cloud(np.column_stack([rows, [8.32, 8.32]]), "map", 0, types))
+    assert update[3] == pytest.approx(8.32) and np.array_equal(update[2], rows[:, 4])
+    with pytest.raises(ValueError, match="N x 5"):
+        records_to_cloud(rows[:, :4], "map", 0, types)

@@ -36,7 +36,8 @@ def consumers(path: Path, robot_radius: float = 0.3) -> dict:
     import numpy as np
 
     from ..mapping.octree import OccupancyMap
-    from ..msgs import RclpyTypes, cloud_to_leaves, leaves_to_cloud
+    from ..msgs import RclpyTypes, cloud_to_leaves
+    from ..msgs.map_voxels import records_to_cloud
     from ..planning.safe_space import SafeSpace
 
     occ_map = OccupancyMap.load(path / "map.npz" if path.is_dir() else path)
@@ -52,19 +53,20 @@ def consumers(path: Path, robot_radius: float = 0.3) -> dict:
     for _ in range(3):
         snapshot = timed("copy_s", occ_map.copy)
         timed("subtree_bounds_s", snapshot.subtree_bounds)
-        leaves = timed("merged_leaves_s", lambda: snapshot.leaves(merge_free=True))
-        cloud = timed("cloud_s", lambda: leaves_to_cloud(*leaves, "map", 0, types))
+        rows = timed("merged_leaves_s", lambda: snapshot.leaf_records(merge_free=True))
+        cloud = timed("cloud_s", lambda: records_to_cloud(rows, "map", 0, types))
         received = timed("read_cloud_s", lambda: cloud_to_leaves(cloud))
         space = timed("checker_s", lambda: SafeSpace(*received, float(received[1].min()), robot_radius))
-    free = np.flatnonzero(leaves[2] < 0)  # a planner asks about boxes around free space
+    free = np.flatnonzero(rows[:, 4] < 0)  # a planner asks about boxes around free space
     picked = np.random.default_rng(0).choice(free, min(10_000, len(free)), replace=False)
-    lo, hi = leaves[0][picked] - robot_radius, leaves[0][picked] + robot_radius
+    centres = rows[picked, :3].astype(np.float64)
+    lo, hi = centres - robot_radius, centres + robot_radius
     for _ in range(3):
         box_high = timed("box_queries_s", lambda: snapshot.box_bounds(lo, hi))[1]
     best = {name: float(min(values)) for name, values in timings.items()}
     stored = occ_map.leaves()
     result = {"leaves": len(stored[1]), "finest_leaves": int(np.sum(stored[1] <= occ_map.config.resolution * 1.001)),
-              "merged_leaves": len(leaves[1]), "map_voxels_mb": len(cloud.data) / 1e6, "safe_cells": space.safe_cells,
+              "merged_leaves": len(rows), "map_voxels_mb": len(cloud.data) / 1e6, "safe_cells": space.safe_cells,
               "memory_mb": occ_map.memory_bytes() / 1e6, **best,
               "boxes_known_free": float(np.mean(box_high < 0)),
               "map_voxels_s": best["copy_s"] + best["subtree_bounds_s"] + best["merged_leaves_s"] + best["cloud_s"],

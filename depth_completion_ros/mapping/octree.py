@@ -358,13 +358,17 @@ class OccupancyMap:
                            box_lo, box_hi, out_low, out_high)
         return out_low, out_high
 
-    def _walk_leaves(self, fill: bool, merge_free: bool = False):
+    def _walk_leaves(self, fill: bool, merge_free: bool = False, records: bool = False):
         corners = _decode_roots(self._root_codes) * _ROOT_VOXELS
         args = (*self._arrays, self._root_nodes, corners, self.config.resolution, self.config.l_min, merge_free,
                 self.subtree_bounds()[1] if merge_free else np.empty(1, np.float32))
         count, free, occupied = kernels.walk_leaves(*args, np.empty((0, 3)), np.empty(0), np.empty(0, np.float32))
         if not fill:
             return free, occupied
+        if records:
+            rows = np.empty((count, 5), np.float32)
+            kernels.walk_leaves(*args, rows[:, :3], rows[:, 3], rows[:, 4])
+            return rows
         out = np.empty((count, 3)), np.empty(count), np.empty(count, np.float32)
         kernels.walk_leaves(*args, *out)
         return out
@@ -376,6 +380,13 @@ class OccupancyMap:
         free of their log-odds (the summary supereight keeps for planning): every voxel keeps its
         state in a fraction of the leaves. It is what planners and the mapper's map_voxels take."""
         return self._walk_leaves(fill=True, merge_free=merge_free)
+
+    def leaf_records(self, merge_free: bool = True) -> np.ndarray:
+        """leaves() as one float32 array, a row per leaf: centre x, y, z, edge length, log-odds, the layout
+        of a map_voxels point (msgs.map_voxels), written by the walk itself: publishing a map of millions
+        of leaves then converts and interleaves no column (float32 centres are within 4e-6 m of the
+        float64 ones for a map 100 m across)."""
+        return self._walk_leaves(fill=True, merge_free=merge_free, records=True)
 
     def occupied_voxels(self) -> np.ndarray:
         """Centres (M x 3) of the finest-resolution voxels inside occupied leaves."""

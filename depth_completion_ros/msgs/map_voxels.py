@@ -28,12 +28,21 @@ _KEY_BITS = 21  # per axis: 2^21 tiles of a few metres each way is far more than
 def leaves_to_cloud(centres: np.ndarray, sizes: np.ndarray, log_odds: np.ndarray, frame_id: str, stamp_ns: int,
                     types: MessageTypes, tile: float | None = None):
     """The map_voxels cloud of these leaves; with `tile`, a map_voxels_updates cloud of whole tiles."""
-    points = np.empty(len(sizes), MAP_VOXEL_DTYPE if tile is None else MAP_UPDATE_DTYPE)
-    points["x"], points["y"], points["z"] = np.asarray(centres, np.float32).reshape(-1, 3).T
-    points["size"], points["log_odds"] = sizes, log_odds
+    rows = np.empty((len(sizes), 5 if tile is None else 6), np.float32)
+    rows[:, :3], rows[:, 3], rows[:, 4] = np.asarray(centres).reshape(-1, 3), sizes, log_odds
     if tile is not None:
-        points["tile"] = tile
-    return array_to_cloud(points, frame_id, stamp_ns, types)
+        rows[:, 5] = tile
+    return records_to_cloud(rows, frame_id, stamp_ns, types)
+
+
+def records_to_cloud(rows: np.ndarray, frame_id: str, stamp_ns: int, types: MessageTypes):
+    """The map_voxels cloud of float32 rows x, y, z, size, log-odds (OccupancyMap.leaf_records), sent as
+    they lie in memory; rows with a sixth column, the tile edge, make a map_voxels_updates cloud."""
+    rows = np.ascontiguousarray(rows, np.float32)
+    if rows.ndim != 2 or rows.shape[1] not in (5, 6):
+        raise ValueError(f"map_voxels rows must be N x 5 (or N x 6 with the tile edge), got shape {rows.shape}")
+    dtype = MAP_VOXEL_DTYPE if rows.shape[1] == 5 else MAP_UPDATE_DTYPE
+    return array_to_cloud(rows.view(dtype).reshape(-1), frame_id, stamp_ns, types)
 
 
 def cloud_to_leaves(msg) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -45,7 +45,7 @@ from ..mapping.kernels import ROOT_SCALE
 from ..mapping.octree import finest_voxels
 from ..msgs import (XYZ_DTYPE, RclpyTypes, array_to_cloud, camera_info_to_camera, image_to_array, leaves_to_cloud,
                     make_header, pose_msg_to_matrix, stamp_to_ns)
-from ..msgs.map_voxels import MapVoxelsDiff
+from ..msgs.map_voxels import MapVoxelsDiff, records_to_cloud
 from ..msgs.markers import leaves_to_markers
 from ..msgs.sync import ExactPairs, ScanAssembler
 from ..pipeline import BODY_RADIUS_M, PipelineConfig, ReconstructionPipeline
@@ -413,7 +413,8 @@ class OccupancyMapper(Node):
             return
         t0 = time.perf_counter()
         version, occupancy = self.snapshot()
-        centres, sizes, log_odds = occupancy.leaves(merge_free=True)
+        rows = occupancy.leaf_records(merge_free=True)
+        centres, sizes, log_odds = rows[:, :3], rows[:, 3], rows[:, 4]
         stamp = self.get_clock().now().nanoseconds
         frame, res = self.p["map_frame"], self.pipeline.map.config.resolution
         occupied = log_odds > 0
@@ -421,7 +422,7 @@ class OccupancyMapper(Node):
             if not self.context.ok():
                 return
             if name == "map_voxels":
-                msg = leaves_to_cloud(centres, sizes, log_odds, frame, stamp, self.types)
+                msg = records_to_cloud(rows, frame, stamp, self.types)
             elif name == "map_voxels_updates":
                 changed = self.map_diff.changes(centres, sizes, log_odds, everything=not self.diff_current)
                 self.diff_current = True

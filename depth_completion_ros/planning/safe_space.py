@@ -344,24 +344,29 @@ class SafeSpace:
             del free_count, occupied
         passable = self.state != OCCUPIED if unknown_is_free else self.state == FREE
         inner = [(1 <= c) & (c < n - 1) for c, n in zip(self._axis_cells(), self.shape)]  # not the padding
-        passable &= self._stored_cells(*inner)
+        self._keep_only(passable, *inner)
         self.safe = _clear_blocks(passable, self.block_index, self.block_keys,
                                   (self.robot_radius + self.margin) / self.resolution)
         if z_range is not None:
             z_centres = (self.origin_cell[2] + self._axis_cells()[2] + 0.5) * self.resolution
             in_band = (z_centres >= self.bounds[0, 2]) & (z_centres <= self.bounds[1, 2])
-            self.safe &= self._stored_cells(*inner[:2], in_band)
+            self._keep_only(self.safe, *inner[:2], in_band)
 
     def _axis_cells(self) -> list[np.ndarray]:
         """Cell coordinates along each axis of the block grid."""
         return [np.arange(n * BLOCK) for n in self.block_index.shape]
 
-    def _stored_cells(self, keep_x: np.ndarray, keep_y: np.ndarray, keep_z: np.ndarray) -> np.ndarray:
-        """Per stored cell, whether its coordinate is kept on every axis (one bool array per axis)."""
+    def _keep_only(self, stored: np.ndarray, keep_x: np.ndarray, keep_y: np.ndarray, keep_z: np.ndarray):
+        """stored (a value per stored cell) &= whether the cell's coordinate is kept on every axis (one bool
+        array per axis of the block grid), in place. Only blocks with a cell not kept are touched: for
+        the padding, the shell of blocks on the grid's faces (a tenth of a 55 s map's checker build
+        went into masking every cell)."""
         offsets = np.arange(BLOCK)
-        kx, ky, kz = (keep[self.block_keys[:, axis, None] * BLOCK + offsets]
-                      for axis, keep in enumerate((keep_x, keep_y, keep_z)))
-        return kx[:, :, None, None] & ky[:, None, :, None] & kz[:, None, None, :]
+        per_axis = [keep[self.block_keys[:, axis, None] * BLOCK + offsets]
+                    for axis, keep in enumerate((keep_x, keep_y, keep_z))]  # (stored blocks, BLOCK) each
+        cut = np.flatnonzero(~np.logical_and.reduce([kept.all(axis=1) for kept in per_axis]))
+        kx, ky, kz = (kept[cut] for kept in per_axis)
+        stored[cut] &= kx[:, :, None, None] & ky[:, None, :, None] & kz[:, None, None, :]
 
     @classmethod
     def from_map(cls, occ_map, robot_radius: float, **options) -> "SafeSpace":
