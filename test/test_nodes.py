@@ -498,6 +498,42 @@ def test_the_same_pose_twice_is_a_duplicate_not_a_restart(ros, spin_until):
         assert mapper.diagnostics.counts["scans_fused"] == 1
 
 
+def test_a_scan_fused_after_the_next_one_came_is_counted_late(ros, spin_until):
+    """The mapper counts a scan that reached the map only after the next scan came (more than a lidar
+    period after it came itself): held up here by a reader holding the map."""
+    import time
+
+    from nav_msgs.msg import Odometry
+    from rclpy.parameter import Parameter
+    from sensor_msgs.msg import PointCloud2
+
+    from depth_completion_ros.msgs import RclpyTypes, array_to_cloud, matrix_to_odometry
+    from depth_completion_ros.nodes.common import RELAY_QOS
+    from depth_completion_ros.nodes.occupancy_mapper import OccupancyMapper
+
+    types = RclpyTypes()
+    mapper = OccupancyMapper(context=ros, parameter_overrides=[Parameter("input", value="raw16"),
+                                                               Parameter("odometry_topic", value="/odom")])
+    with graph(ros, mapper) as (tester, executor):
+        odom = tester.create_publisher(Odometry, "/odom", 100)
+        scans = tester.create_publisher(PointCloud2, "lidar_kept", RELAY_QOS)
+        spin_until(executor, lambda: odom.get_subscription_count() == 1 and scans.get_subscription_count() == 1)
+        for t in range(0, 1000, 20):
+            odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
+        spin_until(executor, lambda: len(mapper.poses) == 50)
+        counts = mapper.diagnostics.counts
+        scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + 200 * MS, types))
+        spin_until(executor, lambda: counts["scans_fused"] == 1)
+        with mapper.map_lock:  # the next scan comes while the one before waits for the map
+            scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + 400 * MS, types))
+            spin_until(executor, lambda: mapper.last_scan_ns == T0 + 400 * MS)
+            scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + 600 * MS, types))
+            spin_until(executor, lambda: mapper.last_scan_ns == T0 + 600 * MS)
+            time.sleep(0.2)  # the worker has taken the first of them and waits for the map
+        spin_until(executor, lambda: counts["scans_fused"] == 3)
+        assert counts["scans_fused_late"] == 1 and counts["scans_dropped"] == 0
+
+
 def test_a_frame_relayed_before_its_taker_matched_still_arrives(ros, spin_until):
     """DDS matches each writer to each reader on its own time, seconds apart on a loaded computer. The
     graph's relayed frames keep their last few for late readers: a mapper that matches after the sync

@@ -165,6 +165,11 @@ def test_round_robin_serves_every_camera_in_turn_with_its_newest_frame():
         rr.offer("b", 200 + k)
         served.append(rr.pop()[0])
     assert served[:3] == ["b", "c", "a"] and "c" not in served[3:]
+    # Lockstep keeps as many as it lets be in flight, each camera's oldest first: none is lost.
+    rr = NewestRoundRobin(["a", "b"], depth=2)
+    assert [rr.offer(s, k) for s, k in (("a", 1), ("b", 1), ("a", 2), ("b", 2))] == [False] * 4
+    assert [rr.pop() for _ in range(5)] == [("a", 1), ("b", 1), ("a", 2), ("b", 2), None]
+    assert [rr.offer("a", k) for k in (3, 4, 5)] == [False, False, True] and rr.pop() == ("a", 4)
     with pytest.raises(ValueError, match="unknown source"):
         rr.offer("d", 0)
     with pytest.raises(ValueError, match="distinct"):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import os
 from pathlib import Path
 
 import numpy as np
@@ -156,6 +157,19 @@ class DepthCompleter:
     def chosen(self) -> dict:
         """{padded size: "backend/precision"} of the runtimes in use."""
         return {f"{w}x{h}": candidate.name for (h, w), (candidate, _) in self.runtimes.items()}
+
+
+def use_inference_threads(threads: int = 0) -> int:
+    """Set the CPU threads torch (and so every runtime, see runtimes.py) completes depth on, for this
+    process: `threads`, or with 0 half of this computer's cores (at least one), leaving the rest to the
+    map. On 2 cores one thread completes FastDepth* at 848x480 as fast as two (68-69 against 66-76 ms
+    a frame) and the graph in lockstep ran at 1.30x `dcr map` instead of 0.82x. `dcr map` and the
+    completion node follow the same rule, so both measure and pick the same runtime and the graph
+    in lockstep builds `dcr map`'s map. Returns the thread count."""
+    if threads < 0:
+        raise ValueError(f"threads must be >= 0, got {threads}")
+    torch.set_num_threads(threads or max(1, len(os.sched_getaffinity(0)) // 2))
+    return torch.get_num_threads()
 
 
 def make_completer(name: str, device: str = "auto", precision: str = "auto", backend: str = "auto",

@@ -34,8 +34,9 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     config = PipelineConfig(input=input_kind, fuse_untrusted=fuse_untrusted)
     completer, gate = None, None
     if config.completes:
-        from ..completion.inference import make_completer
+        from ..completion.inference import make_completer, use_inference_threads
 
+        use_inference_threads()  # as the completion node: the same runtime, so lockstep builds this map
         completer = make_completer(model, backend=backend)
     occupancy = OccupancyMap(map_config or MapConfig(rejection_ratio=rho))
     if config.completes:

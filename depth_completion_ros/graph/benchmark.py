@@ -116,6 +116,10 @@ def lockstep(args) -> dict:
         "share_outside_core": round(max(0.0, 1.0 - core_s / core_cpu_s), 3) if core_cpu_s else None,
         "busy_s_per_node": {k: round(v, 1) for k, v in busy.items()},
         "cpu_s_per_node": {k: round(v, 1) for k, v in cpu.items()},
+        # Lockstep completes and fuses every view, as dcr map does: these say the graph did.
+        "offline_camera_frames": offline["camera_frames"],
+        "mapper_views_fused": diagnostics.get("occupancy_mapper", {}).get("views_fused", 0),
+        "completion_dropped": diagnostics.get("depth_completion", {}).get("dropped", 0),
     }
 
 
@@ -165,6 +169,8 @@ def realtime(args) -> dict:
         "mapper_busy_share": round((d_end.get("occupancy_mapper", {}).get("busy_s", 0.0)
                                     - d_start.get("occupancy_mapper", {}).get("busy_s", 0.0)) / span, 2),
         "fused_scans_per_s": round(len(in_span) / span, 2), "lidar_kept_per_s": round(5.0 * args.rate, 2),
+        # Of the scans fused in the window, the share fused before the next one came (within a lidar period).
+        "scans_on_time_share": on_time_share(d_start.get("occupancy_mapper", {}), d_end.get("occupancy_mapper", {})),
         "completion_dropped": d.get("depth_completion", {}).get("dropped", 0),
         "completion_completed": d.get("depth_completion", {}).get("completed", 0),
         "mapper_scans_dropped": d.get("occupancy_mapper", {}).get("scans_dropped", 0),
@@ -179,6 +185,14 @@ def realtime(args) -> dict:
         "view_lag_ms_max": mapper.get("view_lag_ms_max"),
         "mapper_scans_fused": d.get("occupancy_mapper", {}).get("scans_fused", 0),
     }
+
+
+def on_time_share(start: dict, end: dict) -> float | None:
+    """Share of the scans the mapper fused between two diagnostics snapshots that it fused before the
+    next scan came (its scans_fused and scans_fused_late counters)."""
+    fused = end.get("scans_fused", 0) - start.get("scans_fused", 0)
+    late = end.get("scans_fused_late", 0) - start.get("scans_fused_late", 0)
+    return round(1.0 - late / fused, 4) if fused else None
 
 
 def steady_memory(samples: list[tuple[float, dict[str, float]]], minute_s: float = 60.0):

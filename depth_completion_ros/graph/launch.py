@@ -31,9 +31,11 @@ NICENESS = {"depth_completion": 10}
 # 21 MB) though nothing is held: they map and unmap buffers of 1 MB and more instead, in two arenas
 # (444 -> 473 MB). Not the completion node: its network's buffers would then be faulted in afresh
 # every frame (a third more time offline). Realtime only, like NICENESS: in lockstep the page faults
-# cost throughput (0.80x of `dcr map` without, 0.71-0.73x with). The environment wins.
+# cost throughput (0.80x of `dcr map` without, 0.71-0.73x with). The player too, whose buffers are
+# the bag's messages, up to a few MB each: without it, it crept from 187 to 217 MB (+16 %) in 10 min of
+# looped 1x replay. The environment wins.
 MALLOC_SETTINGS = {"MALLOC_MMAP_THRESHOLD_": "1048576", "MALLOC_ARENA_MAX": "2"}
-NODE_ENVIRONMENT = {"occupancy_mapper": MALLOC_SETTINGS, "rrt_star_planner": MALLOC_SETTINGS}
+NODE_ENVIRONMENT = {name: MALLOC_SETTINGS for name in ("bag_player", "occupancy_mapper", "rrt_star_planner")}
 NODES = ("bag_player", "lidar_camera_sync", "depth_completion", "occupancy_mapper", "rrt_star_planner")
 CLASSES = {"bag_player": "BagPlayer", "lidar_camera_sync": "LidarCameraSync", "depth_completion": "DepthCompletion",
            "occupancy_mapper": "OccupancyMapper", "rrt_star_planner": "RrtStarPlanner"}
@@ -108,8 +110,9 @@ def plan_graph(args) -> tuple[list[str], list[str], bool]:
         overrides.update(bag=str(args.bag.resolve()), exit_on_end=bool(args.exit_on_bag_end))
         if args.pacing:
             overrides["pacing"] = args.pacing
-        if paced:  # every frame waits for its cameras, however slow
+        if paced:  # every frame waits for its cameras, however slow, and none is dropped
             overrides["camera_timeout"] = params.get("lockstep_timeout", 60.0)
+            overrides["pending_per_camera"] = params.get("lockstep_window", 2)
         if args.rate:
             overrides["rate"] = args.rate
         from_bag = calibration_overrides(args.bag.resolve() / "ground_truth" / "calibration.yaml", params)

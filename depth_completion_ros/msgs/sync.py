@@ -86,38 +86,40 @@ class ExactPairs:
 
 
 class NewestRoundRobin:
-    """The newest item of each source (a camera), handed out one at a time, the sources in turn: a
+    """The newest items of each source (a camera), handed out one at a time, the sources in turn: a
     worker slower than its inputs always takes fresh data, no source starves, and nothing queues up.
 
-    `offer` keeps only the newest item per source (returns whether it replaced one, a drop);
-    `pop` returns (source, item) of the next source in `sources` order, after the one served last,
-    that holds an item, or None."""
+    Each source keeps its newest `depth` items (1: only the newest; lockstep replay, which bounds the
+    frames in flight, keeps that many so none is lost) and hands them out oldest first. `offer`
+    returns whether it pushed out an older item (a drop); `pop` returns (source, item) of the next
+    source in `sources` order, after the one served last, that holds an item, or None."""
 
-    def __init__(self, sources):
+    def __init__(self, sources, depth: int = 1):
         self.sources = list(sources)
-        if len(set(self.sources)) != len(self.sources) or not self.sources:
-            raise ValueError(f"sources must be distinct and at least one, got {self.sources}")
-        self.pending: dict = {}
+        if len(set(self.sources)) != len(self.sources) or not self.sources or depth < 1:
+            raise ValueError(f"sources must be distinct and at least one, and depth >= 1, got {self.sources}, {depth}")
+        self.pending = {source: deque(maxlen=depth) for source in self.sources}
         self.next_index = 0
 
     def offer(self, source, item) -> bool:
-        if source not in self.sources:
+        if source not in self.pending:
             raise ValueError(f"unknown source {source!r} (have {self.sources})")
-        replaced = source in self.pending
-        self.pending[source] = item
-        return replaced
+        kept = self.pending[source]
+        dropped = len(kept) == kept.maxlen
+        kept.append(item)
+        return dropped
 
     def pop(self):
         for k in range(len(self.sources)):
             index = (self.next_index + k) % len(self.sources)
-            source = self.sources[index]
-            if source in self.pending:
+            kept = self.pending[self.sources[index]]
+            if kept:
                 self.next_index = index + 1
-                return source, self.pending.pop(source)
+                return self.sources[index], kept.popleft()
         return None
 
     def __len__(self) -> int:
-        return len(self.pending)
+        return sum(len(kept) for kept in self.pending.values())
 
 
 @dataclass

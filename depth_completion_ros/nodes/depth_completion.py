@@ -5,16 +5,15 @@ baseline (`linear`, `ipbasic`), publishing `<ns>/depth` and `<ns>/depth_uncertai
 metres; sigma) as the map fuses them (pipeline.completion_for_map, as `dcr map` does): the lidar's own
 returns kept as measured with the sensor's sigma, and, unless `fuse_untrusted`, sigma infinite where
 the completion is not trusted (pixels the lidar does not bracket, pixels on depth edges), so the map
-rejects them. Each camera holds only its newest pair, and the cameras are served one frame at a time,
-in turn (msgs.sync.NewestRoundRobin): when pairs come faster than the network completes them, the
-older ones are dropped and counted, no queue grows, no camera starves, and every view leaves one
-network step after it was taken up (a batch of all the cameras would hold each back for the others,
-for about 5 % more frames a second on a CPU).
+rejects them. Each camera holds only its newest pair (`pending_per_camera` of them in lockstep), and
+the cameras are served one frame at a time, in turn (msgs.sync.NewestRoundRobin): when pairs come
+faster than the network completes them, the older ones are dropped and counted, no queue grows, no
+camera starves, and every view leaves one network step after it was taken up (a batch of all the
+cameras would hold each back for the others, for about 5 % more frames a second on a CPU).
 """
 
 from __future__ import annotations
 
-import os
 import threading
 import time
 
@@ -32,10 +31,12 @@ PARAMETERS = {
     "device": ("auto", "torch device for networks: auto | cpu | cuda"),
     "precision": ("auto", "network precision: auto | float32 | bfloat16"),
     "backend": ("auto", "network runtime: auto (the fastest measured here that matches torch) | torch | onnxruntime | openvino"),
-    "threads": (0, "CPU threads for the network (0: half of this computer's cores, the rest left to the mapper; on 2 "
-                   "cores one thread completes as many frames a second as two)"),
+    "threads": (0, "CPU threads for the network (0: half of this computer's cores, the rest left to the mapper, as dcr "
+                   "map does; see completion.inference.use_inference_threads)"),
     "target_rate": (0.0, "Hz per camera to complete at most (sensor time; 0: as fast as the CPU allows): the frames "
                          "between are skipped and counted, leaving the CPU to the mapper"),
+    "pending_per_camera": (1, "pairs each camera keeps waiting, completed oldest first (1: only the newest, in realtime; "
+                              "lockstep pacing sets lockstep_window, so no frame is dropped)"),
     "fuse_untrusted": RIG_PARAMETERS["fuse_untrusted"],
 }
 PAIR_BUFFER = 10  # unmatched images or sparse depths kept per camera while their partner is on its way
@@ -45,19 +46,18 @@ class DepthCompletion(Node):
     def __init__(self, **node_options):
         super().__init__("depth_completion", **node_options)
         self.p = declare_parameters(self, PARAMETERS)
-        if self.p["threads"] < 0:
-            raise ValueError(f"threads must be >= 0, got {self.p['threads']}")
-        import torch  # loads here, not at import
+        from ..completion.inference import make_completer, use_inference_threads  # torch loads here, not at import
 
-        from ..completion.inference import make_completer
-
-        torch.set_num_threads(self.p["threads"] or max(1, len(os.sched_getaffinity(0)) // 2))
+        threads = use_inference_threads(self.p["threads"])
         self.completer = make_completer(self.p["model"], self.p["device"], self.p["precision"], self.p["backend"])
         self.types = RclpyTypes()
         self.diagnostics = Diagnostics(self)
         self.namespaces = list(self.p["camera_namespaces"])
         self.pairs = {ns: ExactPairs(PAIR_BUFFER) for ns in self.namespaces}  # image_sync + sparse_depth
-        self.newest = NewestRoundRobin(self.namespaces)  # ns -> (stamp, image msg, image, sparse): the next pairs
+        if self.p["pending_per_camera"] < 1:
+            raise ValueError(f"pending_per_camera must be >= 1, got {self.p['pending_per_camera']}")
+        # ns -> (stamp, image msg, image, sparse) of the pairs to complete next
+        self.newest = NewestRoundRobin(self.namespaces, self.p["pending_per_camera"])
         self.last_completed_ns = {}  # ns -> stamp of the last pair taken for completion (for target_rate)
         self.condition = threading.Condition()
         self.running = True
@@ -69,8 +69,7 @@ class DepthCompletion(Node):
             self.create_subscription(Image, f"{ns}/sparse_depth", lambda m, ns=ns: self.on_half(ns, 1, m), RELAY_QOS)
         self.worker = threading.Thread(target=self.complete_loop, name="depth_completion", daemon=True)
         self.worker.start()
-        self.get_logger().info(f"completing {self.namespaces} with {self.p['model']!r} on {torch.get_num_threads()} "
-                               "threads")
+        self.get_logger().info(f"completing {self.namespaces} with {self.p['model']!r} on {threads} threads")
 
     def on_half(self, ns: str, which: int, msg: Image):
         stamp = stamp_to_ns(msg.header.stamp)

@@ -360,6 +360,9 @@ class OccupancyMapper(Node):
             self.report_not_integrated(frame.stamp_ns, f"no_camera: no completed depth on {', '.join(self.view_namespaces)} "
                                                        f"within camera_timeout ({self.p['camera_timeout']} s) of the scan")
         self.diagnostics.count("scans_fused")
+        if self.last_scan_ns is not None and self.last_scan_ns > frame.stamp_ns:
+            # The next scan came before this one was in the map: fused more than a lidar period after it came.
+            self.diagnostics.count("scans_fused_late")
         for ns in T_world_cams:
             self.count_view(ns, frame.views[ns][0])
         self.diagnostics.count("views_projected", len(projected))
