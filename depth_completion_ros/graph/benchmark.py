@@ -116,8 +116,10 @@ def lockstep(args) -> dict:
         "share_outside_core": round(max(0.0, 1.0 - core_s / core_cpu_s), 3) if core_cpu_s else None,
         "busy_s_per_node": {k: round(v, 1) for k, v in busy.items()},
         "cpu_s_per_node": {k: round(v, 1) for k, v in cpu.items()},
-        # Lockstep completes and fuses every view, as dcr map does: these say the graph did.
+        # Lockstep completes and fuses every view, as dcr map does: these say the graph did (as of the
+        # mapper's last diagnostics before it stopped, which can miss its last scan or two).
         "offline_camera_frames": offline["camera_frames"],
+        "mapper_scans_fused": diagnostics.get("occupancy_mapper", {}).get("scans_fused", 0),
         "mapper_views_fused": diagnostics.get("occupancy_mapper", {}).get("views_fused", 0),
         "completion_dropped": diagnostics.get("depth_completion", {}).get("dropped", 0),
     }
