@@ -498,9 +498,9 @@ def test_the_same_pose_twice_is_a_duplicate_not_a_restart(ros, spin_until):
         assert mapper.diagnostics.counts["scans_fused"] == 1
 
 
-def test_a_scan_fused_after_the_next_one_came_is_counted_late(ros, spin_until):
-    """The mapper counts a scan that reached the map only after the next scan came (more than a lidar
-    period after it came itself): held up here by a reader holding the map."""
+def test_a_scan_fused_more_than_a_lidar_period_after_it_came_is_counted_late(ros, spin_until):
+    """The mapper counts a scan that reached the map more than a lidar period (the stamps of it and the
+    scan before) after it came: held up here by a reader holding the map."""
     import time
 
     from nav_msgs.msg import Odometry
@@ -518,20 +518,23 @@ def test_a_scan_fused_after_the_next_one_came_is_counted_late(ros, spin_until):
         odom = tester.create_publisher(Odometry, "/odom", 100)
         scans = tester.create_publisher(PointCloud2, "lidar_kept", RELAY_QOS)
         spin_until(executor, lambda: odom.get_subscription_count() == 1 and scans.get_subscription_count() == 1)
-        for t in range(0, 1000, 20):
+        for t in range(0, 2400, 40):
             odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
-        spin_until(executor, lambda: len(mapper.poses) == 50)
+        spin_until(executor, lambda: len(mapper.poses) == 60)
         counts = mapper.diagnostics.counts
         scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + 200 * MS, types))
         spin_until(executor, lambda: counts["scans_fused"] == 1)
-        with mapper.map_lock:  # the next scan comes while the one before waits for the map
+        with mapper.map_lock:  # a scan 200 ms after the first waits for the map longer than that
             scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + 400 * MS, types))
             spin_until(executor, lambda: mapper.last_scan_ns == T0 + 400 * MS)
-            scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + 600 * MS, types))
-            spin_until(executor, lambda: mapper.last_scan_ns == T0 + 600 * MS)
-            time.sleep(0.2)  # the worker has taken the first of them and waits for the map
+            time.sleep(0.4)
+        spin_until(executor, lambda: counts["scans_fused"] == 2)
+        scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + 2000 * MS, types))  # a second later: no period
         spin_until(executor, lambda: counts["scans_fused"] == 3)
+        scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + 2200 * MS, types))  # on time
+        spin_until(executor, lambda: counts["scans_fused"] == 4)
         assert counts["scans_fused_late"] == 1 and counts["scans_dropped"] == 0
+        assert counts["scan_wait_ms_total"] >= 400
 
 
 def test_a_frame_relayed_before_its_taker_matched_still_arrives(ros, spin_until):

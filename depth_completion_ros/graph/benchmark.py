@@ -171,8 +171,8 @@ def realtime(args) -> dict:
         "mapper_busy_share": round((d_end.get("occupancy_mapper", {}).get("busy_s", 0.0)
                                     - d_start.get("occupancy_mapper", {}).get("busy_s", 0.0)) / span, 2),
         "fused_scans_per_s": round(len(in_span) / span, 2), "lidar_kept_per_s": round(5.0 * args.rate, 2),
-        # Of the scans fused in the window, the share fused before the next one came (within a lidar period).
-        "scans_on_time_share": on_time_share(d_start.get("occupancy_mapper", {}), d_end.get("occupancy_mapper", {})),
+        # Of the scans fused in the window, the share fused within a lidar period of their arrival, and the mean wait.
+        **scan_waits(d_start.get("occupancy_mapper", {}), d_end.get("occupancy_mapper", {})),
         "completion_dropped": d.get("depth_completion", {}).get("dropped", 0),
         "completion_completed": d.get("depth_completion", {}).get("completed", 0),
         "mapper_scans_dropped": d.get("occupancy_mapper", {}).get("scans_dropped", 0),
@@ -189,12 +189,13 @@ def realtime(args) -> dict:
     }
 
 
-def on_time_share(start: dict, end: dict) -> float | None:
-    """Share of the scans the mapper fused between two diagnostics snapshots that it fused before the
-    next scan came (its scans_fused and scans_fused_late counters)."""
-    fused = end.get("scans_fused", 0) - start.get("scans_fused", 0)
-    late = end.get("scans_fused_late", 0) - start.get("scans_fused_late", 0)
-    return round(1.0 - late / fused, 4) if fused else None
+def scan_waits(start: dict, end: dict) -> dict:
+    """Of the scans the mapper fused between two diagnostics snapshots, the share it fused within a
+    lidar period of their arrival, and their mean wait from arrival to the map (its scans_fused,
+    scans_fused_late and scan_wait_ms_total counters)."""
+    fused, late, wait = (end.get(k, 0) - start.get(k, 0) for k in ("scans_fused", "scans_fused_late", "scan_wait_ms_total"))
+    return {"scans_on_time_share": round(1.0 - late / fused, 4) if fused else None,
+            "scan_wait_ms_mean": round(wait / fused) if fused else None}
 
 
 def steady_memory(samples: list[tuple[float, dict[str, float]]], minute_s: float = 60.0):

@@ -262,19 +262,21 @@ class OccupancyMapper(Node):
 
     # ------------------------------------------------------------------ fusion (worker thread)
     def integrate_loop(self):
-        """Fuse ready scans in stamp order. Behind by more than MAX_BACKLOG scans (realtime input faster
-        than this computer maps), the older ones are fused from the lidar alone, which is cheap, and
-        beyond MAX_BACKLOG_SCANS the oldest are dropped: the map keeps up with the lidar first."""
+        """Fuse ready scans in stamp order, and a view that came on its own only when no scan is ready
+        (one at a time, looking for scans between them), so a view delays a scan by at most its own
+        fusion. Behind by more than MAX_BACKLOG scans (realtime input faster than this computer maps),
+        the older ones are fused from the lidar alone, which is cheap, and beyond MAX_BACKLOG_SCANS the
+        oldest are dropped: the map keeps up with the lidar first."""
         while self.running:
             with self.lock:
                 frames = self.assembler.pop_ready(self.poses.covers, time.monotonic())
-                views = self.posed_loose_views()
-                if not frames and not views:
+                view = None if frames else self.next_loose_view()
+                if not frames and view is None:
                     self.lock.wait(timeout=0.05)
                     continue
                 posed = [self.pose_frame(frame) for frame in frames]
-            for ns, stamp, view, T_world_cam in views:
-                self.fuse_view(ns, stamp, view, T_world_cam)
+            if view is not None:
+                self.fuse_view(*view)
             if len(frames) > MAX_BACKLOG_SCANS:
                 self.diagnostics.count("scans_dropped", len(frames) - MAX_BACKLOG_SCANS)
                 frames, posed = frames[-MAX_BACKLOG_SCANS:], posed[-MAX_BACKLOG_SCANS:]
@@ -289,19 +291,20 @@ class OccupancyMapper(Node):
                     T_world_cams = {}
                 self.fuse(frame, T_world_lidar, T_world_cams)
 
-    def posed_loose_views(self) -> list:
-        """The views that came after their scan and whose pose is now known, with it; those lagging the
-        newest scan by more than max_view_age are dropped and counted (caller holds the lock)."""
-        out, waiting = [], deque()
+    def next_loose_view(self):
+        """(ns, stamp, view, T_world_cam) of the oldest view that came after its scan and whose pose is
+        now known, or None; views lagging the newest scan by more than max_view_age are dropped and
+        counted (caller holds the lock)."""
+        taken, waiting = None, deque()
         for ns, stamp, view in self.loose_views:
             if self.last_scan_ns is not None and self.last_scan_ns - stamp > self.p["max_view_age"] * 1e9:
                 self.diagnostics.count("views_too_old")
-            elif self.poses.covers(stamp):
-                out.append((ns, stamp, view, self.poses.at(stamp) @ self.T_lidar_cam[ns]))
+            elif taken is None and self.poses.covers(stamp):
+                taken = (ns, stamp, view, self.poses.at(stamp) @ self.T_lidar_cam[ns])
             else:
                 waiting.append((ns, stamp, view))
         self.loose_views = waiting
-        return out
+        return taken
 
     def fuse_view(self, ns: str, stamp: int, view, T_world_cam):
         """A completed view on its own, at its own stamp's pose."""
@@ -349,7 +352,7 @@ class OccupancyMapper(Node):
                         depth, sigma, camera = frame.views[ns][1]
                         self.pipeline.fuse_completion(depth, sigma, camera, T_world_cams[ns])
                 self.version += 1
-                self.last_fused_ns = frame.stamp_ns
+                previous_ns, self.last_fused_ns = self.last_fused_ns, frame.stamp_ns
                 self.diagnostics.gauge("map_version", self.version)
                 self.diagnostics.gauge("map_mb", round(self.pipeline.map.memory_bytes() / 1e6))
         except ValueError as exc:
@@ -360,8 +363,11 @@ class OccupancyMapper(Node):
             self.report_not_integrated(frame.stamp_ns, f"no_camera: no completed depth on {', '.join(self.view_namespaces)} "
                                                        f"within camera_timeout ({self.p['camera_timeout']} s) of the scan")
         self.diagnostics.count("scans_fused")
-        if self.last_scan_ns is not None and self.last_scan_ns > frame.stamp_ns:
-            # The next scan came before this one was in the map: fused more than a lidar period after it came.
+        # From its arrival here to the map, against the lidar period (the stamps of this kept scan and
+        # the one fused before it; wall time in 1x replay and live): more than that is late.
+        wait_ms = 1e3 * (time.monotonic() - frame.arrived_s)
+        self.diagnostics.count("scan_wait_ms_total", round(wait_ms))
+        if previous_ns is not None and 0 < frame.stamp_ns - previous_ns < 1e9 and wait_ms > (frame.stamp_ns - previous_ns) / 1e6:
             self.diagnostics.count("scans_fused_late")
         for ns in T_world_cams:
             self.count_view(ns, frame.views[ns][0])
