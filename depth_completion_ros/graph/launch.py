@@ -32,8 +32,8 @@ NICENESS = {"depth_completion": 10}
 # (444 -> 473 MB). Not the completion node: its network's buffers would then be faulted in afresh
 # every frame (a third more time offline). Realtime only, like NICENESS: in lockstep the page faults
 # cost throughput (0.80x of `dcr map` without, 0.71-0.73x with). The player too, whose buffers are
-# the bag's messages, up to a few MB each: without it, it crept from 187 to 217 MB (+16 %) in 10 min of
-# looped 1x replay. The environment wins.
+# the bag's messages, up to a few MB each: in 10 min of looped 1x replay it crept +16 % without (an
+# earlier run: +1.5 %) and +8.3 % with it, for about 0.03 of a core. The environment wins.
 MALLOC_SETTINGS = {"MALLOC_MMAP_THRESHOLD_": "1048576", "MALLOC_ARENA_MAX": "2"}
 NODE_ENVIRONMENT = {name: MALLOC_SETTINGS for name in ("bag_player", "occupancy_mapper", "rrt_star_planner")}
 NODES = ("bag_player", "lidar_camera_sync", "depth_completion", "occupancy_mapper", "rrt_star_planner")
