@@ -4,12 +4,13 @@ Pairs `<ns>/image_sync` with `<ns>/sparse_depth` by exact stamp and completes th
 (the bundled `default` unless `model` names a checkpoint) or a baseline (`linear`, `ipbasic`),
 publishing `<ns>/depth` and `<ns>/depth_uncertainty` (32FC1, metres; sigma) as the map fuses them
 (pipeline.completion_for_map, as `dcr map` does): the lidar's own returns kept as measured with the
-sensor's sigma, and, unless `fuse_untrusted`, sigma infinite where the completion is not trusted (pixels the lidar does not bracket, pixels on depth edges), so the map
-rejects them. Each camera holds only its newest pair (`pending_per_camera` of them in lockstep), and
-the cameras are served one frame at a time, in turn (msgs.sync.NewestRoundRobin): when pairs come
-faster than the network completes them, the older ones are dropped and counted, no queue grows, no
-camera starves, and every view leaves one network step after it was taken up (a batch of all the
-cameras would hold each back for the others, for about 5 % more frames a second on a CPU).
+sensor's sigma, and, unless `fuse_untrusted`, sigma infinite where the completion is not trusted
+(pixels the lidar does not bracket, pixels on depth edges), so the map rejects them. Each camera
+holds only its newest pair (`pending_per_camera` of them in lockstep), and the cameras are served
+one frame at a time, in turn (msgs.sync.NewestRoundRobin): when pairs come faster than the network
+completes them, the older ones are dropped and counted, no queue grows, no camera starves, and every
+view leaves one network step after it was taken up (a batch of all the cameras would hold each back
+for the others, for about 5 % more frames a second on a CPU).
 """
 
 from __future__ import annotations
