@@ -163,7 +163,7 @@ def use_inference_threads(threads: int = 0) -> int:
     """Set the CPU threads torch (and so every runtime, see runtimes.py) completes depth on, for this
     process: `threads`, or with 0 half of this computer's cores (at least one), leaving the rest to the
     map. On 2 cores one thread completes FastDepth* at 848x480 as fast as two (68-69 against 66-76 ms
-    a frame) and the graph in lockstep ran at 1.30x `dcr map` instead of 0.82x. `dcr map` and the
+    a frame) and the graph in lockstep ran at 1.17-1.34x `dcr map` instead of 0.82-0.89x. `dcr map` and the
     completion node follow the same rule, so both measure and pick the same runtime and the graph
     in lockstep builds `dcr map`'s map. Returns the thread count."""
     if threads < 0:

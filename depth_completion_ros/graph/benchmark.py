@@ -101,6 +101,7 @@ def lockstep(args) -> dict:
     graph_fps = (len(stamps) - 1) / graph_s
     busy = {name: values.get("busy_s", 0.0) for name, values in diagnostics.items()}
     cpu = {name: values.get("cpu_s", 0.0) for name, values in diagnostics.items()}
+    mapper = diagnostics.get("occupancy_mapper", {})
     core_nodes = ("lidar_camera_sync", "depth_completion", "occupancy_mapper")
     core_s = sum(busy.get(n, 0.0) for n in core_nodes)
     core_cpu_s = sum(cpu.get(n, 0.0) for n in core_nodes)
@@ -119,8 +120,8 @@ def lockstep(args) -> dict:
         # Lockstep completes and fuses every view, as dcr map does: these say the graph did (as of the
         # mapper's last diagnostics before it stopped, which can miss its last scan or two).
         "offline_camera_frames": offline["camera_frames"],
-        "mapper_scans_fused": diagnostics.get("occupancy_mapper", {}).get("scans_fused", 0),
-        "mapper_views_fused": diagnostics.get("occupancy_mapper", {}).get("views_fused", 0),
+        "mapper_scans_fused": mapper.get("scans_fused", 0),
+        "mapper_views_fused": mapper.get("views_fused", 0),
         "completion_dropped": diagnostics.get("depth_completion", {}).get("dropped", 0),
     }
 

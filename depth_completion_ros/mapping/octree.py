@@ -381,7 +381,7 @@ class OccupancyMap:
         state in a fraction of the leaves. It is what planners and the mapper's map_voxels take."""
         return self._walk_leaves(fill=True, merge_free=merge_free)
 
-    def leaf_records(self, merge_free: bool = True) -> np.ndarray:
+    def leaf_records(self, merge_free: bool = False) -> np.ndarray:
         """leaves() as one float32 array, a row per leaf: centre x, y, z, edge length, log-odds, the layout
         of a map_voxels point (msgs.map_voxels), written by the walk itself: publishing a map of millions
         of leaves then converts and interleaves no column (float32 centres are within 4e-6 m of the

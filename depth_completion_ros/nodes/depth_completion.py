@@ -107,7 +107,8 @@ class DepthCompletion(Node):
             while self.running:
                 taken = self.newest.pop()
                 if taken is not None:
-                    self.last_completed_ns[taken[0]] = taken[1][0]
+                    ns, (stamp, *_) = taken
+                    self.last_completed_ns[ns] = stamp
                     return taken
                 self.condition.wait(timeout=0.05)
         return None

@@ -359,8 +359,7 @@ class SafeSpace:
     def _keep_only(self, stored: np.ndarray, keep_x: np.ndarray, keep_y: np.ndarray, keep_z: np.ndarray):
         """stored (a value per stored cell) &= whether the cell's coordinate is kept on every axis (one bool
         array per axis of the block grid), in place. Only blocks with a cell not kept are touched: for
-        the padding, the shell of blocks on the grid's faces (a tenth of a 55 s map's checker build
-        went into masking every cell)."""
+        the padding, the shell of blocks on the grid's faces, not every stored cell."""
         offsets = np.arange(BLOCK)
         per_axis = [keep[self.block_keys[:, axis, None] * BLOCK + offsets]
                     for axis, keep in enumerate((keep_x, keep_y, keep_z))]  # (stored blocks, BLOCK) each
