@@ -125,6 +125,21 @@ def ground_plane_frame(h=120, w=200, ring_gap=16):
     return image, sparse
 
 
+def test_the_one_pass_output_transform_matches_torch_and_the_calibration():
+    """DepthCompleter finishes in numba: the network's torch finish, exp(log_var / 2) and
+    SigmaCalibration.apply, to float32 rounding."""
+    completer = DepthCompleter("default", device="cpu", precision="float32", backend="torch")
+    image, sparse = ground_plane_frame()
+    depth, sigma = completer.complete(image, sparse)
+    with torch.no_grad():
+        ref_depth, ref_var = completer.net(torch.from_numpy(image)[None, None], torch.from_numpy(sparse)[None, None])
+    ref_depth = ref_depth[0, 0].numpy()
+    np.testing.assert_allclose(depth, ref_depth, rtol=1e-5)
+    np.testing.assert_allclose(sigma, completer.calibration.apply(ref_depth, np.exp(0.5 * ref_var[0, 0].numpy())), rtol=1e-4)
+    raw = DepthCompleter("default", device="cpu", precision="float32", backend="torch", calibrated=False)
+    np.testing.assert_allclose(raw.complete(image, sparse)[1], np.exp(0.5 * ref_var[0, 0].numpy()), rtol=1e-5)
+
+
 def test_bfloat16_inference_agrees_with_float32():
     image, sparse = ground_plane_frame()
     depth32, sigma32 = DepthCompleter("default", device="cpu", precision="float32").complete(image, sparse)

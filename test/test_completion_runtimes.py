@@ -148,3 +148,20 @@ def test_an_int8_twin_is_found_checked_against_its_weights_and_measured_by_auto(
         assert "unreadable" in caplog.text
     with pytest.raises(ValueError, match="int8 twin"):
         DepthCompleter(other, device="cpu", precision="int8", int8_model=path)
+
+
+def test_the_bundled_int8_twin_passes_the_accuracy_check_on_bench_nets_scene():
+    """bench-net judges int8 on a scene frame; on uniform noise the twin fails a check it passes on
+    real frames, and auto would time float32 where a node runs int8."""
+    from depth_completion_ros.completion.benchmark import scene_frame
+    from depth_completion_ros.completion.inference import int8_path, resolve_checkpoint
+
+    image, sparse = scene_frame(240, 424)
+    assert 14 <= np.count_nonzero((sparse > 0).any(axis=1)) <= 16 and sparse.max() <= 60
+    net = DepthCompleter("default", device="cpu", precision="float32", backend="torch", calibrated=False).net
+    s = torch.tensor(sparse)[None, None]
+    x, d = net.prepare(torch.tensor(image)[None, None], s)
+    twin = runtimes.OpenVinoLogits(int8_path(resolve_checkpoint("default")), "float32", 1, tuple(x.shape[-2:]))
+    reference = runtimes.TorchLogits(net, torch.device("cpu"), torch.float32)(x, d)
+    depth_change, sigma_change = runtimes.agreement(net.finish(*twin(x, d), s), net.finish(*reference, s))
+    assert depth_change <= runtimes.DEPTH_TOLERANCE and sigma_change <= runtimes.SIGMA_TOLERANCE

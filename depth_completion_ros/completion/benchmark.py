@@ -7,7 +7,13 @@ call (array conversion, the lidar prior, the network, sigma) at the runtime a no
 peer in the same run; the network alone is timed too. FastDepth* is the bundled default model with
 its int8 twin, as a node runs it (auto takes int8 only where it passes the accuracy check); S2D
 and U-S2D have random weights, which run as fast as trained ones, and an int8 twin quantized on
-random frames for the timing.
+shifted copies of the timed frame.
+
+The timed frame is a scene, not noise: `auto` takes a runtime only where it matches float32 on the
+first frame, and int8, its activation ranges calibrated on real frames, is judged on what it was
+calibrated for. On uniform noise the bundled model's int8 twin moved depth 1.2 % (the check allows
+0.5 %), so `auto` ran float32 on the 2-core AMD EPYC, where on training frames it moves depth
+0.02 % and sigma 0.7-1.7 %, and on this scene 0.02 % and 0.8 %.
 """
 
 from __future__ import annotations
@@ -27,6 +33,25 @@ def _status_kb(field: str) -> int:
             if line.startswith(field + ":"):
                 return int(line.split()[1])
     raise ValueError(f"/proc/self/status has no {field}")
+
+
+def scene_frame(height: int, width: int) -> tuple[np.ndarray, np.ndarray]:
+    """A grey image and its sparse depth as a camera sees a street: a ground plane 1 m below the
+    camera and a wall 4-23 m away, textured, with 16 lidar rings from 15 % of the height above the
+    horizon to the bottom row, every second column, up to 60 m."""
+    v, u = np.mgrid[0:height, 0:width].astype(np.float32)
+    horizon = 0.5 * height
+    with np.errstate(divide="ignore"):
+        ground = np.where(v > horizon + 1, 0.5 * width / (v - horizon), np.inf)
+    wall = 12.0 + 8.0 * np.sin(2 * np.pi * u / width) + 3.0 * (u > 0.6 * width)
+    depth = np.minimum(ground, wall).astype(np.float32)
+    texture = 0.5 + 0.25 * np.sin(u / 7.0) * np.sin(v / 5.0)
+    image = np.clip(255 * texture * np.clip(8.0 / depth, 0.2, 1.0) + 30, 0, 255).astype(np.uint8)
+    sparse = np.zeros_like(depth)
+    rows = np.linspace(horizon - 0.15 * height, height - 1, 16).round().astype(int)
+    sparse[rows, ::2] = depth[rows, ::2]
+    sparse[sparse > 60] = 0
+    return image, sparse
 
 
 def _time_frames(completer, image, sparse, warmup: int, repeats: int) -> float:
@@ -67,9 +92,7 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
     from .networks import build_network
     from .runtimes import candidates, quantize_int8
 
-    rng = np.random.default_rng(0)
-    image = rng.integers(0, 256, (height, width), dtype=np.uint8)
-    sparse = np.where(rng.random((height, width)) < 0.02, rng.uniform(1, 60, (height, width)), 0).astype(np.float32)
+    image, sparse = scene_frame(height, width)
     torch.manual_seed(0)
     rss_before = _status_kb("VmRSS")
     with open("/proc/self/clear_refs", "w") as f:

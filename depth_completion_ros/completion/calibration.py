@@ -35,29 +35,34 @@ def band_index(depth: np.ndarray, edges=BAND_EDGES_M) -> np.ndarray:
     return np.clip(np.searchsorted(np.asarray(edges[1:-1]), depth, side="right"), 0, len(edges) - 2)
 
 
+@njit(cache=True, nogil=True, inline="always")
+def calibrated_log_sigma(depth, log_sigma, inner_edges, log_x, log_ratio, counts):
+    """log calibrated sigma of one pixel (SigmaCalibration.tables): its band's log(calibrated /
+    predicted) interpolated in log sigma, flat beyond the end knots."""
+    band = 0
+    if depth != depth:  # NaN: the last band, as np.searchsorted places it
+        band = len(inner_edges)
+    while band < len(inner_edges) and depth >= inner_edges[band]:
+        band += 1
+    n = counts[band]
+    x, r = log_x[band], log_ratio[band]
+    if log_sigma <= x[0]:
+        return log_sigma + r[0]
+    if log_sigma >= x[n - 1]:
+        return log_sigma + r[n - 1]
+    j = 1
+    while x[j] < log_sigma:
+        j += 1
+    return log_sigma + r[j - 1] + (r[j] - r[j - 1]) * (log_sigma - x[j - 1]) / (x[j] - x[j - 1])
+
+
 @njit(cache=True, nogil=True, parallel=True)
 def _apply(depth, sigma, inner_edges, log_x, log_ratio, counts, out):
     """SigmaCalibration.apply per pixel (one pass on every core; numpy's masks per band and float64
     interpolation took 13 ms of a 62 ms completion step at 848x480)."""
     for i in prange(len(depth)):
-        band = 0
-        if depth[i] != depth[i]:  # NaN: the last band, as np.searchsorted places it
-            band = len(inner_edges)
-        while band < len(inner_edges) and depth[i] >= inner_edges[band]:
-            band += 1
-        s = np.log(max(np.float64(sigma[i]), 1e-6))
-        n = counts[band]
-        x, r = log_x[band], log_ratio[band]
-        if s <= x[0]:
-            ratio = r[0]
-        elif s >= x[n - 1]:
-            ratio = r[n - 1]
-        else:
-            j = 1
-            while x[j] < s:
-                j += 1
-            ratio = r[j - 1] + (r[j] - r[j - 1]) * (s - x[j - 1]) / (x[j] - x[j - 1])
-        out[i] = np.exp(s + ratio)
+        out[i] = np.exp(calibrated_log_sigma(depth[i], np.log(max(np.float64(sigma[i]), 1e-6)),
+                                             inner_edges, log_x, log_ratio, counts))
 
 
 @dataclass(frozen=True)
@@ -89,17 +94,21 @@ class SigmaCalibration:
         sigma = np.ascontiguousarray(sigma, dtype=np.float32)
         if depth.shape != sigma.shape:
             raise ValueError(f"depth and sigma differ in shape: {depth.shape} and {sigma.shape}")
+        out = np.empty_like(sigma)
+        _apply(depth.reshape(-1), sigma.reshape(-1), *self.tables(), out.reshape(-1))
+        return out
+
+    def tables(self) -> tuple:
+        """(inner band edges, log knots, log(calibrated / predicted) at them, knots per band) as the
+        numba kernels take them; a band's unused knots lie beyond all."""
         knots = max(len(x) for x in self.sigma_knots)
-        log_x = np.full((len(self.sigma_knots), knots), np.inf)  # padded: a band's unused knots lie beyond all
+        log_x = np.full((len(self.sigma_knots), knots), np.inf)
         log_ratio = np.zeros_like(log_x)
         for b, (x, y) in enumerate(zip(self.sigma_knots, self.calibrated_knots)):
             log_x[b, :len(x)] = np.log(x)
             log_ratio[b, :len(x)] = np.log(y) - np.log(x)
         counts = np.array([len(x) for x in self.sigma_knots], np.int64)
-        out = np.empty_like(sigma)
-        _apply(depth.reshape(-1), sigma.reshape(-1), np.asarray(self.band_edges[1:-1], np.float64), log_x, log_ratio,
-               counts, out.reshape(-1))
-        return out
+        return np.asarray(self.band_edges[1:-1], np.float64), log_x, log_ratio, counts
 
     def to_dict(self) -> dict:
         return {k: (list(map(list, v)) if k.endswith("knots") else list(v) if k == "band_edges" else v)

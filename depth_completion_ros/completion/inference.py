@@ -8,15 +8,16 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from numba import njit, prange
 from torch import nn
 from torch.nn.utils.fusion import fuse_conv_bn_eval
 
 from .baselines import IPBasic, LinearInterpolation
-from .calibration import SigmaCalibration
+from .calibration import SigmaCalibration, calibrated_log_sigma
 from .checkpoint import load_network
 from .inputs import check_frame
-from .networks import CompletionNet
-from .prefill import RingPrior
+from .networks import LOG_DEPTH_RANGE, LOG_VAR_RANGE, CompletionNet
+from .prefill import RingPrior, prior_array
 from .runtimes import BACKENDS, Candidate, RuntimeFactory, TorchLogits, candidates, choose, int8_twin, native_bfloat16
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
@@ -39,6 +40,8 @@ def select_device(device: str = "auto") -> torch.device:
     return torch.device(device)
 
 
+# The tables of SigmaCalibration for an uncalibrated completer (never read).
+NO_CALIBRATION = (np.zeros(0), np.zeros((1, 1)), np.zeros((1, 1)), np.ones(1, np.int64))
 PRECISIONS = ("auto", "float32", "bfloat16", "int8")
 
 
@@ -73,6 +76,28 @@ def fold_batchnorm(model: nn.Module) -> nn.Module:
     return model
 
 
+@njit(cache=True, nogil=True, parallel=True)
+def _finish(depth_logit, log_var, prior, depth_scale, calibrated, inner_edges, log_x, log_ratio, counts,
+            depth_out, sigma_out):
+    """CompletionNet.finish, sigma = exp(log_var / 2) and the sigma calibration in one pass over the
+    pixels (B x H x W): in torch and numpy they took about 20 ms a frame at 848x480 on a 2-core AMD
+    EPYC. exp(clamp(logit + log(prior / scale))) is computed as clamp(exp(logit) prior), one exp a pixel."""
+    low = depth_scale * np.exp(np.float32(LOG_DEPTH_RANGE[0]))
+    high = depth_scale * np.exp(np.float32(LOG_DEPTH_RANGE[1]))
+    n_images, h, w = prior.shape
+    for job in prange(n_images * h):
+        b, r = job // h, job % h
+        for c in range(w):
+            p = prior[b, r, c]
+            depth = np.exp(depth_logit[b, r, c]) * (max(p, np.float32(1e-3)) if p > 0 else depth_scale)
+            depth = min(max(depth, low), high)
+            log_sigma = 0.5 * min(max(log_var[b, r, c], np.float32(LOG_VAR_RANGE[0])), np.float32(LOG_VAR_RANGE[1]))
+            if calibrated:
+                log_sigma = calibrated_log_sigma(depth, np.float64(log_sigma), inner_edges, log_x, log_ratio, counts)
+            depth_out[b, r, c] = depth
+            sigma_out[b, r, c] = np.exp(log_sigma)
+
+
 class DepthCompleter:
     """A network ready for inference: BatchNorm folded, inference mode, its convolutional part on a
     deployment runtime (see runtimes.py).
@@ -103,6 +128,7 @@ class DepthCompleter:
                     self.calibration = SigmaCalibration.from_dict(ckpt["sigma_calibration"])
                 except ValueError as exc:
                     raise ValueError(f"checkpoint {path}: {exc}") from exc
+        self.sigma_tables = NO_CALIBRATION if self.calibration is None else self.calibration.tables()
         if backend not in ("auto", *BACKENDS):
             raise ValueError(f"unknown backend {backend!r}; choose auto or one of {', '.join(BACKENDS)}")
         self.arch = net.arch
@@ -141,16 +167,17 @@ class DepthCompleter:
         frames = [check_frame(image, sparse) for image, sparse in zip(images, sparses)]
         if len({image.shape for image, _ in frames}) > 1:
             return [self.complete_batch([image], [sparse])[0] for image, sparse in frames]
+        # Copies, so read-only (e.g. from ROS message buffers) or flipped arrays are fine.
+        images, sparse = np.stack([image for image, _ in frames]), np.stack([sparse for _, sparse in frames])
         with torch.inference_mode():
-            # Copies, so read-only (e.g. from ROS message buffers) or flipped arrays are fine.
-            x = torch.tensor(np.stack([image for image, _ in frames]), device=self.device)[:, None]
-            d = torch.tensor(np.stack([sparse for _, sparse in frames]), device=self.device)[:, None]
+            x = torch.from_numpy(images).to(self.device)[:, None]
+            d = torch.from_numpy(sparse).to(self.device)[:, None]
             _, runner = self.runtime(x, d)
-            depth, log_var = self.net.finish(*runner(*self.net.prepare(x, d)), d)
-            sigma = torch.exp(0.5 * log_var)
-        depth, sigma = depth[:, 0].float().cpu().numpy(), sigma[:, 0].float().cpu().numpy()
-        if self.calibration is not None:
-            sigma = self.calibration.apply(depth, sigma)
+            logits = self.net.input_size_logits(*runner(*self.net.prepare(x, d)), *sparse.shape[-2:])
+            depth_logit, log_var = (np.ascontiguousarray(t[:, 0].cpu().numpy()) for t in logits)
+        depth, sigma = np.empty_like(sparse), np.empty_like(sparse)
+        _finish(depth_logit, log_var, prior_array(sparse), np.float32(self.net.depth_scale), self.calibration is not None,
+                *self.sigma_tables, depth, sigma)
         return list(zip(depth, sigma))
 
     @property

@@ -88,17 +88,21 @@ class CompletionNet(nn.Module):
 
     def finish(self, depth_logit: torch.Tensor, log_var: torch.Tensor, sparse: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """Depth (m) and log sigma^2 at the input size: the logits relative to the lidar ring prior."""
-        h, w = sparse.shape[-2:]
-        # float() undoes a lower-precision autocast: the prior, exp() and the outputs stay float32.
+        depth_logit, log_var = self.input_size_logits(depth_logit, log_var, *sparse.shape[-2:])
+        prior = lidar_prior(sparse.float())
+        base = torch.where(prior > 0, torch.log(prior.clamp(min=1e-3) / self.depth_scale), torch.zeros_like(prior))
+        depth_out = self.depth_scale * torch.exp((depth_logit + base).clamp(*LOG_DEPTH_RANGE))
+        return depth_out, log_var.clamp(*LOG_VAR_RANGE)
+
+    def input_size_logits(self, depth_logit: torch.Tensor, log_var: torch.Tensor, h: int, w: int):
+        """The logits upsampled to the padded size if the network ends below it, cropped to h x w, in
+        float32 (undoing a lower-precision autocast: the prior, exp() and the outputs stay float32)."""
         depth_logit, log_var = depth_logit.float(), log_var.float()
         size = (h + -h % self.stride, w + -w % self.stride)
         if depth_logit.shape[-2:] != size:
             depth_logit = F.interpolate(depth_logit, size=size, mode="bilinear", align_corners=False)
             log_var = F.interpolate(log_var, size=size, mode="bilinear", align_corners=False)
-        prior = lidar_prior(sparse.float())
-        base = torch.where(prior > 0, torch.log(prior.clamp(min=1e-3) / self.depth_scale), torch.zeros_like(prior))
-        depth_out = self.depth_scale * torch.exp((depth_logit[..., :h, :w] + base).clamp(*LOG_DEPTH_RANGE))
-        return depth_out, log_var[..., :h, :w].clamp(*LOG_VAR_RANGE)
+        return depth_logit[..., :h, :w], log_var[..., :h, :w]
 
 
 # ---------------------------------------------------------------- ResNet-18 encoder (S2D, U-S2D)

@@ -69,10 +69,16 @@ def lidar_prior(sparse: torch.Tensor, ring_gap_px: int = 5, min_depth: float = 0
     wins). Computed on the CPU in numba (a few ms a frame, where torch's gathers took tens)."""
     if sparse.dim() != 4 or sparse.shape[1] != 1:
         raise ValueError(f"sparse depth must be B x 1 x H x W, got {tuple(sparse.shape)}")
-    values = np.ascontiguousarray(sparse.detach().float().cpu().numpy()[:, 0])
+    out = prior_array(sparse.detach().float().cpu().numpy()[:, 0], ring_gap_px, min_depth)
+    return torch.from_numpy(out)[:, None].to(sparse.device)
+
+
+def prior_array(sparse: np.ndarray, ring_gap_px: int = 5, min_depth: float = 0.3) -> np.ndarray:
+    """lidar_prior on a B x H x W float32 array."""
+    values = np.ascontiguousarray(sparse, dtype=np.float32)
     out = np.empty_like(values)
     _prior(values, int(ring_gap_px), float(min_depth), out)
-    return torch.from_numpy(out)[:, None].to(sparse.device)
+    return out
 
 
 class RingPrior(ImageByImage):
