@@ -75,7 +75,7 @@ class CompletionNet(nn.Module):
 
     def prepare(self, image: torch.Tensor, sparse: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """The logits' inputs: normalised and padded to the stride (a deployment runtime runs `logits`
-        on them; this and `finish` stay in torch)."""
+        on them; this stays in torch, and inference finishes in numba, see inference._finish)."""
         if image.dim() != 4 or image.shape[1] != 1 or sparse.shape != image.shape:
             raise ValueError(
                 f"expected image and sparse of shape B x 1 x H x W, got {tuple(image.shape)} and {tuple(sparse.shape)}"

@@ -3,8 +3,8 @@
 PyTorch eager trains the networks; robots deploy them on a runtime: the logits are exported to ONNX
 once per model and input size and run by ONNX Runtime or OpenVINO (float32, bfloat16 on CPUs with
 AMX / AVX512-BF16, or int8 where the model has a quantized twin: `quantize_int8`, NNCF post-training
-quantization), while the cheap input normalisation and output transform stay in torch and the lidar
-ring prior runs in numba. `choose` measures the candidates on the first frame of a size, keeps the
+quantization), while the cheap input normalisation stays in torch and the lidar ring prior and the
+output transform run in numba (`inference._finish`). `choose` measures the candidates on the first frame of a size, keeps the
 fastest whose output matches torch float32 within the accuracy check, and caches that choice (keyed
 by CPU, threads, size, model and runtime versions) with the exported and compiled models on disk.
 """
