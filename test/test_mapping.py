@@ -121,24 +121,53 @@ class DenseGrid:
 
 # ---------------------------------------------------------------------------------------- tests
 @pytest.mark.parametrize("lidar", ["os1-64", "hdl-64e"])
-def test_ring_lookup_entry_or_the_next_is_the_row_a_binary_search_finds(lidar):
-    """The integration finds a cell's lidar row as its lookup bin's entry plus one compare; that
-    holds only if the true row is the entry or the next, checked here on random sines and on
-    every row edge and its floating-point neighbours (HDL-64E's rows are of two widths)."""
-    from depth_completion_ros.mapping.kernels import ring_lookup
+@pytest.mark.parametrize("keep_every", [1, 4])
+def test_a_blocks_listed_cells_are_those_whose_centre_lies_in_a_row_with_rays(lidar, keep_every):
+    """The cells update_blocks lists for a block, with their row, column and range, against a
+    float64 search of every cell centre (DenseGrid's): the same cells and pixels but for centres
+    within float32 rounding of a row edge or the polynomial atan's error of a column edge. Blocks
+    of every scale at random places and a tilted lidar (HDL-64E's rows are of two widths)."""
+    from depth_completion_ros.mapping import kernels
     from depth_completion_ros.sensors import LIDARS
 
-    el = LIDARS[lidar].elevations
-    half = 0.5 * LIDARS[lidar].vertical_resolution
-    edges = np.sin(np.concatenate([[el[0] + half[0]], 0.5 * (el[:-1] + el[1:]), [el[-1] - half[-1]]]))
-    lut, per_sine = ring_lookup(edges)
-    s = np.random.default_rng(0).uniform(edges[-1], edges[0], 200_000)
-    s = np.concatenate([s, edges, np.nextafter(edges, np.inf), np.nextafter(edges, -np.inf)])
-    s = s[(s <= edges[0]) & (s >= edges[-1])]
-    truth = np.minimum(np.searchsorted(-edges[1:], -s, side="left"), len(edges) - 2)  # first lower edge <= s
-    entry = lut[np.minimum(((edges[0] - s) * per_sine).astype(np.int64), len(lut) - 1)]
-    assert set(np.unique(truth - entry)) <= {0, 1}
-    assert np.mean(truth == entry) > 0.5
+    sensor = LIDARS[lidar]
+    el = sensor.elevations
+    half = 0.5 * sensor.vertical_resolution
+    edges = np.concatenate([[el[0] + half[0]], 0.5 * (el[:-1] + el[1:]), [el[-1] - half[-1]]])
+    row_rays = beam_mask(np.arange(sensor.rings), keep_every).astype(np.uint8)
+    sp = np.array([sensor.columns, sensor.rings, 0.0, edges[0], edges[-1]])
+    R = Rotation.from_euler("xyz", [4, -3, 50], degrees=True).as_matrix()
+    rot = tuple(R.reshape(-1))
+    offsets = kernels._cell_offsets(rot, RES)
+    bands = kernels._ray_bands(row_rays, np.sin(edges))
+    picked = np.empty_like(bands)
+    scratch = np.empty((4, 512), np.float32)
+    cells, pixels, ranges = np.empty(512, np.int64), np.empty(512, np.int64), np.empty(512)
+    rng = np.random.default_rng(1)
+    listed = expected = same = 0
+    for _ in range(400):
+        s = int(rng.integers(0, 4))
+        origin = rng.uniform(-1, 1, 3) * rng.choice([1.0, 8.0, 30.0])
+        origin[2] *= 0.2
+        n = kernels._bands_in_view(bands, picked, s, tuple(origin), rot, (1 << s) * RES)
+        count = kernels._spherical_cells(offsets[s], tuple(origin), sp, picked, n, scratch, cells, pixels, ranges) \
+            if n else 0
+        idx = np.arange((8 >> s) ** 3)
+        ijk = np.stack([idx % (8 >> s), (idx // (8 >> s)) % (8 >> s), idx // (8 >> s) ** 2], 1)
+        p = origin + (1 << s) * RES * ijk @ R.T
+        r = np.linalg.norm(p, axis=1)
+        row = np.searchsorted(-edges, -np.arcsin(p[:, 2] / r)) - 1
+        col = np.floor((np.pi - np.arctan2(p[:, 1], p[:, 0])) / (2 * np.pi) * sensor.columns).astype(int) % sensor.columns
+        inside = (row >= 0) & (row < sensor.rings)
+        truth = set(idx[inside & (row_rays[np.clip(row, 0, sensor.rings - 1)] != 0)])
+        got = dict(zip(cells[:count], pixels[:count]))
+        listed += len(got)
+        expected += len(truth)
+        same += sum(got.get(c) == row[c] * sensor.columns + col[c] for c in truth)
+        assert np.allclose(ranges[:count], r[cells[:count]], rtol=1e-6)
+    assert expected > 5_000, expected
+    assert abs(listed - expected) <= 1e-4 * expected
+    assert same >= 0.99 * expected, (same, expected)
 
 
 def test_sensor_model_breakpoints():

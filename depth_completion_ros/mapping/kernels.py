@@ -40,7 +40,7 @@ import math
 import numpy as np
 from numba import njit
 
-from .sensor_model import inverse_sensor_model
+from .sensor_model import ramp_slope, sloped_sensor_model
 
 ROOT_SCALE = 10  # a root cube is 2^10 voxels a side (66.6 m at 0.065 m); roots tile the world
 BLOCK_SCALE = 3  # 8^3 voxel blocks
@@ -128,36 +128,21 @@ def _ring_of(sin_edges, s):
     return lo
 
 
-def ring_lookup(sin_edges: np.ndarray) -> tuple[np.ndarray, float]:
-    """For equal bins of sin(elevation), each at most a quarter of the narrowest row, the row of
-    the bin above each one (safe from rounding), and the bins per unit sine. A point's row is then
-    its bin's entry or the next one (what _ring_of finds), decided without a branch."""
-    edges = np.asarray(sin_edges, np.float64)
-    span = edges[0] - edges[-1]
-    bins = int(math.ceil(4.0 * span / np.min(-np.diff(edges)))) + 1
-    tops = edges[0] - span * (np.arange(bins) - 1.0) / bins
-    rows = np.searchsorted(-edges[1:], -tops, side="left").clip(0, len(edges) - 2)
-    return rows.astype(np.int64), bins / span
-
-
 @njit(cache=True, nogil=True, inline="always")
 def _azimuth_turns(x, y):
-    """(pi - atan2(y, x)) / (2 pi) in [0, 1]: a polynomial atan (error < 2e-5 rad), 3x faster than libm."""
+    """(pi - atan2(y, x)) / (2 pi) in [0, 1] in float32: a polynomial atan (error < 2e-5 rad), 3x
+    faster than libm, in selects with no branch so that a loop of them vectorises."""
     ax = abs(x)
     ay = abs(y)
     big = max(ax, ay)
-    if big == 0.0:
-        return 0.5
-    t = min(ax, ay) / big
+    t = min(ax, ay) / (big if big > 0.0 else np.float32(1.0))
     t2 = t * t
-    a = t * (0.99986600 + t2 * (-0.33029950 + t2 * (0.18014100 + t2 * (-0.08513300 + t2 * 0.02083510))))
-    if ay > ax:
-        a = 0.5 * math.pi - a
-    if x < 0.0:
-        a = math.pi - a
-    if y < 0.0:
-        a = -a
-    return (math.pi - a) * (0.5 / math.pi)
+    a = t * (np.float32(0.99986600) + t2 * (np.float32(-0.33029950) + t2 * (np.float32(0.18014100) + t2 * (
+        np.float32(-0.08513300) + t2 * np.float32(0.02083510)))))
+    a = np.float32(0.5 * math.pi) - a if ay > ax else a
+    a = np.float32(math.pi) - a if x < 0.0 else a
+    a = -a if y < 0.0 else a
+    return (np.float32(math.pi) - a) * np.float32(0.5 / math.pi)
 
 
 @njit(cache=True, nogil=True)
@@ -397,7 +382,7 @@ def _free_subtree(node_child, node_mean, node_weight, block_offset, block_scale,
 
 @njit(cache=True, nogil=True)
 def carve(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight, counts,
-          roots, root_corners, kind, sp, sin_edges, T_sw, resolution, meas, sigma, tau, fp, bp, offsets,
+          roots, root_corners, kind, sp, sin_edges, T_sw, resolution, fp, bp, offsets,
           l_min, cap):
     """Phase 1 of an integration: free what is wholly in front, split, allocate and list near-surface blocks.
 
@@ -517,25 +502,30 @@ def carve(node_child, node_mean, node_weight, block_offset, block_scale, cell_me
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean, cell_weight,
-                  kind, sp, sin_edges, ring_lut, T_sw, resolution, meas, sigma, tau, l_min, cap, row_rays):
+                  kind, sp, sin_edges, T_sw, resolution, rays, l_min, cap, row_rays):
     """Phase 2: the inverse sensor model at the centre of every cell of blocks jobs[lo:hi].
 
     sp = [width, height, pixel angle, fx, fy, cx, cy] for a pinhole or [width, height, pixel
-    angle, top, bottom elevation, ring_lookup bins per unit sine] for a spherical lidar, whose
-    rows are bounded by sin_edges (descending) and found through ring_lut. row_rays[r] is 0 for a
-    row without a ray (a dropped lidar ring).
+    angle, top, bottom elevation] for a spherical lidar, whose rows are bounded by sin_edges
+    (descending). row_rays[r] is 0 for a row without a ray (a dropped lidar ring). rays is
+    pixel_rays() of the image.
 
-    Each block goes in passes with no data-dependent branch, the first ones vectorised: the cell
-    centres are projected, the cells whose pixel casts a ray are listed, and only those are
-    updated. A 16-beam scan stored as 64 rings lists one cell in four. (numpy's error model: a
-    cell at the sensor's centre divides to NaN and is not listed.) Returns how many cells a ray
-    updated.
+    Each block goes in passes, the first ones vectorised in float32: every cell centre is
+    projected, the cells whose pixel casts a ray are listed, and only those are updated. A 16-beam
+    scan stored as 64 rings lists one cell in four, and a block is tested only against the rows
+    its cells can reach. Cell centres are offsets from the block's first (the same for every
+    block of a scale, in the sensor's frame). Returns how many cells a ray updated.
     """
     rot = (T_sw[0, 0], T_sw[0, 1], T_sw[0, 2], T_sw[1, 0], T_sw[1, 1], T_sw[1, 2], T_sw[2, 0], T_sw[2, 1],
            T_sw[2, 2])
-    scratch = np.empty((3, 512))
+    scratch = np.empty((4, 512), np.float32)
     cells = np.empty(512, np.int64)
     pixels = np.empty(512, np.int64)
+    ranges = np.empty(512)
+    bands = _ray_bands(row_rays, sin_edges) if kind == SPHERICAL else np.empty((0, 3))
+    picked = np.empty_like(bands)
+    cell_offsets = _cell_offsets(rot, resolution)
+    inverse_counts = 1.0 / np.arange(1.0, 257.0)
     updated = 0
     for j in range(lo, hi):
         b = jobs[j]
@@ -548,99 +538,173 @@ def update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean
                   T_sw[2, 0] * wx + T_sw[2, 1] * wy + T_sw[2, 2] * wz + T_sw[2, 3])
         step = (1 << s) * resolution
         if kind == PINHOLE:
-            count = _pinhole_cells(s, origin, rot, step, sp, row_rays, scratch, cells, pixels)
+            count = _pinhole_cells(cell_offsets[s], origin, sp, row_rays, scratch, cells, pixels, ranges)
         else:
-            count = _spherical_cells(s, origin, rot, step, sp, sin_edges, ring_lut, row_rays, scratch, cells, pixels)
+            n_picked = _bands_in_view(bands, picked, s, origin, rot, step)
+            if n_picked == 0:
+                continue
+            count = _spherical_cells(cell_offsets[s], origin, sp, picked, n_picked, scratch, cells, pixels, ranges)
         off = block_offset[b]
-        ranges = scratch[0]
         for k in range(count):
-            c = cells[k]
-            updated += _update_cell(cell_mean, cell_weight, off + c, ranges[c], pixels[k], meas, sigma, tau, l_min,
-                                    cap)
+            updated += _update_cell(cell_mean, cell_weight, off + cells[k], ranges[k], rays, pixels[k], l_min, cap,
+                                    inverse_counts)
     return updated
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _cell_centre(c, s, origin, rot, step):
-    """Sensor-frame centre of cell c (x fastest, then y, then z) of a block of scale s."""
-    lg = 3 - s
-    mask = (8 >> s) - 1
-    ii = c & mask
-    jj = (c >> lg) & mask
-    kk = c >> (2 * lg)
-    return (origin[0] + step * (rot[0] * ii + rot[1] * jj + rot[2] * kk),
-            origin[1] + step * (rot[3] * ii + rot[4] * jj + rot[5] * kk),
-            origin[2] + step * (rot[6] * ii + rot[7] * jj + rot[8] * kk))
-
-
-@njit(cache=True, nogil=True, inline="always")
-def _pinhole_cells(s, origin, rot, step, sp, row_rays, scratch, cells, pixels):
+def _pinhole_cells(offsets, origin, sp, row_rays, scratch, cells, pixels, ranges):
     """List the block's cells whose centre projects into a pixel (pixel centres at integer
-    coordinates) of a row with rays; scratch[0] gets every cell's depth z. Returns the count."""
-    width = sp[0]
-    height = sp[1]
+    coordinates) of a row with rays, with their pixel and depth z: every cell projected in one
+    vectorised float32 pass (8 lanes; 1e-4 of a pixel at 800), then the listed ones one by one."""
+    width = np.float32(sp[0])
+    height = np.float32(sp[1])
+    fx, fy = np.float32(sp[3]), np.float32(sp[4])
+    cx, cy = np.float32(sp[5] + 0.5), np.float32(sp[6] + 0.5)
     depth, u, v = scratch[0], scratch[1], scratch[2]
-    ncell = (8 >> s) ** 3
+    ox, oy, oz = np.float32(origin[0]), np.float32(origin[1]), np.float32(origin[2])
+    dx, dy, dz = offsets[0], offsets[1], offsets[2]
+    ncell = dx.shape[0]
     for c in range(ncell):
-        x, y, z = _cell_centre(c, s, origin, rot, step)
+        x = ox + dx[c]
+        y = oy + dy[c]
+        z = oz + dz[c]
         depth[c] = z
-        u[c] = math.floor(sp[3] * x / z + sp[5] + 0.5)
-        v[c] = math.floor(sp[4] * y / z + sp[6] + 0.5)
+        uc = np.floor(fx * x / z + cx)
+        vc = np.floor(fy * y / z + cy)
+        inside = (z > 0.0) & (uc >= 0.0) & (uc < width) & (vc >= 0.0) & (vc < height)
+        u[c] = uc if inside else np.float32(0.0)
+        v[c] = vc if inside else np.float32(-1.0)
     count = 0
     for c in range(ncell):
-        inside = (depth[c] > 0.0) & (u[c] >= 0.0) & (u[c] < width) & (v[c] >= 0.0) & (v[c] < height)
-        row = np.int64(v[c]) if inside else 0
+        row = np.int64(v[c])
         cells[count] = c
-        pixels[count] = row * np.int64(width) + (np.int64(u[c]) if inside else 0)
-        count += np.int64(inside & (row_rays[row] != 0))
-    return count
-
-
-@njit(cache=True, nogil=True, inline="always")
-def _spherical_cells(s, origin, rot, step, sp, sin_edges, ring_lut, row_rays, scratch, cells, pixels):
-    """List the block's cells whose centre falls in a lidar row with rays, with their pixel (the
-    row from the lookup and one compare, as _ring_of would find it; then the azimuth column);
-    scratch[0] gets every cell's range. Returns the count."""
-    width = np.int64(sp[0])
-    last_row = np.int64(sp[1]) - 1
-    sin_top = sin_edges[0]
-    sin_bottom = sin_edges[sin_edges.shape[0] - 1]
-    last_bin = np.float64(ring_lut.shape[0] - 1)
-    ranges, sines, bins = scratch[0], scratch[1], scratch[2]
-    ncell = (8 >> s) ** 3
-    for c in range(ncell):
-        x, y, z = _cell_centre(c, s, origin, rot, step)
-        m = math.sqrt(x * x + y * y + z * z)
-        e = z / m
-        q = (sin_top - e) * sp[5]
-        ranges[c] = m
-        sines[c] = e
-        bins[c] = min(q, last_bin) if q >= 0.0 else 0.0  # NaN (a cell at the centre) reads bin 0
-    count = 0
-    for c in range(ncell):
-        e = sines[c]
-        row = ring_lut[np.int64(bins[c])]
-        row = min(row + np.int64(sin_edges[row + 1] > e), last_row)
-        cells[count] = c
-        pixels[count] = row
-        count += np.int64((ranges[c] > 0.0) & (e <= sin_top) & (e >= sin_bottom) & (row_rays[row] != 0))
+        count += np.int64((row >= 0) & (row_rays[max(row, 0)] != 0))
     for k in range(count):
-        x, y, _ = _cell_centre(cells[k], s, origin, rot, step)
-        col = np.int64(_azimuth_turns(x, y) * width)
-        pixels[k] = pixels[k] * width + (col - width if col >= width else col)
+        c = cells[k]
+        ranges[k] = depth[c]
+        pixels[k] = np.int64(v[c]) * np.int64(width) + np.int64(u[c])
     return count
 
 
+@njit(cache=True, nogil=True)
+def _cell_offsets(rot, resolution):
+    """For each block scale s, every cell centre's offset from the block's first cell centre in the
+    sensor frame (3 x (8 >> s)^3, cells x fastest): a scan's rotation is the same for all blocks,
+    and AVX2 has no vector int64-to-double conversion to compute them per cell."""
+    tables = []
+    for s in range(BLOCK_SCALE + 1):
+        n = 8 >> s
+        step = (1 << s) * resolution
+        table = np.empty((3, n ** 3), np.float32)
+        for c in range(n ** 3):
+            ii, jj, kk = c % n, (c // n) % n, c // (n * n)
+            for a in range(3):
+                table[a, c] = step * (rot[3 * a] * ii + rot[3 * a + 1] * jj + rot[3 * a + 2] * kk)
+        tables.append(table)
+    return tables
+
+
+@njit(cache=True, nogil=True)
+def _ray_bands(row_rays, sin_edges):
+    """One band per lidar row with rays: [row, sin(elevation) at its bottom edge and at its top
+    edge]. A row holds the sines from its bottom edge up to its top edge, open there, except the
+    top row's, which the image closes (what _ring_of finds)."""
+    rows = np.flatnonzero(row_rays)
+    bands = np.empty((rows.shape[0], 3))
+    for k in range(rows.shape[0]):
+        bands[k, 0] = rows[k]
+        bands[k, 1] = sin_edges[rows[k] + 1]
+        bands[k, 2] = sin_edges[rows[k]] if rows[k] > 0 else np.nextafter(sin_edges[0], np.inf)
+    return bands
+
+
 @njit(cache=True, nogil=True, inline="always")
-def _update_cell(cell_mean, cell_weight, i, m, pix, meas, sigma, tau, l_min, cap):
+def _bands_in_view(bands, picked, s, origin, rot, step):
+    """Copy to `picked` the bands that the sphere around the block's cell centres may reach
+    (all of them when it holds the sensor). Returns how many."""
+    half = 0.5 * ((8 >> s) - 1)
+    cx = origin[0] + step * half * (rot[0] + rot[1] + rot[2])
+    cy = origin[1] + step * half * (rot[3] + rot[4] + rot[5])
+    cz = origin[2] + step * half * (rot[6] + rot[7] + rot[8])
+    d = math.sqrt(cx * cx + cy * cy + cz * cz)
+    radius = step * half * math.sqrt(3.0) * (1.0 + 1e-9) + 1e-9
+    s_lo = -1.0
+    s_hi = 1.0
+    if d > radius:
+        el = math.asin(min(max(cz / d, -1.0), 1.0))
+        alpha = math.asin(radius / d)
+        s_lo = math.sin(max(el - alpha, -0.5 * math.pi))
+        s_hi = math.sin(min(el + alpha, 0.5 * math.pi))
+    n = 0
+    for k in range(bands.shape[0]):
+        if bands[k, 1] <= s_hi and bands[k, 2] >= s_lo:
+            picked[n] = bands[k]
+            n += 1
+    return n
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _spherical_cells(offsets, origin, sp, bands, n_bands, scratch, cells, pixels, ranges):
+    """List the block's cells whose centre falls in the band of a lidar row with rays, with their
+    pixel and range. Every cell's range, sine of elevation and azimuth column come first, in one
+    vectorised float32 pass (8 lanes; far finer than a pixel: 1e-7 of a range, 2e-4 of a column
+    at 2048), then one vectorised test per band that the block may reach; only the listed cells
+    go on, one by one."""
+    width = np.int64(sp[0])
+    columns = np.float32(sp[0])
+    cell_range, sine, column, band = scratch[0], scratch[1], scratch[2], scratch[3]
+    ox, oy, oz = np.float32(origin[0]), np.float32(origin[1]), np.float32(origin[2])
+    dx, dy, dz = offsets[0], offsets[1], offsets[2]
+    ncell = dx.shape[0]
+    for c in range(ncell):
+        x = ox + dx[c]
+        y = oy + dy[c]
+        z = oz + dz[c]
+        m = math.sqrt(x * x + y * y + z * z)
+        cell_range[c] = m
+        sine[c] = z / m  # NaN for a cell at the sensor's centre: in no band
+        column[c] = np.floor(_azimuth_turns(x, y) * columns)
+        band[c] = -1.0
+    for k in range(n_bands):
+        row, bottom, top = np.float32(bands[k, 0]), np.float32(bands[k, 1]), np.float32(bands[k, 2])
+        for c in range(ncell):
+            band[c] = row if (sine[c] >= bottom) & (sine[c] < top) else band[c]
+    count = 0
+    for c in range(ncell):
+        cells[count] = c
+        count += np.int64(band[c] >= 0.0)
+    for k in range(count):
+        c = cells[k]
+        ranges[k] = cell_range[c]
+        col = np.int64(column[c])
+        pixels[k] = np.int64(band[c]) * width + (col - width if col >= width else col)
+    return count
+
+
+@njit(cache=True, nogil=True)
+def pixel_rays(measurement, sigma, tau, l_min):
+    """What update_blocks reads of each pixel, side by side (one cache line where three arrays
+    took three): its measurement (NaN: no ray), surface thickness and ramp slope, float32."""
+    rays = np.empty((measurement.shape[0], 4), np.float32)
+    for i in range(measurement.shape[0]):
+        rays[i, 0] = measurement[i]
+        rays[i, 1] = tau[i]
+        rays[i, 2] = ramp_slope(sigma[i], l_min)
+        rays[i, 3] = 0.0
+    return rays
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _update_cell(cell_mean, cell_weight, i, m, rays, pix, l_min, cap, inverse_counts):
     """Fuse the inverse sensor model of pixel pix into cell i, m along the pixel's ray. The fused
     value is computed wherever the cell lies on the ray and stored only in front of the band's
-    end, so the choice is a select, not a mispredicted branch. Returns 1 if it stored, else 0."""
-    delta = m - meas[pix]
-    thickness = tau[pix]
+    end, so the choice is a select, not a mispredicted branch. inverse_counts[w] = 1 / (w + 1).
+    Returns 1 if it stored, else 0."""
+    delta = m - rays[pix, 0]
+    thickness = rays[pix, 1]
     w = cell_weight[i]
-    fused = encode_mean((decode_mean(cell_mean[i], l_min) * np.float64(w)
-                         + inverse_sensor_model(delta, sigma[pix], thickness, l_min)) / (w + 1.0), l_min)
+    sample = sloped_sensor_model(delta, np.float64(rays[pix, 2]), np.float64(thickness), l_min)
+    fused = encode_mean((decode_mean(cell_mean[i], l_min) * np.float64(w) + sample) * inverse_counts[w], l_min)
     update = delta < thickness  # False for NaN: that pixel casts no ray
     cell_mean[i] = fused if update else cell_mean[i]
     cell_weight[i] = min(w + 1, cap) if update else w

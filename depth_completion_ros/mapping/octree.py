@@ -142,7 +142,7 @@ class OccupancyMap:
         corner_x = (max(cx, camera.width - 1 - cx) + 0.5) / fx
         corner_y = (max(cy, camera.height - 1 - cy) + 0.5) / fy
         ray_factor = np.sqrt(1.0 + corner_x ** 2 + corner_y ** 2)
-        self._integrate(kernels.PINHOLE, sp, np.zeros(1), np.zeros(1, np.int64), pm, camera.height, camera.width, T, ray_factor)
+        self._integrate(kernels.PINHOLE, sp, np.zeros(1), pm, camera.height, camera.width, T, ray_factor)
 
     def integrate_scan(self, scan: np.ndarray, lidar: SphericalLidar, T_world_lidar: np.ndarray,
                        sigma: np.ndarray | None = None):
@@ -179,9 +179,8 @@ class OccupancyMap:
         edges = np.concatenate([[elevations[0] + half[0]], 0.5 * (elevations[:-1] + elevations[1:]),
                                 [elevations[-1] - half[-1]]])
         pixel_angle = max(float(lidar.vertical_resolution.max()), lidar.horizontal_resolution)
-        ring_lut, lut_scale = kernels.ring_lookup(np.sin(edges))
-        sp = np.array([lidar.columns, lidar.rings, pixel_angle, edges[0], edges[-1], lut_scale])
-        self._integrate(kernels.SPHERICAL, sp, np.sin(edges), ring_lut, pm, lidar.rings, lidar.columns, T_world_lidar, 1.0)
+        sp = np.array([lidar.columns, lidar.rings, pixel_angle, edges[0], edges[-1]])
+        self._integrate(kernels.SPHERICAL, sp, np.sin(edges), pm, lidar.rings, lidar.columns, T_world_lidar, 1.0)
 
     def integrate_free_ball(self, centre: np.ndarray, radius: float):
         """Fuse as free the cells wholly inside the ball of `radius` metres around `centre` (world frame):
@@ -204,7 +203,7 @@ class OccupancyMap:
         T[:3, 3] = centre
         self._integrate_spherical(sensor, pm, T)
 
-    def _integrate(self, kind: int, sp: np.ndarray, sin_edges: np.ndarray, ring_lut: np.ndarray, pm: PixelModel, height: int,
+    def _integrate(self, kind: int, sp: np.ndarray, sin_edges: np.ndarray, pm: PixelModel, height: int,
                    width: int, T_world_sensor: np.ndarray, ray_factor: float):
         valid = np.isfinite(pm.measurement)
         if not valid.any():
@@ -215,7 +214,7 @@ class OccupancyMap:
         roots, corners = self._roots_around(T_world_sensor[:3, 3], reach)
         T_sw = invert(T_world_sensor)
         res, l_min, cap = self.config.resolution, self.config.l_min, self.config.weight_cap
-        sensor = (kind, sp, sin_edges, T_sw, res, pm.measurement, pm.sigma, pm.tau)
+        sensor = (kind, sp, sin_edges, T_sw, res)
         first_block, first_cell = int(self._counts[1]), int(self._counts[2])
         t_carve = time.perf_counter()
         *arrays, jobs, job_node, job_corner, parents = kernels.carve(*self._arrays, self._counts, roots, corners, *sensor,
@@ -224,8 +223,9 @@ class OccupancyMap:
         row_rays = valid.reshape(height, width).any(axis=1).astype(np.uint8)
         t_update = time.perf_counter()
         cumulative_cells = np.cumsum((8 >> self._arrays[4][jobs].astype(np.int64)) ** 3)
+        rays = kernels.pixel_rays(pm.measurement, pm.sigma, pm.tau, l_min)
         updated = self._update_blocks(jobs, job_corner, cumulative_cells,
-                                      sensor[:3] + (ring_lut,) + sensor[3:] + (l_min, cap, row_rays))
+                                      sensor + (rays, l_min, cap, row_rays))
         t_release = time.perf_counter()
         kernels.release_blocks(jobs, job_node, *self._arrays, self._counts, first_block, first_cell, l_min)
         kernels.prune(*self._arrays[:3], self._counts, parents, l_min)

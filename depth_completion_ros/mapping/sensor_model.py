@@ -21,14 +21,24 @@ def inverse_sensor_model(delta: float, sigma: float, tau: float, l_min: float) -
     """Log-odds sample for a point `delta` metres behind the measured surface along the ray.
 
     Free (l_min) more than 3 sigma in front; a linear ramp through 0 at the surface up to
-    -l_min * tau / (6 sigma) at tau/2; constant to tau; NaN (no update) from tau on. Every piece
-    is computed and one selected, so the kernels carry no data-dependent branch here (a
-    mispredicted branch per cell cost more than the arithmetic).
+    -l_min * tau / (6 sigma) at tau/2; constant to tau; NaN (no update) from tau on.
     """
-    three_sigma = 3.0 * sigma
-    ramp = l_min - l_min / three_sigma * (delta + three_sigma)
-    band = -l_min * tau / (2.0 * three_sigma)
-    value = l_min if delta < -three_sigma else (ramp if delta < 0.5 * tau else band)
+    return sloped_sensor_model(delta, ramp_slope(sigma, l_min), tau, l_min)
+
+
+@njit(cache=True, nogil=True, inline="always")
+def ramp_slope(sigma: float, l_min: float) -> float:
+    """-l_min / (3 sigma): the log-odds per metre of the ramp through the surface."""
+    return -l_min / (3.0 * sigma)
+
+
+@njit(cache=True, nogil=True, inline="always")
+def sloped_sensor_model(delta: float, slope: float, tau: float, l_min: float) -> float:
+    """inverse_sensor_model from the ramp's slope, which the kernels compute once a pixel: the ramp
+    slope * delta meets l_min at -3 sigma and is held from tau/2, so two clamps and a select make
+    it, with no division and no data-dependent branch (a mispredicted branch per cell cost more
+    than the arithmetic)."""
+    value = max(l_min, slope * min(delta, 0.5 * tau))
     return value if delta < tau else np.nan
 
 
