@@ -271,18 +271,26 @@ def _footprint(kind, sp, sin_edges, fp, bp, offsets, x, y, z, radius):
     if d <= radius:
         fmin, bmax = _pool(fp, bp, offsets, 0, height - 1, 0, width - 1, m_lo, m_hi)
         return m_lo, m_hi, -np.inf, bmax
-    top, bottom = sp[3], sp[4]
+    # The sphere spans elevations el -+ alpha (sin alpha = radius / d), taken as sines and cosines
+    # by the angle-sum identities: no inverse trigonometry, and a cosine below 0 says the span
+    # passes a pole (beyond every row).
+    sin_top = sin_edges[0]
+    sin_bottom = sin_edges[sin_edges.shape[0] - 1]
     sin_a = radius / d
-    alpha = math.asin(sin_a)
-    el = math.asin(min(max(z / d, -1.0), 1.0))
-    el_hi = el + alpha
-    el_lo = el - alpha
-    if el_lo > top or el_hi < bottom:
+    cos_a = math.sqrt(1.0 - sin_a * sin_a)
+    sin_el = min(max(z / d, -1.0), 1.0)
+    cos_el = math.sqrt(x * x + y * y) / d
+    sin_hi = sin_el * cos_a + cos_el * sin_a
+    cos_hi = cos_el * cos_a - sin_el * sin_a
+    sin_lo = sin_el * cos_a - cos_el * sin_a
+    cos_lo = cos_el * cos_a + sin_el * sin_a
+    above_top = cos_hi < 0.0 or sin_hi > sin_top
+    below_bottom = cos_lo < 0.0 or sin_lo < sin_bottom
+    if (cos_lo >= 0.0 and sin_lo > sin_top) or (cos_hi >= 0.0 and sin_hi < sin_bottom):
         return m_lo, m_hi, np.inf, -np.inf
-    partial = el_hi > top or el_lo < bottom
-    r0 = _ring_of(sin_edges, math.sin(min(el_hi, top)))
-    r1 = _ring_of(sin_edges, math.sin(max(el_lo, bottom)))
-    cos_el = math.cos(el)
+    partial = above_top or below_bottom
+    r0 = _ring_of(sin_edges, sin_top if above_top else sin_hi)
+    r1 = _ring_of(sin_edges, sin_bottom if below_bottom else sin_lo)
     full = sin_a >= cos_el
     cf = np.int64(0)
     cl = width - 1
@@ -506,7 +514,7 @@ def update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean
     """Phase 2: the inverse sensor model at the centre of every cell of blocks jobs[lo:hi].
 
     sp = [width, height, pixel angle, fx, fy, cx, cy] for a pinhole or [width, height, pixel
-    angle, top, bottom elevation] for a spherical lidar, whose rows are bounded by sin_edges
+    angle] for a spherical lidar, whose rows are bounded by sin_edges
     (descending). row_rays[r] is 0 for a row without a ray (a dropped lidar ring). rays is
     pixel_rays() of the image.
 

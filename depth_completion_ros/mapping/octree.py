@@ -179,7 +179,7 @@ class OccupancyMap:
         edges = np.concatenate([[elevations[0] + half[0]], 0.5 * (elevations[:-1] + elevations[1:]),
                                 [elevations[-1] - half[-1]]])
         pixel_angle = max(float(lidar.vertical_resolution.max()), lidar.horizontal_resolution)
-        sp = np.array([lidar.columns, lidar.rings, pixel_angle, edges[0], edges[-1]])
+        sp = np.array([lidar.columns, lidar.rings, pixel_angle])
         self._integrate(kernels.SPHERICAL, sp, np.sin(edges), pm, lidar.rings, lidar.columns, T_world_lidar, 1.0)
 
     def integrate_free_ball(self, centre: np.ndarray, radius: float):
