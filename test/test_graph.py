@@ -316,12 +316,11 @@ def test_dcr_launch_started_with_sigint_ignored_still_stops_every_node_on_sigint
         assert len(nodes) == 4, node_names  # player, sync, mapper, planner (raw16: no completion)
         niceness = {name: os.getpriority(os.PRIO_PROCESS, pid) - os.getpriority(os.PRIO_PROCESS, 0)
                     for pid, name in node_names.items()}
-        assert niceness == {"bag_player": 0, "lidar_camera_sync": 0, "occupancy_mapper": 0, "rrt_star_planner": 7}
-        for pid in nodes:  # with autogroup scheduling, each node's session carries its nice level too
+        assert niceness == {"bag_player": 0, "lidar_camera_sync": 10, "occupancy_mapper": 0, "rrt_star_planner": 7}
+        for pid, name in node_names.items():  # with autogroup scheduling, each node's session carries its nice level too
             autogroup = Path(f"/proc/{pid}/autogroup")
             if autogroup.exists():
-                is_planner = node_names[pid] == "rrt_star_planner"
-                assert autogroup.read_text().split()[-1] == ("7" if is_planner else "0"), autogroup.read_text()
+                assert autogroup.read_text().split()[-1] == str(niceness[name]), autogroup.read_text()
         time.sleep(3.0)
         proc.send_signal(sent)
         proc.wait(timeout=60)
@@ -381,6 +380,7 @@ def test_launch_niceness_defaults_to_the_launcher_table_and_refuses_bad_values(t
     assert node_niceness(config, "occupancy_mapper") == 3
     assert node_niceness(config, "depth_completion") == NICENESS["depth_completion"] == 10
     assert node_niceness(config, "bag_player") == 0
+    assert node_niceness(config, "lidar_camera_sync") == node_niceness(config, "rrt_star_planner") == 10
     for bad in ("-1", "20", "2.5", "high"):
         config.write_text(f"occupancy_mapper:\n  ros__parameters:\n    niceness: {bad}\n")
         with pytest.raises(ValueError, match="occupancy_mapper.niceness must be an integer in"):
@@ -399,3 +399,41 @@ def test_realtime_memory_is_the_median_of_the_first_and_last_minute_and_plotted(
     assert peak == {"mapper": 720.0, "planner": 300.0}
     png = plot_memory(samples, 30.0, tmp_path / "memory.png")
     assert png.stat().st_size > 10_000
+
+
+def test_a_scans_latency_runs_from_the_players_clock_at_its_stamp_to_its_integrated_ack(monkeypatch):
+    """Hand-timed: the player's /clock goes out 10 ms apart; a scan stamped at the third tick is
+    acked 0.25 s after that tick went out. A looping bag starts its clock again, and an ack from
+    the pass before is still matched to that pass."""
+    from builtin_interfaces.msg import Time
+    from rosgraph_msgs.msg import Clock
+    from std_msgs.msg import Header
+
+    from depth_completion_ros.graph import session
+    from depth_completion_ros.graph.benchmark import scan_latencies
+
+    now = [100.0]
+    monkeypatch.setattr(session.time, "monotonic", lambda: now[0])
+    listener = session.GraphListener("dcr_test_latency")
+    try:
+        def tick(bag_s):
+            listener._on_clock(Clock(clock=Time(sec=int(bag_s), nanosec=round(bag_s % 1 * 1e9))))
+            now[0] += 0.01
+
+        def ack(bag_s, at):
+            now[0] = at
+            listener._on_integrated(Header(stamp=Time(sec=int(bag_s), nanosec=round(bag_s % 1 * 1e9))))
+
+        for k in range(10):
+            tick(5.0 + 0.01 * k)  # bag time 5.00 .. 5.09 at monotonic 100.00 .. 100.09
+        ack(5.02, 100.27)
+        for k in range(3):
+            tick(5.0 + 0.01 * k)  # the loop starts again at monotonic 100.27
+        ack(5.08, 100.50)  # a scan of the first pass, acked late
+        ack(5.01, 100.31)
+        latencies = [round(s, 6) for _, s in listener.scan_latency_s]
+        assert latencies == [0.25, round(100.50 - 100.08, 6), round(100.31 - 100.28, 6)]
+    finally:
+        listener.close()
+    assert scan_latencies([0.1, 0.15, 0.3, 0.05, 0.2], 0.2) == {
+        "scans_integrated_within_period_of_playback_share": 0.8, "scan_latency_ms_p50": 150, "scan_latency_ms_p99": 296}

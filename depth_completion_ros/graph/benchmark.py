@@ -18,6 +18,8 @@ import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
+
 from ..pipeline import INPUTS
 from .session import GraphListener
 from .launch import NODES
@@ -174,6 +176,8 @@ def realtime(args) -> dict:
         "fused_scans_per_s": round(len(in_span) / span, 2), "lidar_kept_per_s": round(5.0 * args.rate, 2),
         # Of the scans fused in the window, the share fused within a lidar period of their arrival, and the mean wait.
         **scan_waits(d_start.get("occupancy_mapper", {}), d_end.get("occupancy_mapper", {})),
+        # And from the player to the map: what the sync node and transport add before the mapper's arrival.
+        **scan_latencies([s for t, s in listener.scan_latency_s if t_start <= t <= t_end], 0.2 / args.rate),
         "completion_dropped": d.get("depth_completion", {}).get("dropped", 0),
         "completion_completed": d.get("depth_completion", {}).get("completed", 0),
         "mapper_scans_dropped": d.get("occupancy_mapper", {}).get("scans_dropped", 0),
@@ -188,6 +192,17 @@ def realtime(args) -> dict:
         "view_lag_ms_max": mapper.get("view_lag_ms_max"),
         "mapper_scans_fused": d.get("occupancy_mapper", {}).get("scans_fused", 0),
     }
+
+
+def scan_latencies(latencies_s: list[float], period_s: float) -> dict:
+    """Integrated scans' latency from the player's sending them (its /clock) to the mapper's ack: the
+    share within one lidar period, the median and the 99th percentile."""
+    if not latencies_s:
+        return {"scans_integrated_within_period_of_playback_share": None, "scan_latency_ms_p50": None,
+                "scan_latency_ms_p99": None}
+    x = np.asarray(latencies_s)
+    return {"scans_integrated_within_period_of_playback_share": round(float(np.mean(x <= period_s)), 4),
+            "scan_latency_ms_p50": round(1e3 * float(np.median(x))), "scan_latency_ms_p99": round(1e3 * float(np.quantile(x, 0.99)))}
 
 
 def scan_waits(start: dict, end: dict) -> dict:

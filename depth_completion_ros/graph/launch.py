@@ -21,10 +21,13 @@ from pathlib import Path
 import yaml
 
 # Nice level each node process starts at (a node section's `niceness` in the config overrides it),
-# except in lockstep pacing. The map comes first: on a machine that cannot complete every frame,
-# completion yields the CPU and drops frames (counted), and the mapper still fuses every scan, as
-# ROS launch's `prefix="nice -n 10"` would arrange.
-NICENESS = {"depth_completion": 10}
+# except in lockstep pacing. The map comes first, as ROS launch's `prefix="nice -n 10"` would
+# arrange: on a machine that cannot complete every frame, completion yields the CPU and drops
+# frames (counted), and so do the sync node's projections for it and the planner's checker
+# rebuilds, so the mapper still fuses every scan on time. Measured on a 2-core AMD EPYC (realtime
+# 1x, three cameras, completed input): with the sync node and the planner at nice 0, 51 % of the
+# scans were fused within a lidar period of their arrival; at nice 10, 88-94 %, and more views.
+NICENESS = {"depth_completion": 10, "lidar_camera_sync": 10, "rrt_star_planner": 10}
 # glibc's allocator keeps the large buffers the mapper and the planner free (map snapshots, leaf
 # clouds, checker grids) in per-thread arenas and lets its mmap threshold drift up, so their
 # resident memory climbs for minutes (the mapper 527 -> 914 MB in 2 min of 2x replay, its map

@@ -10,6 +10,7 @@ built from it (`checker_map_stamp_ns`).
 
 from __future__ import annotations
 
+import bisect
 import os
 import signal
 import struct
@@ -86,27 +87,53 @@ class Recorder:
 
 class GraphListener:
     """A client node in this process, on its own rclpy context and spun on a thread, that hears what
-    a running graph reports: the arrival time of every `/integrated` frame and each node's newest
-    /diagnostics values (strings, as published). `dcr demo` and `dcr bench-graph` both listen so."""
+    a running graph reports: the arrival time of every `/integrated` frame, each node's newest
+    /diagnostics values (strings, as published) and the player's `/clock`, which gives every
+    integrated scan's latency from the moment the player published it. `dcr demo` and
+    `dcr bench-graph` both listen so."""
 
     def __init__(self, name: str):
         import rclpy
         from diagnostic_msgs.msg import DiagnosticArray
+        from rosgraph_msgs.msg import Clock
         from std_msgs.msg import Header
 
         from ..nodes.common import RELAY_QOS
 
         self.integrated_at: list[float] = []  # time.monotonic() of each /integrated message
+        self.scan_latency_s: list[tuple[float, float]] = []  # (time.monotonic(), seconds since the player sent it)
         self.diagnostics: dict[str, dict[str, str]] = {}
+        # The player's /clock (bag time, when it went out) over this pass and the one before: a bag
+        # played in a loop starts its clock again, and a scan of the last pass may still be on its way.
+        self._passes: list[tuple[list[int], list[float]]] = [([], [])]
         self.context = rclpy.Context()
         rclpy.init(context=self.context)
         self.node = rclpy.create_node(name, context=self.context)
         self.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diagnostics, 100)
-        self.node.create_subscription(Header, "/integrated", lambda _: self.integrated_at.append(time.monotonic()), RELAY_QOS)
+        self.node.create_subscription(Header, "/integrated", self._on_integrated, RELAY_QOS)
+        self.node.create_subscription(Clock, "/clock", self._on_clock, 100)
         self.executor = rclpy.executors.MultiThreadedExecutor(num_threads=2, context=self.context)
         self.executor.add_node(self.node)
         self.spinner = threading.Thread(target=self.executor.spin, daemon=True)
         self.spinner.start()
+
+    def _on_clock(self, msg):
+        clock_ns = msg.clock.sec * 1_000_000_000 + msg.clock.nanosec
+        stamps, _ = self._passes[-1]
+        if stamps and clock_ns < stamps[-1]:
+            self._passes = [self._passes[-1], ([], [])]
+        self._passes[-1][0].append(clock_ns)
+        self._passes[-1][1].append(time.monotonic())
+
+    def _on_integrated(self, msg):
+        now = time.monotonic()
+        self.integrated_at.append(now)
+        stamp_ns = msg.stamp.sec * 1_000_000_000 + msg.stamp.nanosec
+        for stamps, sent in reversed(self._passes):
+            i = bisect.bisect_left(stamps, stamp_ns)
+            if i < len(stamps) and stamps[i] - stamp_ns < 50_000_000:  # the first /clock at or after the scan's stamp
+                self.scan_latency_s.append((now, now - sent[i]))
+                return
 
     def _on_diagnostics(self, msg):
         for status in msg.status:
