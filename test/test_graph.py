@@ -286,6 +286,7 @@ def test_dcr_launch_fails_when_a_node_dies(simulated_bags, tmp_path):
 def test_dcr_launch_started_with_sigint_ignored_still_stops_every_node_on_sigint_and_sigterm(simulated_bags, tmp_path):
     """A launcher started in the background inherits SIGINT ignored; it must still take every node down.
     Each node process also starts at its nice level (here the planner's, set in the config)."""
+    import contextlib
     import os
     import random
     import signal
@@ -305,27 +306,36 @@ def test_dcr_launch_started_with_sigint_ignored_still_stops_every_node_on_sigint
         proc = subprocess.Popen(command, cwd=Path(__file__).resolve().parents[1], env=env, stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, text=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
         node_names = {}  # pid -> node module, once the forked child has exec'd it (before that, cmdline is the launcher's)
-        deadline = time.monotonic() + 60
-        while len(node_names) < 4 and time.monotonic() < deadline:
-            time.sleep(0.5)
-            children = [int(c) for t in Path(f"/proc/{proc.pid}/task").iterdir() for c in (t / "children").read_text().split()]
-            node_names = {pid: module.rsplit(".", 1)[1] for pid in children
-                          for module in Path(f"/proc/{pid}/cmdline").read_text().split("\0")
-                          if module.startswith("depth_completion_ros.nodes.")}
-        nodes = list(node_names)
-        assert len(nodes) == 4, node_names  # player, sync, mapper, planner (raw16: no completion)
-        niceness = {name: os.getpriority(os.PRIO_PROCESS, pid) - os.getpriority(os.PRIO_PROCESS, 0)
-                    for pid, name in node_names.items()}
-        assert niceness == {"bag_player": 0, "lidar_camera_sync": 10, "occupancy_mapper": 0, "rrt_star_planner": 7}
-        for pid, name in node_names.items():  # with autogroup scheduling, each node's session carries its nice level too
-            autogroup = Path(f"/proc/{pid}/autogroup")
-            if autogroup.exists():
-                assert autogroup.read_text().split()[-1] == str(niceness[name]), autogroup.read_text()
-        time.sleep(3.0)
-        proc.send_signal(sent)
-        proc.wait(timeout=60)
-        assert all(not Path(f"/proc/{pid}").exists() or "Z" in Path(f"/proc/{pid}/stat").read_text().split()[2]
-                   for pid in nodes), f"nodes left running after {sent.name}: {nodes}"
+        try:
+            deadline = time.monotonic() + 60
+            while len(node_names) < 4 and time.monotonic() < deadline:
+                time.sleep(0.5)
+                children = [int(c) for t in Path(f"/proc/{proc.pid}/task").iterdir() for c in (t / "children").read_text().split()]
+                node_names = {pid: module.rsplit(".", 1)[1] for pid in children
+                              for module in Path(f"/proc/{pid}/cmdline").read_text().split("\0")
+                              if module.startswith("depth_completion_ros.nodes.")}
+            nodes = list(node_names)
+            assert len(nodes) == 4, node_names  # player, sync, mapper, planner (raw16: no completion)
+            niceness = {name: os.getpriority(os.PRIO_PROCESS, pid) - os.getpriority(os.PRIO_PROCESS, 0)
+                        for pid, name in node_names.items()}
+            assert niceness == {"bag_player": 0, "lidar_camera_sync": 10, "occupancy_mapper": 0, "rrt_star_planner": 7}
+            for pid, name in node_names.items():  # with autogroup scheduling, each node's session carries its nice level too
+                autogroup = Path(f"/proc/{pid}/autogroup")
+                if autogroup.exists():
+                    assert autogroup.read_text().split()[-1] == str(niceness[name]), autogroup.read_text()
+            time.sleep(3.0)
+            proc.send_signal(sent)
+            proc.wait(timeout=60)
+            assert all(not Path(f"/proc/{pid}").exists() or "Z" in Path(f"/proc/{pid}/stat").read_text().split()[2]
+                       for pid in nodes), f"nodes left running after {sent.name}: {nodes}"
+        finally:  # a failed check must not leave the graph running (it would load every later test)
+            if proc.poll() is None:
+                proc.terminate()
+                proc.wait(timeout=60)
+            for pid in node_names:
+                with contextlib.suppress(OSError):  # only if that pid is still one of this graph's nodes
+                    if "depth_completion_ros.nodes." in Path(f"/proc/{pid}/cmdline").read_text():
+                        os.kill(pid, signal.SIGKILL)
 
 
 def test_dcr_demo_runs_the_graph_plans_through_the_service_records_and_reuses(simulated_bags, tmp_path):
