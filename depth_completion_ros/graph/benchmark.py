@@ -156,6 +156,7 @@ def realtime(args) -> dict:
     in_span = [t for t in listener.integrated_at if t_start <= t <= t_end]
     d = listener.numbers()
     mapper = d.get("occupancy_mapper", {})
+    kept_per_s = 5.0 * args.rate  # the kept scans of the 10 Hz lidar, in wall time
     return {
         "bag": str(args.bag), "input": args.input, "rate": args.rate, "minutes": args.minutes,
         "memory_window_s": [round(t_start - launched), round(t_end - launched)],
@@ -173,11 +174,11 @@ def realtime(args) -> dict:
         # Share of the window the mapper spent fusing: near 1 means it cannot take more.
         "mapper_busy_share": round((d_end.get("occupancy_mapper", {}).get("busy_s", 0.0)
                                     - d_start.get("occupancy_mapper", {}).get("busy_s", 0.0)) / span, 2),
-        "fused_scans_per_s": round(len(in_span) / span, 2), "lidar_kept_per_s": round(5.0 * args.rate, 2),
+        "fused_scans_per_s": round(len(in_span) / span, 2), "lidar_kept_per_s": round(kept_per_s, 2),
         # Of the scans fused in the window, the share fused within a lidar period of their arrival, and the mean wait.
         **scan_waits(d_start.get("occupancy_mapper", {}), d_end.get("occupancy_mapper", {})),
         # And from the player to the map: what the sync node and transport add before the mapper's arrival.
-        **scan_latencies([s for t, s in listener.scan_latency_s if t_start <= t <= t_end], 0.2 / args.rate),
+        **scan_latencies([s for t, s in listener.scan_latency_s if t_start <= t <= t_end], 1.0 / kept_per_s),
         "completion_dropped": d.get("depth_completion", {}).get("dropped", 0),
         "completion_completed": d.get("depth_completion", {}).get("completed", 0),
         "mapper_scans_dropped": d.get("occupancy_mapper", {}).get("scans_dropped", 0),

@@ -23,6 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..msgs.stamp import stamp_to_ns
+
 CAMERA_TOPICS = tuple(f"/camera/infra1/{name}" for name in ("image_sync", "sparse_depth", "depth", "depth_uncertainty"))
 RECORD_PERIOD_S = {  # topic -> seconds of message stamps between recorded messages (0: every one)
     "/integrated": 0.0, "/planned_path": 0.0, "/diagnostics": 0.0, "/ground_truth/odom": 0.0,
@@ -118,7 +120,7 @@ class GraphListener:
         self.spinner.start()
 
     def _on_clock(self, msg):
-        clock_ns = msg.clock.sec * 1_000_000_000 + msg.clock.nanosec
+        clock_ns = stamp_to_ns(msg.clock)
         stamps, _ = self._passes[-1]
         if stamps and clock_ns < stamps[-1]:
             self._passes = [self._passes[-1], ([], [])]
@@ -128,7 +130,7 @@ class GraphListener:
     def _on_integrated(self, msg):
         now = time.monotonic()
         self.integrated_at.append(now)
-        stamp_ns = msg.stamp.sec * 1_000_000_000 + msg.stamp.nanosec
+        stamp_ns = stamp_to_ns(msg.stamp)
         for stamps, sent in reversed(self._passes):
             i = bisect.bisect_left(stamps, stamp_ns)
             if i < len(stamps) and stamps[i] - stamp_ns < 50_000_000:  # the first /clock at or after the scan's stamp

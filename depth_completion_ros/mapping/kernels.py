@@ -221,6 +221,19 @@ def _pool(fp, bp, offsets, r0, r1, c0, c1, m_lo, m_hi):
 
 
 @njit(cache=True, nogil=True, inline="always")
+def _sine_span(sin_el, cos_el, sin_a):
+    """sin(el - alpha) and sin(el + alpha): the elevations a sphere of angular radius alpha around
+    elevation el spans, by the angle-sum identities (no inverse trigonometry). A span past a pole
+    (its cosine below 0) reaches -1 or 1, beyond every lidar row."""
+    sin_el = min(max(sin_el, -1.0), 1.0)
+    cos_a = math.sqrt(1.0 - sin_a * sin_a)
+    sin_lo = sin_el * cos_a - cos_el * sin_a
+    sin_hi = sin_el * cos_a + cos_el * sin_a
+    return (sin_lo if cos_el * cos_a + sin_el * sin_a >= 0.0 else -1.0,
+            sin_hi if cos_el * cos_a - sin_el * sin_a >= 0.0 else 1.0)
+
+
+@njit(cache=True, nogil=True, inline="always")
 def _footprint(kind, sp, sin_edges, fp, bp, offsets, x, y, z, radius):
     """Measurement interval of a node's bounding sphere and the pooled bounds of its pixels.
 
@@ -271,26 +284,16 @@ def _footprint(kind, sp, sin_edges, fp, bp, offsets, x, y, z, radius):
     if d <= radius:
         fmin, bmax = _pool(fp, bp, offsets, 0, height - 1, 0, width - 1, m_lo, m_hi)
         return m_lo, m_hi, -np.inf, bmax
-    # The sphere spans elevations el -+ alpha (sin alpha = radius / d), taken as sines and cosines
-    # by the angle-sum identities: no inverse trigonometry, and a cosine below 0 says the span
-    # passes a pole (beyond every row).
     sin_top = sin_edges[0]
     sin_bottom = sin_edges[sin_edges.shape[0] - 1]
     sin_a = radius / d
-    cos_a = math.sqrt(1.0 - sin_a * sin_a)
-    sin_el = min(max(z / d, -1.0), 1.0)
     cos_el = math.sqrt(x * x + y * y) / d
-    sin_hi = sin_el * cos_a + cos_el * sin_a
-    cos_hi = cos_el * cos_a - sin_el * sin_a
-    sin_lo = sin_el * cos_a - cos_el * sin_a
-    cos_lo = cos_el * cos_a + sin_el * sin_a
-    above_top = cos_hi < 0.0 or sin_hi > sin_top
-    below_bottom = cos_lo < 0.0 or sin_lo < sin_bottom
-    if (cos_lo >= 0.0 and sin_lo > sin_top) or (cos_hi >= 0.0 and sin_hi < sin_bottom):
+    sin_lo, sin_hi = _sine_span(z / d, cos_el, sin_a)
+    if sin_lo > sin_top or sin_hi < sin_bottom:
         return m_lo, m_hi, np.inf, -np.inf
-    partial = above_top or below_bottom
-    r0 = _ring_of(sin_edges, sin_top if above_top else sin_hi)
-    r1 = _ring_of(sin_edges, sin_bottom if below_bottom else sin_lo)
+    partial = sin_hi > sin_top or sin_lo < sin_bottom
+    r0 = _ring_of(sin_edges, min(sin_hi, sin_top))
+    r1 = _ring_of(sin_edges, max(sin_lo, sin_bottom))
     full = sin_a >= cos_el
     cf = np.int64(0)
     cl = width - 1
@@ -636,13 +639,7 @@ def _bands_in_view(bands, picked, s, origin, rot, step):
     cz = origin[2] + step * half * (rot[6] + rot[7] + rot[8])
     d = math.sqrt(cx * cx + cy * cy + cz * cz)
     radius = step * half * math.sqrt(3.0) * (1.0 + 1e-9) + 1e-9
-    s_lo = -1.0
-    s_hi = 1.0
-    if d > radius:
-        el = math.asin(min(max(cz / d, -1.0), 1.0))
-        alpha = math.asin(radius / d)
-        s_lo = math.sin(max(el - alpha, -0.5 * math.pi))
-        s_hi = math.sin(min(el + alpha, 0.5 * math.pi))
+    s_lo, s_hi = _sine_span(cz / d, math.sqrt(cx * cx + cy * cy) / d, radius / d) if d > radius else (-1.0, 1.0)
     n = 0
     for k in range(bands.shape[0]):
         if bands[k, 1] <= s_hi and bands[k, 2] >= s_lo:
@@ -692,7 +689,8 @@ def _spherical_cells(offsets, origin, sp, bands, n_bands, scratch, cells, pixels
 @njit(cache=True, nogil=True)
 def pixel_rays(measurement, sigma, tau, l_min):
     """What update_blocks reads of each pixel, side by side (one cache line where three arrays
-    took three): its measurement (NaN: no ray), surface thickness and ramp slope, float32."""
+    took three): its measurement (NaN: no ray), surface thickness and ramp slope, float32, padded
+    to 16 bytes a pixel so that no pixel straddles two cache lines."""
     rays = np.empty((measurement.shape[0], 4), np.float32)
     for i in range(measurement.shape[0]):
         rays[i, 0] = measurement[i]
