@@ -411,10 +411,11 @@ def test_realtime_memory_is_the_median_of_the_first_and_last_minute_and_plotted(
     assert png.stat().st_size > 10_000
 
 
-def test_a_scans_latency_runs_from_the_players_clock_at_its_stamp_to_its_integrated_ack(monkeypatch):
-    """Hand-timed: the player's /clock goes out 10 ms apart; a scan stamped at the third tick is
-    acked 0.25 s after that tick went out. A looping bag starts its clock again, and an ack from
-    the pass before is still matched to that pass."""
+def test_a_scans_latency_runs_from_the_players_clock_at_its_stamp_to_its_integrated_ack():
+    """Hand-timed, by the writers' source timestamps: the player's /clock goes out 10 ms apart; a scan
+    stamped at the third tick is acked 0.25 s after that tick went out. A looping bag starts its
+    clock again: an ack from the pass before is still matched to that pass, and an ack heard before
+    the /clock tick of its own scan (two topics, no order between them) is matched to that tick."""
     from builtin_interfaces.msg import Time
     from rosgraph_msgs.msg import Clock
     from std_msgs.msg import Header
@@ -422,27 +423,33 @@ def test_a_scans_latency_runs_from_the_players_clock_at_its_stamp_to_its_integra
     from depth_completion_ros.graph import session
     from depth_completion_ros.graph.benchmark import scan_latencies
 
-    now = [100.0]
-    monkeypatch.setattr(session.time, "monotonic", lambda: now[0])
+    def stamp(bag_s):
+        return Time(sec=int(bag_s), nanosec=round(bag_s % 1 * 1e9))
+
     listener = session.GraphListener("dcr_test_latency")
     try:
+        sent = [100.0]
+
         def tick(bag_s):
-            listener._on_clock(Clock(clock=Time(sec=int(bag_s), nanosec=round(bag_s % 1 * 1e9))))
-            now[0] += 0.01
+            listener._on_clock(Clock(clock=stamp(bag_s)), {"source_timestamp": round(sent[0] * 1e9)})
+            sent[0] += 0.01
 
         def ack(bag_s, at):
-            now[0] = at
-            listener._on_integrated(Header(stamp=Time(sec=int(bag_s), nanosec=round(bag_s % 1 * 1e9))))
+            listener._on_integrated(Header(stamp=stamp(bag_s)), {"source_timestamp": round(at * 1e9)})
 
         for k in range(10):
-            tick(5.0 + 0.01 * k)  # bag time 5.00 .. 5.09 at monotonic 100.00 .. 100.09
+            tick(5.0 + 0.01 * k)  # bag time 5.00 .. 5.09 sent at 100.00 .. 100.09
         ack(5.02, 100.27)
+        sent[0] = 100.27
         for k in range(3):
-            tick(5.0 + 0.01 * k)  # the loop starts again at monotonic 100.27
+            tick(5.0 + 0.01 * k)  # the loop starts again: 5.00 .. 5.02 sent at 100.27 .. 100.29
         ack(5.08, 100.50)  # a scan of the first pass, acked late
         ack(5.01, 100.31)
+        ack(5.03, 100.36)  # heard before the tick of its scan, which went out at 100.30
+        tick(5.03)
         latencies = [round(s, 6) for _, s in listener.scan_latency_s]
-        assert latencies == [0.25, round(100.50 - 100.08, 6), round(100.31 - 100.28, 6)]
+        assert latencies == [0.25, round(100.50 - 100.08, 6), round(100.31 - 100.28, 6), round(100.36 - 100.30, 6)]
+        assert [heard for heard, _ in listener.scan_latency_s] == listener.integrated_at
     finally:
         listener.close()
     assert scan_latencies([0.1, 0.15, 0.3, 0.05, 0.2], 0.2) == {

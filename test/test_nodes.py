@@ -537,6 +537,57 @@ def test_a_scan_fused_more_than_a_lidar_period_after_it_came_is_counted_late(ros
         assert counts["scan_wait_ms_total"] >= 400
 
 
+def test_the_mappers_fusion_thread_runs_at_realtime_priority_and_its_helpers_inherit_it(ros):
+    """run_in_realtime gives the calling thread SCHED_FIFO, which threads it starts inherit, or says
+    why not (no rtprio limit); the mapper's fusion thread takes fusion_priority and reports it."""
+    import os
+    import threading
+    import time
+
+    import pytest
+    from rclpy.parameter import Parameter
+
+    from depth_completion_ros.nodes.common import run_in_realtime
+    from depth_completion_ros.nodes.occupancy_mapper import OccupancyMapper
+
+    seen = {}
+
+    def helper():
+        seen["helper"] = os.sched_getscheduler(0), os.sched_getparam(0).sched_priority
+
+    def fusion_like():
+        seen["refused"] = run_in_realtime(3)
+        seen["own"] = os.sched_getscheduler(0), os.sched_getparam(0).sched_priority
+        started = threading.Thread(target=helper)
+        started.start()
+        started.join()
+
+    thread = threading.Thread(target=fusion_like)
+    thread.start()
+    thread.join()
+    assert run_in_realtime(0) is None and os.sched_getscheduler(0) == os.SCHED_OTHER  # 0 leaves this thread alone
+    with pytest.raises(ValueError, match="1..99"):
+        run_in_realtime(100)
+    if seen["refused"] is None:
+        assert seen["own"] == seen["helper"] == (os.SCHED_FIFO, 3)
+    else:
+        assert "rtprio" in seen["refused"] and seen["own"][0] == os.SCHED_OTHER
+
+    for priority in (0, 2):
+        mapper = OccupancyMapper(context=ros, parameter_overrides=[Parameter("input", value="raw16"),
+                                                                   Parameter("fusion_priority", value=priority)])
+        try:
+            deadline = time.monotonic() + 30  # the fusion thread sets it as it starts
+            while "fusion_realtime" not in mapper.diagnostics.counts:
+                assert time.monotonic() < deadline, "the fusion thread did not start"
+                time.sleep(0.01)
+            assert mapper.diagnostics.counts["fusion_realtime"] == int(priority > 0 and seen["refused"] is None)
+        finally:
+            mapper.destroy_node()
+    with pytest.raises(ValueError, match="fusion_priority"):
+        OccupancyMapper(context=ros, parameter_overrides=[Parameter("fusion_priority", value=120)])
+
+
 def test_a_frame_relayed_before_its_taker_matched_still_arrives(ros, spin_until):
     """DDS matches each writer to each reader on its own time, seconds apart on a loaded computer. The
     graph's relayed frames keep their last few for late readers: a mapper that matches after the sync

@@ -103,7 +103,12 @@ class GraphListener:
         from ..nodes.common import RELAY_QOS
 
         self.integrated_at: list[float] = []  # time.monotonic() of each /integrated message
-        self.scan_latency_s: list[tuple[float, float]] = []  # (time.monotonic(), seconds since the player sent it)
+        # Each ack as (time.monotonic() heard, scan stamp, sent), and the player's /clock (bag time,
+        # sent) per pass of the bag: a bag played in a loop starts its clock again. "Sent" is the
+        # writer's source timestamp (system clock, ns), so this process's own delays in hearing either
+        # do not count, and an ack heard before its scan's /clock still finds it.
+        self._acks: list[tuple[float, int, int]] = []
+        self._passes: list[tuple[list[int], list[int]]] = [([], [])]
         self.diagnostics: dict[str, dict[str, str]] = {}
         # The player's /clock (bag time, when it went out) over this pass and the one before: a bag
         # played in a loop starts its clock again, and a scan of the last pass may still be on its way.
@@ -119,23 +124,33 @@ class GraphListener:
         self.spinner = threading.Thread(target=self.executor.spin, daemon=True)
         self.spinner.start()
 
-    def _on_clock(self, msg):
+    def _on_clock(self, msg, info):
         clock_ns = stamp_to_ns(msg.clock)
         stamps, _ = self._passes[-1]
         if stamps and clock_ns < stamps[-1]:
-            self._passes = [self._passes[-1], ([], [])]
+            self._passes.append(([], []))
         self._passes[-1][0].append(clock_ns)
-        self._passes[-1][1].append(time.monotonic())
+        self._passes[-1][1].append(info["source_timestamp"])
 
-    def _on_integrated(self, msg):
-        now = time.monotonic()
-        self.integrated_at.append(now)
-        stamp_ns = stamp_to_ns(msg.stamp)
-        for stamps, sent in reversed(self._passes):
-            i = bisect.bisect_left(stamps, stamp_ns)
-            if i < len(stamps) and stamps[i] - stamp_ns < 50_000_000:  # the first /clock at or after the scan's stamp
-                self.scan_latency_s.append((now, now - sent[i]))
-                return
+    def _on_integrated(self, msg, info):
+        self.integrated_at.append(time.monotonic())
+        self._acks.append((self.integrated_at[-1], stamp_to_ns(msg.stamp), info["source_timestamp"]))
+
+    @property
+    def scan_latency_s(self) -> list[tuple[float, float]]:
+        """(time.monotonic() the ack was heard, seconds from the player's sending the scan to the
+        mapper's sending its ack) of every ack matched to a scan: the latest /clock at or just after the
+        scan's stamp (the first tick of its pass that reached it) that went out before the ack."""
+        latencies = []
+        for heard, stamp_ns, acked_ns in self._acks:
+            sent = []
+            for stamps, sent_ns in self._passes:
+                i = bisect.bisect_left(stamps, stamp_ns)
+                if i < len(stamps) and stamps[i] - stamp_ns < 50_000_000 and sent_ns[i] <= acked_ns:
+                    sent.append(sent_ns[i])
+            if sent:
+                latencies.append((heard, (acked_ns - max(sent)) / 1e9))
+        return latencies
 
     def _on_diagnostics(self, msg):
         for status in msg.status:

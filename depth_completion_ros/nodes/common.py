@@ -70,6 +70,24 @@ def use_private_domain():
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 
 
+def run_in_realtime(priority: int) -> str | None:
+    """Give the calling thread SCHED_FIFO `priority` (Linux; 0 leaves it as it is), as ros2_control's
+    realtime_tools does for control loops; threads it starts inherit it. Returns why not, or None:
+    an unprivileged user needs an rtprio limit (`ulimit -r`, /etc/security/limits.conf)."""
+    if priority == 0:
+        return None
+    if not 1 <= priority <= 99:
+        raise ValueError(f"a SCHED_FIFO priority lies in 1..99 (0: off), got {priority}")
+    if not hasattr(os, "sched_setscheduler"):
+        return "this system has no SCHED_FIFO"
+    try:
+        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
+    except OSError as exc:
+        return f"SCHED_FIFO priority {priority} refused ({exc.strerror}); allow it with an rtprio limit " \
+               "(ulimit -r, /etc/security/limits.conf)"
+    return None
+
+
 def run_in_background():
     """Lower the calling thread's CPU priority (nice +10, Linux): map publication and checker rebuilds
     yield to the sensor pipeline on a small computer, and take idle cores freely."""

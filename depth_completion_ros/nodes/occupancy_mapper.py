@@ -25,6 +25,7 @@ already in the map, not fused twice.
 
 from __future__ import annotations
 
+import sys
 import threading
 import time
 from collections import deque
@@ -52,9 +53,10 @@ from ..pipeline import BODY_RADIUS_M, PipelineConfig, ReconstructionPipeline
 from ..sensors.lidar import LIDARS
 from ..sensors.se3 import PoseBuffer
 from .common import (LATCHED_QOS, POSE_QOS, RELAY_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics,
-                     declare_parameters, run_in_background, spin)
+                     declare_parameters, run_in_background, run_in_realtime, spin)
 
 MAX_BACKLOG = 3  # ready scans beyond which the older are fused without their views (above lockstep's window)
+GIL_SWITCH_S = 0.0005  # the interpreter's switch interval in the mapper's process (Python's default: 0.005)
 MAX_BACKLOG_SCANS = 40  # ready scans beyond which the oldest are dropped (8 s of the 5 Hz lidar)
 
 PARAMETERS = {
@@ -63,6 +65,9 @@ PARAMETERS = {
     "voxel_size": (0.065, "metres: the finest voxel (the paper's 0.065 m)"),
     "rejection_ratio": (2.0, "rho: completed depth with sigma_p > rho * sigma(d) is not fused"),
     "map_threads": (2, "threads for one frame's voxel updates"),
+    "fusion_priority": (1, "SCHED_FIFO priority of the fusion thread and its voxel-update threads (Linux, 1-99; 0: "
+                           "ordinary scheduling): a scan then waits for no other process's CPU time, only for the "
+                           "fusion before it; refused without an rtprio limit, which is logged, and fusion goes on"),
     "publish_period": (1.0, "seconds between map publications (when the map changed)"),
     "publish_free_cells": (False, "also publish free_cells_vis_array"),
     "update_tile": (32, "voxels: the edge of the tiles map_voxels_updates replaces whole (a power of two)"),
@@ -89,6 +94,8 @@ class OccupancyMapper(Node):
             raise ValueError(f"lidar_model must be one of {sorted(LIDARS)}, got {p['lidar_model']!r}")
         if p["update_tile"] < 1 or p["update_tile"] & (p["update_tile"] - 1) or p["update_tile"] > 1 << ROOT_SCALE:
             raise ValueError(f"update_tile must be a power of two from 1 to {1 << ROOT_SCALE} voxels, got {p['update_tile']}")
+        if not 0 <= p["fusion_priority"] <= 99:
+            raise ValueError(f"fusion_priority must lie in 0..99 (0: ordinary scheduling), got {p['fusion_priority']}")
         if not p["publish_period"] > 0:
             raise ValueError(f"publish_period must be positive, got {p['publish_period']}")
         if p["autosave_period"] < 0 or (p["autosave_period"] > 0 and not p["map_file"]):
@@ -266,7 +273,18 @@ class OccupancyMapper(Node):
         (one at a time, looking for scans between them), so a view delays a scan by at most its own
         fusion. Behind by more than MAX_BACKLOG scans (realtime input faster than this computer maps),
         the older ones are fused from the lidar alone, which is cheap, and beyond MAX_BACKLOG_SCANS the
-        oldest are dropped: the map keeps up with the lidar first."""
+        oldest are dropped: the map keeps up with the lidar first. The thread runs at fusion_priority
+        (its voxel-update threads, started from it, too), so the other processes of a small computer
+        take the CPU only between fusions."""
+        # Between its kernels fusion needs the interpreter lock, which the executor and the publisher
+        # hand over only every switch interval (5 ms by default): a scan's few dozen hand-overs then
+        # cost tens of ms.
+        sys.setswitchinterval(GIL_SWITCH_S)
+        refused = run_in_realtime(self.p["fusion_priority"])
+        if refused:
+            self.get_logger().warning(f"fusion at ordinary priority: {refused}; scans may wait for the CPU behind "
+                                      "other processes (fusion_priority:=0 silences this)")
+        self.diagnostics.gauge("fusion_realtime", int(self.p["fusion_priority"] > 0 and not refused))
         while self.running:
             with self.lock:
                 frames = self.assembler.pop_ready(self.poses.covers, time.monotonic())
