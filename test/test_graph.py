@@ -110,17 +110,14 @@ def test_lockstep_stops_with_the_cause_when_scans_in_a_row_cannot_be_integrated(
     from rclpy.parameter import Parameter
 
     from depth_completion_ros.nodes.bag_player import BagPlayer
-    from depth_completion_ros.nodes.lidar_camera_sync import LidarCameraSync
     from depth_completion_ros.nodes.occupancy_mapper import OccupancyMapper
 
     bag = simulated_bags["ros1"]
     rig = [Parameter("input", value="raw16"), Parameter("odometry_topic", value="/no_odometry_here")]
-    nodes = [LidarCameraSync(context=ros, parameter_overrides=rig),
-             OccupancyMapper(context=ros, parameter_overrides=[*rig, Parameter("camera_timeout", value=0.3)])]
+    nodes = [OccupancyMapper(context=ros, parameter_overrides=[*rig, Parameter("camera_timeout", value=0.3)])]
     executor = SingleThreadedExecutor(context=ros)
     for node in nodes:
         executor.add_node(node)
-    spin_until(executor, lambda: nodes[0].kept_publisher.get_subscription_count() > 0)
     player = BagPlayer(context=ros, parameter_overrides=[
         Parameter("bag", value=str(bag.bag)), Parameter("pacing", value="lockstep"), *rig[1:],
         Parameter("lockstep_max_failures", value=2), Parameter("lockstep_timeout", value=60.0)])
@@ -131,7 +128,7 @@ def test_lockstep_stops_with_the_cause_when_scans_in_a_row_cannot_be_integrated(
         assert time.monotonic() - t0 < 30
         assert player.failed.startswith("lockstep stopped: 2 scans in a row were not integrated; the last: no_pose: "
                                         "no odometry on /no_odometry_here"), player.failed
-        assert nodes[1].diagnostics.counts["malformed_no_pose"] >= 2 and nodes[1].diagnostics.counts["scans_fused"] == 0
+        assert nodes[0].diagnostics.counts["malformed_no_pose"] >= 2 and nodes[0].diagnostics.counts["scans_fused"] == 0
         assert player.diagnostics.counts["lockstep_timeouts"] == 0
     finally:
         executor.shutdown()
@@ -269,9 +266,10 @@ def test_dcr_launch_runs_each_node_in_its_own_process_and_saves_the_offline_map(
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     lines = done.stdout.splitlines()
     assert all(any(line.startswith(f"[{name:<17}] ") for line in lines)
-               for name in ("bag_player", "lidar_camera_sync", "occupancy_mapper", "rrt_star_planner"))
+               for name in ("bag_player", "occupancy_mapper", "rrt_star_planner"))
     assert any(line.startswith("[bag_player       ] ") and "bag played" in line for line in lines)
-    assert "depth_completion" not in done.stdout.splitlines()[0]  # raw16 needs no completion node
+    # raw16 needs no completion node, and so no sync node either: the mapper takes the lidar itself
+    assert "depth_completion" not in lines[0] and "lidar_camera_sync" not in lines[0]
     build_map(bag.root, tmp_path / "offline", "raw16")
     np.testing.assert_array_equal(OccupancyMap.load(tmp_path / "graph" / "map.npz").occupied_voxels(),
                                   OccupancyMap.load(tmp_path / "offline" / "map.npz").occupied_voxels())
@@ -308,17 +306,17 @@ def test_dcr_launch_started_with_sigint_ignored_still_stops_every_node_on_sigint
         node_names = {}  # pid -> node module, once the forked child has exec'd it (before that, cmdline is the launcher's)
         try:
             deadline = time.monotonic() + 60
-            while len(node_names) < 4 and time.monotonic() < deadline:
+            while len(node_names) < 3 and time.monotonic() < deadline:
                 time.sleep(0.5)
                 children = [int(c) for t in Path(f"/proc/{proc.pid}/task").iterdir() for c in (t / "children").read_text().split()]
                 node_names = {pid: module.rsplit(".", 1)[1] for pid in children
                               for module in Path(f"/proc/{pid}/cmdline").read_text().split("\0")
                               if module.startswith("depth_completion_ros.nodes.")}
             nodes = list(node_names)
-            assert len(nodes) == 4, node_names  # player, sync, mapper, planner (raw16: no completion)
+            assert len(nodes) == 3, node_names  # player, mapper, planner (raw16: no completion, no sync)
             niceness = {name: os.getpriority(os.PRIO_PROCESS, pid) - os.getpriority(os.PRIO_PROCESS, 0)
                         for pid, name in node_names.items()}
-            assert niceness == {"bag_player": 0, "lidar_camera_sync": 10, "occupancy_mapper": 0, "rrt_star_planner": 7}
+            assert niceness == {"bag_player": 0, "occupancy_mapper": 0, "rrt_star_planner": 7}
             for pid, name in node_names.items():  # with autogroup scheduling, each node's session carries its nice level too
                 autogroup = Path(f"/proc/{pid}/autogroup")
                 if autogroup.exists():

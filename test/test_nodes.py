@@ -95,6 +95,14 @@ def test_planner_node_serves_paths_on_the_latched_map(ros, spin_until):
 # wavy surface 3-5 m ahead, with a few returns missing.
 MS = 1_000_000
 T0 = 1_700_000_000 * 10**9
+LIDAR_TOPIC = "/points"
+
+
+def direct_lidar():
+    """A mapper's parameters for taking every scan the test publishes on LIDAR_TOPIC."""
+    from rclpy.parameter import Parameter
+
+    return [Parameter("lidar_topic", value=LIDAR_TOPIC), Parameter("every_nth_scan", value=1)]
 
 
 def small_camera():
@@ -160,9 +168,9 @@ def test_sync_node_projects_the_kept_beams_with_the_motion_between_scan_and_imag
     from rclpy.parameter import Parameter
     from sensor_msgs.msg import CameraInfo, Image, PointCloud2
 
-    from depth_completion_ros.bagio.frames import scan_arrays
     from depth_completion_ros.msgs import (RclpyTypes, array_to_cloud, array_to_image, camera_to_camera_info,
                                            image_to_array, matrix_to_odometry)
+    from depth_completion_ros.nodes.common import RELAY_QOS
     from depth_completion_ros.nodes.lidar_camera_sync import LidarCameraSync
     from depth_completion_ros.sensors.projection import project_to_depth
     from depth_completion_ros.sensors.se3 import invert
@@ -177,8 +185,7 @@ def test_sync_node_projects_the_kept_beams_with_the_motion_between_scan_and_imag
         images = tester.create_publisher(Image, "/front/image_rect_raw", 10)
         infos = tester.create_publisher(CameraInfo, "/front/camera_info", 10)
         odom = tester.create_publisher(Odometry, "/odom", 100)
-        kept, sparse, synced = (inbox(tester, Image if t != "lidar_kept" else PointCloud2, t)
-                                for t in ("lidar_kept", "/front/sparse_depth", "/front/image_sync"))
+        sparse, synced = (inbox(tester, Image, t) for t in ("/front/sparse_depth", "/front/image_sync"))
         spin_until(executor, lambda: all(p.get_subscription_count() for p in (scans, images, infos, odom)))
         image = (np.arange(48 * 64) % 251).astype(np.uint8).reshape(48, 64)
 
@@ -195,14 +202,16 @@ def test_sync_node_projects_the_kept_beams_with_the_motion_between_scan_and_imag
             odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
         spin_until(executor, lambda: node.poses.latest_ns == T0 + 980 * MS)
         frame(T0 + 210 * MS, T0 + 224 * MS)
-        spin_until(executor, lambda: len(sparse) == 1 and len(synced) == 1 and len(kept) == 2)
+        spin_until(executor, lambda: len(sparse) == 1 and len(synced) == 1)
+        late = inbox(tester, Image, "/front/sparse_depth", RELAY_QOS)  # a completion node matching late
+        spin_until(executor, lambda: len(late) == 1)
+        assert late[0].header.stamp == sparse[0].header.stamp
 
         # Every other scan, 16 of 64 rings, and the core projection with the 14 ms of motion.
-        xyz, rings = scan_arrays(kept[1])
-        assert set(np.unique(rings)) == set(range(0, 64, 4)) and len(kept[1].fields) == 4
+        assert node.diagnostics.counts["scans_in"] == 4 and node.diagnostics.counts["scans_kept"] == 2
         expected_points = crafted_scan().reshape(-1)
         expected_points = expected_points[(expected_points["ring"] % 4 == 0) & (expected_points["x"] != 0)]
-        np.testing.assert_array_equal(xyz, np.stack([expected_points[k] for k in "xyz"], axis=1))
+        xyz = np.stack([expected_points[k] for k in "xyz"], axis=1)
         T_cam_lidar = invert(front_extrinsics()) @ invert(moving_pose(T0 + 224 * MS)) @ moving_pose(T0 + 210 * MS)
         expected = project_to_depth(xyz, T_cam_lidar, camera, max_range=50.0)
         got = image_to_array(sparse[0], "32FC1")
@@ -321,7 +330,7 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
 
     types, camera = RclpyTypes(), small_camera()
     node = OccupancyMapper(context=ros, parameter_overrides=[
-        Parameter("input", value=input_kind), Parameter("odometry_topic", value="/odom"),
+        Parameter("input", value=input_kind), Parameter("odometry_topic", value="/odom"), *direct_lidar(),
         Parameter("camera_namespaces", value=["/front"]), Parameter("publish_period", value=0.2),
         Parameter("camera_extrinsics", value=front_extrinsics().reshape(-1).tolist()),
         Parameter("camera_timeout", value=1.0), Parameter("publish_free_cells", value=True),
@@ -332,7 +341,7 @@ def test_mapper_node_fuses_like_the_core_and_publishes_octomap_style_topics(ros,
     completing = input_kind in ("completed", "completed_only")
     projected = [(camera, front_extrinsics())] if input_kind == "sparse16" else []  # the paper's protocol
     with graph(ros, node) as (tester, executor):
-        scans = tester.create_publisher(PointCloud2, "lidar_kept", RELAY_QOS)
+        scans = tester.create_publisher(PointCloud2, LIDAR_TOPIC, 10)
         odom = tester.create_publisher(Odometry, "/odom", 100)
         infos = tester.create_publisher(CameraInfo, "/front/camera_info", 10)
         depths = tester.create_publisher(Image, "/front/depth", RELAY_QOS)
@@ -480,11 +489,11 @@ def test_the_same_pose_twice_is_a_duplicate_not_a_restart(ros, spin_until):
 
     types = RclpyTypes()
     rig = [Parameter("input", value="raw16"), Parameter("odometry_topic", value="/odom")]
-    mapper = OccupancyMapper(context=ros, parameter_overrides=rig)
+    mapper = OccupancyMapper(context=ros, parameter_overrides=[*rig, *direct_lidar()])
     sync = LidarCameraSync(context=ros, parameter_overrides=rig)
     with graph(ros, mapper, sync) as (tester, executor):
         odom = tester.create_publisher(Odometry, "/odom", 100)
-        scans = tester.create_publisher(PointCloud2, "lidar_kept", RELAY_QOS)
+        scans = tester.create_publisher(PointCloud2, LIDAR_TOPIC, 10)
         integrated = inbox(tester, Header, "integrated", RELAY_QOS)
         spin_until(executor, lambda: odom.get_subscription_count() == 2 and scans.get_subscription_count() == 1)
         for t in range(0, 400, 20):
@@ -508,15 +517,14 @@ def test_a_scan_fused_more_than_a_lidar_period_after_it_came_is_counted_late(ros
     from sensor_msgs.msg import PointCloud2
 
     from depth_completion_ros.msgs import RclpyTypes, array_to_cloud, matrix_to_odometry
-    from depth_completion_ros.nodes.common import RELAY_QOS
     from depth_completion_ros.nodes.occupancy_mapper import OccupancyMapper
 
     types = RclpyTypes()
     mapper = OccupancyMapper(context=ros, parameter_overrides=[Parameter("input", value="raw16"),
-                                                               Parameter("odometry_topic", value="/odom")])
+                                                               Parameter("odometry_topic", value="/odom"), *direct_lidar()])
     with graph(ros, mapper) as (tester, executor):
         odom = tester.create_publisher(Odometry, "/odom", 100)
-        scans = tester.create_publisher(PointCloud2, "lidar_kept", RELAY_QOS)
+        scans = tester.create_publisher(PointCloud2, LIDAR_TOPIC, 10)
         spin_until(executor, lambda: odom.get_subscription_count() == 1 and scans.get_subscription_count() == 1)
         for t in range(0, 2400, 40):
             odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
@@ -589,10 +597,10 @@ def test_the_mappers_fusion_thread_runs_at_realtime_priority_and_its_helpers_inh
 
 
 def test_a_frame_relayed_before_its_taker_matched_still_arrives(ros, spin_until):
-    """DDS matches each writer to each reader on its own time, seconds apart on a loaded computer. The
-    graph's relayed frames keep their last few for late readers: a mapper that matches after the sync
-    node has kept a scan still fuses it, and a reader of `integrated` that matches after the ack went
-    out (the bag player's, the demo's) still hears it. Volatile, both were lost: in lockstep, a frame
+    """DDS matches each reader on its own time, seconds late on a loaded computer, so the frames the
+    graph's nodes hand to one another keep their last few for late readers: a reader of `integrated`
+    that matches after the ack went out (the bag player's, the demo's) still hears it (the sync
+    node's pairs likewise, in the sync node's test). Volatile, they were lost: in lockstep, a frame
     missing from the map and a lockstep_timeout wait (a CI run saw 1 of 3 scans fused)."""
     from nav_msgs.msg import Odometry
     from rclpy.parameter import Parameter
@@ -601,35 +609,24 @@ def test_a_frame_relayed_before_its_taker_matched_still_arrives(ros, spin_until)
 
     from depth_completion_ros.msgs import RclpyTypes, array_to_cloud, matrix_to_odometry
     from depth_completion_ros.nodes.common import RELAY_QOS
-    from depth_completion_ros.nodes.lidar_camera_sync import LidarCameraSync
     from depth_completion_ros.nodes.occupancy_mapper import OccupancyMapper
 
     types = RclpyTypes()
-    rig = [Parameter("input", value="raw16"), Parameter("odometry_topic", value="/odom")]
-    sync = LidarCameraSync(context=ros, parameter_overrides=[*rig, Parameter("lidar_topic", value="/points")])
-    with graph(ros, sync) as (tester, executor):
-        scans = tester.create_publisher(PointCloud2, "/points", 10)
+    mapper = OccupancyMapper(context=ros, parameter_overrides=[
+        Parameter("input", value="raw16"), Parameter("odometry_topic", value="/odom"), *direct_lidar()])
+    with graph(ros, mapper) as (tester, executor):
+        scans = tester.create_publisher(PointCloud2, LIDAR_TOPIC, 10)
         odom = tester.create_publisher(Odometry, "/odom", 100)
-        spin_until(executor, lambda: scans.get_subscription_count() == 1)
+        spin_until(executor, lambda: scans.get_subscription_count() == 1 and odom.get_subscription_count() == 1)
+        for t in range(0, 1000, 20):
+            odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
         scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + 100 * MS, types))
-        spin_until(executor, lambda: sync.diagnostics.counts["scans_out"] == 1)
-        assert tester.count_subscribers("lidar_kept") == 0  # kept with no taker yet
+        spin_until(executor, lambda: mapper.diagnostics.counts["scans_fused"] == 1)
+        assert mapper.pipeline.map.occupied_voxels().size > 0 and tester.count_subscribers("integrated") == 0
 
-        mapper = OccupancyMapper(context=ros, parameter_overrides=rig)
-        executor.add_node(mapper)
-        try:
-            spin_until(executor, lambda: odom.get_subscription_count() == 2)
-            for t in range(0, 1000, 20):
-                odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
-            spin_until(executor, lambda: mapper.diagnostics.counts["scans_fused"] == 1)
-            assert mapper.pipeline.map.occupied_voxels().size > 0
-
-            acks = inbox(tester, Header, "integrated", RELAY_QOS)  # after the ack was published
-            spin_until(executor, lambda: len(acks) == 1)
-            assert acks[0].stamp.sec * 10**9 + acks[0].stamp.nanosec == T0 + 100 * MS
-        finally:
-            executor.remove_node(mapper)
-            mapper.destroy_node()
+        acks = inbox(tester, Header, "integrated", RELAY_QOS)  # after the ack was published
+        spin_until(executor, lambda: len(acks) == 1)
+        assert acks[0].stamp.sec * 10**9 + acks[0].stamp.nanosec == T0 + 100 * MS
 
 
 def test_a_mapper_killed_mid_run_resumes_from_its_autosaved_map_file(ros, spin_until, tmp_path):
@@ -655,7 +652,7 @@ def test_a_mapper_killed_mid_run_resumes_from_its_autosaved_map_file(ros, spin_u
     core = ReconstructionPipeline(OccupancyMap(MapConfig()), OS1_64, PipelineConfig("raw16"))
     command = [sys.executable, "-m", "depth_completion_ros.nodes.occupancy_mapper", "--ros-args", "-p", "input:=raw16",
                "-p", "odometry_topic:=/odom", "-p", f"map_file:={map_file}", "-p", "autosave_period:=0.2",
-               "-p", "publish_period:=0.2"]
+               "-p", "publish_period:=0.2", "-p", f"lidar_topic:={LIDAR_TOPIC}", "-p", "every_nth_scan:=1"]
 
     def start():
         return subprocess.Popen(command, stdout=open(tmp_path / "log.txt", "a"), stderr=subprocess.STDOUT, env=dict(os.environ))
@@ -673,7 +670,7 @@ def test_a_mapper_killed_mid_run_resumes_from_its_autosaved_map_file(ros, spin_u
         return all(np.array_equal(a, b) for a, b in zip(saved.leaves(), core.map.leaves()))
 
     with graph(ros) as (tester, executor):
-        scans = tester.create_publisher(PointCloud2, "lidar_kept", RELAY_QOS)
+        scans = tester.create_publisher(PointCloud2, LIDAR_TOPIC, 10)
         odom = tester.create_publisher(Odometry, "/odom", 100)
         integrated = inbox(tester, Header, "integrated", RELAY_QOS)
         voxels = inbox(tester, PointCloud2, "map_voxels", LATCHED_QOS)
@@ -705,7 +702,9 @@ def test_a_mapper_killed_mid_run_resumes_from_its_autosaved_map_file(ros, spin_u
             spin_until(executor, lambda: odometry_readers() - first_readers and scans.get_subscription_count(), 60)
             for t in range(0, 1000, 20):
                 odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
-            # The relay hands the new mapper the two scans again: they are acked as already in the map.
+            # A replay sends the new mapper the two scans again: they are acked as already in the map.
+            for t_ms in (100, 300):
+                scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + t_ms * MS, types))
             spin_until(executor, lambda: len(integrated) == 4, 60)
             send(scans, odom, 500)
             spin_until(executor, lambda: len(integrated) == 5, 60)
@@ -733,12 +732,12 @@ def test_the_robot_plans_from_where_it_stands_on_the_map_of_its_first_scans(ros,
 
     types = RclpyTypes()
     rig = [Parameter("input", value="raw16"), Parameter("odometry_topic", value="/odom")]
-    mapper = OccupancyMapper(context=ros, parameter_overrides=[*rig, Parameter("publish_period", value=0.2)])
+    mapper = OccupancyMapper(context=ros, parameter_overrides=[*rig, Parameter("publish_period", value=0.2), *direct_lidar()])
     planner = RrtStarPlanner(context=ros, parameter_overrides=[
         rig[1], Parameter("start_tolerance", value=0.0), Parameter("iterations", value=800), Parameter("time_budget", value=30.0)])
     with graph(ros, mapper, planner) as (tester, executor):
         odom = tester.create_publisher(Odometry, "/odom", 100)
-        scans = tester.create_publisher(PointCloud2, "lidar_kept", RELAY_QOS)
+        scans = tester.create_publisher(PointCloud2, LIDAR_TOPIC, 10)
         integrated = inbox(tester, Header, "integrated", RELAY_QOS)
         client = tester.create_client(GetPlan, "plan_path")
         spin_until(executor, lambda: odom.get_subscription_count() == 2 and scans.get_subscription_count() == 1

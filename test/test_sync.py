@@ -4,7 +4,7 @@ scan assembly, and the live pose buffer."""
 import numpy as np
 import pytest
 
-from depth_completion_ros.msgs.sync import ApproximateTimeSynchronizer, NewestRoundRobin, ScanAssembler
+from depth_completion_ros.msgs.sync import ApproximateTimeSynchronizer, EveryNthScan, NewestRoundRobin, ScanAssembler
 from depth_completion_ros.sensors.se3 import PoseBuffer, PoseTrajectory, make_pose
 
 MS = 1_000_000
@@ -174,6 +174,17 @@ def test_round_robin_serves_every_camera_in_turn_with_its_newest_frame():
         rr.offer("d", 0)
     with pytest.raises(ValueError, match="distinct"):
         NewestRoundRobin(["a", "a"])
+
+
+def test_every_nth_scan_counts_from_the_first_and_afresh_when_stamps_go_back():
+    """The 1st, 3rd, 5th scan of a 10 Hz lidar at n = 2; a bag played again keeps its first scan
+    again, as the player's new pass does; a repeated stamp is a restart too."""
+    keeper = EveryNthScan(2)
+    stamps = [100, 200, 300, 400, 500, 100, 200, 300, 300, 400]
+    assert [keeper.keep(t) for t in stamps] == [True, False, True, False, True, True, False, True, True, False]
+    assert all(EveryNthScan(1).keep(t) for t in stamps[:5])
+    with pytest.raises(ValueError, match="every_nth_scan"):
+        EveryNthScan(0)
 
 
 def test_pose_buffer_interpolates_like_the_trajectory_and_keeps_the_newest():

@@ -174,7 +174,7 @@ def realtime(args) -> dict:
         # Share of the window the mapper spent fusing: near 1 means it cannot take more.
         "mapper_busy_share": round((d_end.get("occupancy_mapper", {}).get("busy_s", 0.0)
                                     - d_start.get("occupancy_mapper", {}).get("busy_s", 0.0)) / span, 2),
-        "fused_scans_per_s": round(len(in_span) / span, 2), "lidar_kept_per_s": round(kept_per_s, 2),
+        "fused_scans_per_s": round(len(in_span) / span, 2), "kept_scans_per_s": round(kept_per_s, 2),
         # Of the scans fused in the window, the share fused within a lidar period of their arrival, and the mean wait.
         **scan_waits(d_start.get("occupancy_mapper", {}), d_end.get("occupancy_mapper", {})),
         # And from the player to the map: what the sync node and transport add before the mapper's arrival.

@@ -107,7 +107,9 @@ def plan_graph(args) -> tuple[list[str], list[str], bool]:
     from ..pipeline import PipelineConfig
 
     pipeline = PipelineConfig(input=params.get("input", "completed"))
-    nodes = [n for n in NODES if (n != "bag_player" or args.bag) and (n != "depth_completion" or pipeline.completes)]
+    # The sync node and the completion node serve only the completing inputs.
+    nodes = [n for n in NODES if (n != "bag_player" or args.bag)
+             and (n not in ("lidar_camera_sync", "depth_completion") or pipeline.completes)]
     paced = bool(args.bag) and (args.pacing or params.get("pacing")) == "lockstep"
     if args.bag:
         overrides.update(bag=str(args.bag.resolve()), exit_on_end=bool(args.exit_on_bag_end))
@@ -125,8 +127,6 @@ def plan_graph(args) -> tuple[list[str], list[str], bool]:
         wait = [ns + topic for ns in cameras for topic in ("/image_rect_raw", "/camera_info", "/image_sync")]
         if pipeline.projects_scan:  # the mapper projects each scan with the cameras' camera_info
             wait += [ns + "/camera_info" for ns in params.get("camera_namespaces", [])]
-        if paced:  # the mapper takes the kept scans before the first is played (lockstep cannot lose one)
-            wait.append("lidar_kept")
         if wait:  # and the network has loaded
             overrides["wait_for_topics"] = wait
     if args.save_map:
@@ -213,7 +213,7 @@ def _relay(name: str, stream, width: int):
 
 
 def run_processes(nodes: list[str], ros_args: list[str], niceness: dict[str, int], paced: bool, args) -> int:
-    width = max(map(len, nodes))
+    width = max(map(len, NODES))  # the same prefixes whichever nodes an input starts
     procs = {}
     for name in nodes:
         env = {**({} if paced else NODE_ENVIRONMENT.get(name, {})), **os.environ, "PYTHONUNBUFFERED": "1"}
@@ -236,7 +236,7 @@ def run_processes(nodes: list[str], ros_args: list[str], niceness: dict[str, int
     if args.save_map and not died:
         import rclpy
 
-        rclpy.init()
+        rclpy.init(args=[])  # not the launcher's command line, whose -p NAME:=VALUE rcl takes for remaps
         print(f"dcr launch: {call_save_map()}", flush=True)
         rclpy.try_shutdown()
     for p in procs.values():
@@ -262,7 +262,7 @@ def run_single_process(nodes: list[str], ros_args: list[str], args) -> int:
     import rclpy
     from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 
-    rclpy.init()
+    rclpy.init(args=[])
     instances = []
     try:
         for name in nodes:

@@ -28,15 +28,15 @@ from ..msgs.stamp import stamp_to_ns
 CAMERA_TOPICS = tuple(f"/camera/infra1/{name}" for name in ("image_sync", "sparse_depth", "depth", "depth_uncertainty"))
 RECORD_PERIOD_S = {  # topic -> seconds of message stamps between recorded messages (0: every one)
     "/integrated": 0.0, "/planned_path": 0.0, "/diagnostics": 0.0, "/ground_truth/odom": 0.0,
-    "/lidar_kept": 1.0, **{topic: 4.0 for topic in CAMERA_TOPICS},
+    **{topic: 4.0 for topic in CAMERA_TOPICS},
 }
 FINAL_ONLY = ("/occupied_cells", "/occupied_cells_vis_array")  # tens of MB each: the last one only
 RECORDED_TYPES = {"/integrated": "std_msgs/msg/Header", "/planned_path": "nav_msgs/msg/Path",
                   "/diagnostics": "diagnostic_msgs/msg/DiagnosticArray", "/ground_truth/odom": "nav_msgs/msg/Odometry",
-                  "/lidar_kept": "sensor_msgs/msg/PointCloud2", "/occupied_cells": "sensor_msgs/msg/PointCloud2",
+                  "/occupied_cells": "sensor_msgs/msg/PointCloud2",
                   "/occupied_cells_vis_array": "visualization_msgs/msg/MarkerArray",
                   **{topic: "sensor_msgs/msg/Image" for topic in CAMERA_TOPICS}}
-RELAYED = ("/integrated", "/lidar_kept", *CAMERA_TOPICS)  # the nodes publish these with RELAY_QOS
+RELAYED = ("/integrated", *CAMERA_TOPICS)  # the nodes publish these with RELAY_QOS
 STAMPED = ("sensor_msgs/msg/Image", "sensor_msgs/msg/PointCloud2", "std_msgs/msg/Header", "nav_msgs/msg/Odometry",
            "nav_msgs/msg/Path")  # types that begin with a std_msgs/Header
 

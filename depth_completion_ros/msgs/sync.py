@@ -3,7 +3,8 @@
 `ApproximateTimeSynchronizer` follows the rules of message_filters' Python implementation (not on
 PyPI here); `ScanAssembler` gathers each kept scan with the completed depth its cameras send for
 it, so the mapper fuses a scan and its views together, in order, without waiting forever;
-`NewestRoundRobin` hands a worker slower than its inputs the newest frame of each source in turn.
+`NewestRoundRobin` hands a worker slower than its inputs the newest frame of each source in turn;
+`EveryNthScan` says which scans of the lidar the graph integrates.
 """
 
 from __future__ import annotations
@@ -11,6 +12,26 @@ from __future__ import annotations
 import itertools
 from collections import deque
 from dataclasses import dataclass, field
+
+
+class EveryNthScan:
+    """Every n-th scan of a lidar, counting from the first: the player (for lockstep), the sync node
+    and the mapper each take the same scans of a bag so. A stamp at or before the one before (a bag
+    played again, a restarted driver) starts the count afresh, as a new pass of the player does."""
+
+    def __init__(self, n: int):
+        if n < 1:
+            raise ValueError(f"every_nth_scan must be >= 1, got {n}")
+        self.n = n
+        self.seen = 0
+        self.last_ns: int | None = None
+
+    def keep(self, stamp_ns: int) -> bool:
+        if self.last_ns is not None and stamp_ns <= self.last_ns:
+            self.seen = 0
+        self.last_ns = stamp_ns
+        self.seen += 1
+        return (self.seen - 1) % self.n == 0
 
 
 class ApproximateTimeSynchronizer:

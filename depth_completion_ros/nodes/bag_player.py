@@ -34,6 +34,7 @@ from std_msgs.msg import Header
 from ..recordings.poses import read_poses_csv
 from ..bagio.reader import open_bag
 from ..msgs import RclpyTypes, matrix_to_odometry, ns_to_stamp, stamp_to_ns
+from ..msgs.sync import EveryNthScan
 from .common import RELAY_QOS, RIG_PARAMETERS, Diagnostics, declare_parameters, spin_forever, use_graph_transport
 
 PARAMETERS = {
@@ -202,11 +203,13 @@ class BagPlayer(Node):
             return False
         if not lockstep:
             return True
-        # The node that acks (the mapper) must itself be among the odometry's subscribers: other
-        # nodes (the sync node) take the odometry too, and their subscriptions may be known first.
+        # The node that acks (the mapper) must itself be among the lidar's and the odometry's
+        # subscribers: other nodes (the sync node) take them too, and their subscriptions may be known first.
         ackers = {(i.node_namespace, i.node_name) for i in self.get_publishers_info_by_topic(self.ack_topic)}
+        if not ackers or not ackers <= {(i.node_namespace, i.node_name) for i in self.get_subscriptions_info_by_topic(lidar)}:
+            return False
         if odometry not in matched:
-            return bool(ackers)
+            return True
         takers = {(i.node_namespace, i.node_name) for i in self.get_subscriptions_info_by_topic(odometry)}
         return bool(ackers) and ackers <= takers
 
@@ -234,7 +237,7 @@ class BagPlayer(Node):
 
     def play_once(self):
         lockstep = self.p["pacing"] == "lockstep"
-        scans, in_flight, wall0, log0 = 0, deque(), None, None
+        integrated, in_flight, wall0, log0 = EveryNthScan(self.p["every_nth_scan"]), deque(), None, None
         with self.ack:
             self.acked_ns = -1
             self.not_integrated.clear()
@@ -242,12 +245,10 @@ class BagPlayer(Node):
             for t_ns, topic, cdr in self.records(reader):
                 if not rclpy.ok(context=self.context):
                     return
-                if topic == self.p["lidar_topic"]:
-                    if scans % self.p["every_nth_scan"] == 0 and lockstep:
-                        if len(in_flight) >= self.p["lockstep_window"]:
-                            self.wait_for_mapper(in_flight.popleft())
-                        in_flight.append(t_ns)
-                    scans += 1
+                if topic == self.p["lidar_topic"] and integrated.keep(t_ns) and lockstep:
+                    if len(in_flight) >= self.p["lockstep_window"]:
+                        self.wait_for_mapper(in_flight.popleft())
+                    in_flight.append(t_ns)
                 if not lockstep:
                     wall0, log0 = (time.monotonic(), t_ns) if wall0 is None else (wall0, log0)
                     delay = wall0 + (t_ns - log0) * 1e-9 / self.p["rate"] - time.monotonic()

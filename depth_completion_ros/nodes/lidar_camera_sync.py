@@ -1,13 +1,15 @@
 """lidar_camera_sync: every kept scan, thinned to the sparse beams, projected into every camera.
 
-Keeps every `every_nth_scan`-th scan of `lidar_topic` and, of it, the beams the `input` keeps
-(every `keep_every_nth_ring`-th ring; all for raw64 and sparse64), and publishes them on `lidar_kept`
-for the mapper. For the completing inputs (completed, completed_only), per camera namespace, an
-approximate-time synchroniser (message_filters' rules) pairs the kept scan with `<ns>/image_rect_raw`; the scan is projected with the camera's `<ns>/camera_info`
+Takes every `every_nth_scan`-th scan of `lidar_topic` (the same scans the mapper takes, by the same
+rule, msgs.sync.EveryNthScan) and, of it, the beams the `input` keeps (every `keep_every_nth_ring`-th
+ring). Per camera namespace, an approximate-time synchroniser (message_filters' rules) pairs the
+kept scan with `<ns>/image_rect_raw`; the scan is projected with the camera's `<ns>/camera_info`
 and extrinsics into `<ns>/sparse_depth` (32FC1, metres, 0 = none), published with the image on
-`<ns>/image_sync`, both stamped like the image. When the odometry reaches both stamps, the
-projection accounts for the motion between scan and image (as `dcr map` does); a pair waits for
-it at most `pose_wait` seconds, then uses the static extrinsics and is counted.
+`<ns>/image_sync`, both stamped like the image, for the completion node. When the odometry reaches
+both stamps, the projection accounts for the motion between scan and image (as `dcr map` does); a
+pair waits for it at most `pose_wait` seconds, then uses the static extrinsics and is counted. The
+mapper takes the lidar itself, so a scan's way to the map does not pass through this node (which
+runs at a lower priority and spends most of its time projecting).
 """
 
 from __future__ import annotations
@@ -21,9 +23,8 @@ from rclpy.node import Node
 from sensor_msgs.msg import CameraInfo, Image, PointCloud2
 
 from ..bagio.frames import scan_arrays
-from ..msgs import (RclpyTypes, array_to_cloud, array_to_image, camera_info_to_camera, image_to_array,
-                    pose_msg_to_matrix, stamp_to_ns)
-from ..msgs.sync import ApproximateTimeSynchronizer
+from ..msgs import RclpyTypes, array_to_image, camera_info_to_camera, image_to_array, pose_msg_to_matrix, stamp_to_ns
+from ..msgs.sync import ApproximateTimeSynchronizer, EveryNthScan
 from ..pipeline import PipelineConfig
 from ..sensors.projection import project_to_depth
 from ..sensors.se3 import PoseBuffer, invert
@@ -34,7 +35,6 @@ PARAMETERS = {
     "sync_queue_size": (10, "messages per input the synchroniser holds (message_filters queue_size)"),
     "pose_wait": (0.5, "seconds a pair waits for the odometry to reach its stamps"),
 }
-KEPT_DTYPE = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("ring", "<u2")])
 
 
 class LidarCameraSync(Node):
@@ -42,20 +42,17 @@ class LidarCameraSync(Node):
         super().__init__("lidar_camera_sync", **node_options)
         self.p = declare_parameters(self, PARAMETERS)
         self.config = PipelineConfig(input=self.p["input"], keep_every_nth_ring=self.p["keep_every_nth_ring"])
-        if self.p["every_nth_scan"] < 1 or not self.p["max_range"] > 0:
-            raise ValueError(f"every_nth_scan must be >= 1 and max_range > 0, got {self.p['every_nth_scan']}, "
-                             f"{self.p['max_range']}")
+        if not self.p["max_range"] > 0:
+            raise ValueError(f"max_range must be positive, got {self.p['max_range']}")
         namespaces = self.p["camera_namespaces"] if self.config.completes else []
         self.T_cam_lidar = {ns: invert(T) for ns, T in camera_extrinsics(
             namespaces, self.p["camera_extrinsics"], self.p["calibration_file"]).items()} if namespaces else {}
         self.types = RclpyTypes()
         self.diagnostics = Diagnostics(self)
-        self.scans_seen = 0
-        self.last_scan_ns: int | None = None
+        self.kept_scans = EveryNthScan(self.p["every_nth_scan"])
         self.cameras = {}
         self.poses = PoseBuffer()
         self.waiting: deque = deque()  # (arrived_s, ns, scan stamp, points, image msg) until posed
-        self.kept_publisher = self.create_publisher(PointCloud2, "lidar_kept", RELAY_QOS)
         self.create_subscription(PointCloud2, self.p["lidar_topic"], self.on_scan, SENSOR_QOS)
         self.synchronisers = {}
         for ns in namespaces:
@@ -74,31 +71,24 @@ class LidarCameraSync(Node):
         self.diagnostics.count("scans_in")
         t0 = time.perf_counter()
         stamp = stamp_to_ns(msg.header.stamp)
-        if self.last_scan_ns is not None and stamp <= self.last_scan_ns:
-            # A looping bag or a restarted driver: start counting and matching afresh.
-            self.diagnostics.malformed("stamp_backwards", f"scan stamp {stamp} ns after {self.last_scan_ns} ns; "
+        last_ns = self.kept_scans.last_ns
+        if last_ns is not None and stamp <= last_ns:
+            # A looping bag or a restarted driver: match afresh (the keeper starts counting afresh).
+            self.diagnostics.malformed("stamp_backwards", f"scan stamp {stamp} ns after {last_ns} ns; "
                                                           "synchronisers reset")
             for synchroniser in self.synchronisers.values():
                 synchroniser.forget_after(stamp)
             self.waiting = deque(item for item in self.waiting if item[2] <= stamp)
-            self.scans_seen = 0
-        self.last_scan_ns = stamp
-        keep = self.scans_seen % self.p["every_nth_scan"] == 0
-        self.scans_seen += 1
-        if not keep:
+        if not self.kept_scans.keep(stamp):
             return
         try:
-            points, rings = self.config.kept_returns(*scan_arrays(msg))
+            points, _ = self.config.kept_returns(*scan_arrays(msg))
             if len(points) == 0:
                 raise ValueError("no finite returns on the kept beams")
         except ValueError as exc:
             self.diagnostics.malformed("cloud", exc)
             return
-        kept = np.empty(len(points), KEPT_DTYPE)
-        kept["x"], kept["y"], kept["z"] = points.T
-        kept["ring"] = rings
-        self.kept_publisher.publish(array_to_cloud(kept, msg.header.frame_id, stamp, self.types))
-        self.diagnostics.count("scans_out")
+        self.diagnostics.count("scans_kept")
         for synchroniser in self.synchronisers.values():
             synchroniser.add(0, stamp, (stamp, points))
         self.diagnostics.latency(time.perf_counter() - t0)

@@ -1,6 +1,7 @@
 """occupancy_mapper: the multi-resolution occupancy map, fused from kept scans and completed depth.
 
-Fuses every scan on `lidar_kept` as a 360-degree scan (raw16, raw64, completed) or, in the paper's
+Fuses every `every_nth_scan`-th scan of `lidar_topic`, of it the beams the input keeps, as a
+360-degree scan (raw16, raw64, completed) or, in the paper's
 camera-view protocol (sparse16, sparse64), projected into every camera of `<ns>/camera_info` as a
 sparse depth image; for the completing inputs (completed, completed_only) it fuses the `<ns>/depth`
 and `<ns>/depth_uncertainty` of every camera for it (rho rejection in the map). Each is fused at the
@@ -19,7 +20,7 @@ apply them; MapVoxelsAssembler does it). Services: `~/save_map`
 (map file and mesh into `map_dir`) and `~/reset`. With `map_file`, the map saved there is loaded at
 start (and published) and, every `autosave_period` seconds when it changed, saved there atomically
 with the stamp of the last scan fused, so a mapper that is killed and started again on the same
-file goes on from its last save: scans up to that stamp (relayed again, or replayed) are acked as
+file goes on from its last save: scans up to that stamp (a bag replayed again) are acked as
 already in the map, not fused twice.
 """
 
@@ -48,7 +49,7 @@ from ..msgs import (XYZ_DTYPE, RclpyTypes, array_to_cloud, camera_info_to_camera
                     make_header, pose_msg_to_matrix, stamp_to_ns)
 from ..msgs.map_voxels import MapVoxelsDiff, records_to_cloud
 from ..msgs.markers import leaves_to_markers
-from ..msgs.sync import ExactPairs, ScanAssembler
+from ..msgs.sync import EveryNthScan, ExactPairs, ScanAssembler
 from ..pipeline import BODY_RADIUS_M, PipelineConfig, ReconstructionPipeline
 from ..sensors.lidar import LIDARS
 from ..sensors.se3 import PoseBuffer
@@ -135,7 +136,9 @@ class OccupancyMapper(Node):
         self.map_publishers["map_voxels_updates"] = self.create_publisher(PointCloud2, "map_voxels_updates", RELAY_QOS)
         self.map_diff = MapVoxelsDiff(p["update_tile"] * config.resolution)
         self.diff_current = False  # whether map_diff holds the last map published (else the next update is whole)
-        self.create_subscription(PointCloud2, "lidar_kept", self.on_scan, RELAY_QOS)
+        # The lidar itself, not a node's relay of it: a scan's way to the map passes no other process.
+        self.kept_scans = EveryNthScan(p["every_nth_scan"])
+        self.create_subscription(PointCloud2, p["lidar_topic"], self.on_scan, SENSOR_QOS)
         self.create_subscription(Odometry, p["odometry_topic"], self.on_odom, POSE_QOS)
         for ns in self.view_namespaces:
             self.create_subscription(Image, f"{ns}/depth", lambda m, ns=ns: self.on_half(ns, 0, m), RELAY_QOS)
@@ -212,10 +215,12 @@ class OccupancyMapper(Node):
     def on_scan(self, msg: PointCloud2):
         self.diagnostics.count("scans_in")
         stamp = stamp_to_ns(msg.header.stamp)
+        if not self.kept_scans.keep(stamp):
+            return
         try:
-            xyz, rings = scan_arrays(msg)
-            if not np.isfinite(xyz).all(axis=-1).any():
-                raise ValueError("the cloud has no finite points")
+            xyz, rings = self.pipeline.config.kept_returns(*scan_arrays(msg))
+            if len(xyz) == 0:
+                raise ValueError("no finite returns on the kept beams")
         except ValueError as exc:
             self.diagnostics.malformed("cloud", exc)
             return
