@@ -90,9 +90,10 @@ class PipelineConfig:
         node passes through unchanged."""
         xyz = np.asarray(xyz, dtype=np.float32).reshape(-1, 3)
         rings = np.asarray(rings).reshape(-1)
+        if self.input not in FULL_BEAM_INPUTS:  # the beams first: the finite test then reads a quarter of the cloud
+            kept = beam_mask(rings, self.keep_every_nth_ring)
+            xyz, rings = xyz[kept], rings[kept]
         valid = np.all(np.isfinite(xyz), axis=1) & (np.einsum("ij,ij->i", xyz, xyz) > 0)
-        if self.input not in FULL_BEAM_INPUTS:
-            valid &= beam_mask(rings, self.keep_every_nth_ring)
         return xyz[valid], rings[valid]
 
 
