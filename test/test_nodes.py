@@ -514,8 +514,12 @@ def assert_updates_rebuild_the_map(executor, spin_until, mapper, fulls, updates)
     from depth_completion_ros.msgs import cloud_to_leaves, stamp_to_ns
     from depth_completion_ros.msgs.map_voxels import MapVoxelsAssembler, cloud_to_update, split_to_tiles
 
-    spin_until(executor, lambda: mapper.published.get("map_voxels_updates") == mapper.version and fulls and updates
-               and stamp_to_ns(updates[-1].header.stamp) == stamp_to_ns(fulls[-1].header.stamp))
+    def received_newest():  # the mapper's newest publication, of both topics, has reached the inboxes
+        newest_ns = mapper.diagnostics.counts.get("map_voxels_stamp_ns")
+        return (mapper.published.get("map_voxels_updates") == mapper.version and fulls and updates
+                and stamp_to_ns(fulls[-1].header.stamp) == newest_ns == stamp_to_ns(updates[-1].header.stamp))
+
+    spin_until(executor, received_newest)
     assert len(updates) >= 2 and len(fulls) >= 2, "an update after the first map"
     assembler = MapVoxelsAssembler()
     for update in updates[:1]:  # an update that comes before any full map waits for it
