@@ -240,11 +240,9 @@ def test_sync_node_projects_the_kept_beams_with_the_motion_between_scan_and_imag
 
 
 def test_the_sync_node_projects_only_the_pairs_completion_asks_for(ros, spin_until):
-    """Once completion asks (completion_requests), a camera's pair is projected only when asked for:
-    the newest one held back at once, else the next to come; the ones nobody asked for are counted,
-    and request_timeout after the last request every pair goes out again."""
-    import time
-
+    """While a node offers completion_requests, a camera's pair is projected only when asked for:
+    the newest one held back at once, else the next to come; the ones nobody asked for are counted.
+    Without such a publisher every pair goes out."""
     from nav_msgs.msg import Odometry
     from rclpy.parameter import Parameter
     from sensor_msgs.msg import CameraInfo, Image, PointCloud2
@@ -258,16 +256,14 @@ def test_the_sync_node_projects_only_the_pairs_completion_asks_for(ros, spin_unt
     node = LidarCameraSync(context=ros, parameter_overrides=[
         Parameter("lidar_topic", value=LIDAR_TOPIC), Parameter("odometry_topic", value="/odom"),
         Parameter("every_nth_scan", value=1), Parameter("camera_namespaces", value=["/front"]),
-        Parameter("camera_extrinsics", value=front_extrinsics().reshape(-1).tolist()),
-        Parameter("request_timeout", value=3.0)])
+        Parameter("camera_extrinsics", value=front_extrinsics().reshape(-1).tolist())])
     with graph(ros, node) as (tester, executor):
         scans = tester.create_publisher(PointCloud2, LIDAR_TOPIC, 10)
         images = tester.create_publisher(Image, "/front/image_rect_raw", 10)
         infos = tester.create_publisher(CameraInfo, "/front/camera_info", 10)
         odom = tester.create_publisher(Odometry, "/odom", 100)
-        requests = tester.create_publisher(String, "completion_requests", REQUEST_QOS)
         sparse = inbox(tester, Image, "/front/sparse_depth")
-        publishers = (scans, images, infos, odom, requests)
+        publishers = (scans, images, infos, odom)
         spin_until(executor, lambda: all(p.get_subscription_count() for p in publishers))
         infos.publish(camera_to_camera_info(camera, T0, types))
         for t in range(0, 1000, 20):
@@ -290,24 +286,28 @@ def test_the_sync_node_projects_only_the_pairs_completion_asks_for(ros, spin_unt
         def stamps_ms():
             return [(m.header.stamp.sec * 10**9 + m.header.stamp.nanosec - T0) // MS for m in sparse]
 
-        frame(100)  # nobody has asked: every pair goes out
+        frame(100)  # nobody offers requests: every pair goes out
         spin_until(executor, lambda: len(sparse) == 1)
-        ask()  # nothing held back: the next pair goes out
+        requests = tester.create_publisher(String, "completion_requests", REQUEST_QOS)
+        spin_until(executor, lambda: node.requests.get_publisher_count() == 1)
         frame(200)
-        spin_until(executor, lambda: len(sparse) == 2)
-        frame(300)
-        frame(400)  # two pairs nobody asked for: the newer one is held, the older one was never projected
-        assert counts["pairs_not_requested"] == 1 and counts["pairs_out"] == 2
+        frame(300)  # two pairs nobody asked for: the newer one is held, the older one was never projected
+        assert counts["pairs_not_requested"] == 1 and counts["pairs_out"] == 1
         ask()  # the one held back goes out at once
+        spin_until(executor, lambda: len(sparse) == 2)
+        ask()  # nothing held back: the next pair goes out
+        frame(400)
         spin_until(executor, lambda: len(sparse) == 3)
-        assert stamps_ms() == [104, 204, 404]
+        frame(500)  # not asked for: held
+        assert stamps_ms() == [104, 304, 404] and counts["pairs_not_requested"] == 1
         ask("/nope")
         assert counts["malformed_request"] == 1 and counts["pairs_without_motion_compensation"] == 0
-        time.sleep(3.0)  # request_timeout since the last request: every pair goes out again
+        tester.destroy_publisher(requests)  # the completion node is gone: every pair goes out again
+        spin_until(executor, lambda: node.requests.get_publisher_count() == 0)
         frame(600)
         frame(700)
         spin_until(executor, lambda: len(sparse) == 5)
-        assert stamps_ms() == [104, 204, 404, 604, 704] and counts["pairs_not_requested"] == 1
+        assert stamps_ms() == [104, 304, 404, 604, 704] and counts["pairs_not_requested"] == 2
 
 
 def test_completion_node_completes_every_camera_and_counts_what_it_drops(ros, spin_until, torch_one_thread):

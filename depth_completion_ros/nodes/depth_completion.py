@@ -71,7 +71,9 @@ class DepthCompletion(Node):
         self.running = True
         self.asked_at: float | None = None  # when the open request went out (None: none open)
         self.next_to_ask = 0  # index into namespaces
-        self.request_publisher = self.create_publisher(String, "completion_requests", REQUEST_QOS)
+        # Only a node that asks offers the topic: the sync node holds pairs back while it is offered.
+        self.request_publisher = (self.create_publisher(String, "completion_requests", REQUEST_QOS)
+                                  if self.p["request_pairs"] else None)
         self.publishers_ = {ns: (self.create_publisher(Image, f"{ns}/depth", RELAY_QOS),
                                  self.create_publisher(Image, f"{ns}/depth_uncertainty", RELAY_QOS))
                             for ns in self.namespaces}
@@ -122,7 +124,7 @@ class DepthCompletion(Node):
                     ns, (stamp, *_) = taken
                     self.last_completed_ns[ns] = stamp
                     return taken
-                if self.p["request_pairs"] and (self.asked_at is None or time.monotonic() - self.asked_at > REQUEST_RETRY_S):
+                if self.request_publisher and (self.asked_at is None or time.monotonic() - self.asked_at > REQUEST_RETRY_S):
                     self.request_publisher.publish(String(data=self.namespaces[self.next_to_ask]))
                     self.diagnostics.count("requests_out")
                     self.next_to_ask = (self.next_to_ask + 1) % len(self.namespaces)

@@ -9,15 +9,16 @@ and extrinsics into `<ns>/sparse_depth` (32FC1, metres, 0 = none), published wit
 both stamps, the projection accounts for the motion between scan and image (as `dcr map` does); a
 pair waits for it at most `pose_wait` seconds, then uses the static extrinsics and is counted. The
 mapper takes the lidar itself, so a scan's way to the map does not pass through this node (which
-runs at a lower priority and spends most of its time projecting).
+runs at a lower priority).
 
 A completion node slower than the cameras asks for each pair it takes up (`completion_requests`,
-std_msgs/String: a camera namespace; the completion node's `request_pairs`). Once one has asked,
-this node projects a camera's pair only when asked for it: the newest synchronised pair of that
-camera, or the next one to come. The pairs nobody asked for are not projected (counted as
-`pairs_not_requested`), where before most of them were projected, sent and dropped by completion
-unseen. `request_timeout` after the last request it projects every pair again (no completion node
-asks: lockstep pacing, which completes every pair, or a completion node of the user's own).
+std_msgs/String: a camera namespace; the completion node's `request_pairs`). While a publisher of
+that topic is matched, this node projects a camera's pair only when asked for it: the newest
+synchronised pair of that camera, or the next one to come. The pairs nobody asked for are not
+projected (counted as `pairs_not_requested`), where before most of them were projected, sent and
+dropped by completion unseen. With no such publisher (lockstep pacing, which completes every pair,
+or a completion node of the user's own) it projects every pair. The mode follows the publisher, not
+the requests: a completion node that is sent every pair is never idle, so it would never ask.
 """
 
 from __future__ import annotations
@@ -44,8 +45,6 @@ PARAMETERS = {
     **RIG_PARAMETERS,
     "sync_queue_size": (10, "messages per input the synchroniser holds (message_filters queue_size)"),
     "pose_wait": (0.5, "seconds a pair waits for the odometry to reach its stamps"),
-    "request_timeout": (5.0, "seconds after the last completion_requests message that this node projects every pair "
-                             "again (until then, only those asked for)"),
 }
 
 
@@ -77,8 +76,7 @@ class LidarCameraSync(Node):
         self.create_subscription(Odometry, self.p["odometry_topic"], self.on_odom, POSE_QOS)
         self.asked = set()  # cameras whose next pair completion asked for
         self.unasked: dict = {}  # ns -> (T_cam_lidar, points, image msg) of its newest pair nobody asked for yet
-        self.last_request_s: float | None = None
-        self.create_subscription(String, "completion_requests", self.on_request, REQUEST_QOS)
+        self.requests = self.create_subscription(String, "completion_requests", self.on_request, REQUEST_QOS)
         self.create_timer(0.1, self.project_waiting)
         self.get_logger().info(f"input {self.config.input}: every {self.p['every_nth_scan']} scan(s) of "
                                f"{self.p['lidar_topic']}, cameras {namespaces or 'none'}")
@@ -142,7 +140,6 @@ class LidarCameraSync(Node):
             self.diagnostics.malformed("request", f"completion asked for {ns!r}, not one of {sorted(self.T_cam_lidar)}")
             return
         self.diagnostics.count("requests_in")
-        self.last_request_s = time.monotonic()
         held = self.unasked.pop(ns, None)
         if held is None:
             self.asked.add(ns)
@@ -151,7 +148,7 @@ class LidarCameraSync(Node):
             self.project(ns, *held)
 
     def on_request_only(self) -> bool:
-        return self.last_request_s is not None and time.monotonic() - self.last_request_s < self.p["request_timeout"]
+        return self.requests.get_publisher_count() > 0
 
     def on_pair(self, ns: str, scan: tuple, msg: Image):
         self.waiting.append((time.monotonic(), ns, *scan, msg))
@@ -171,11 +168,12 @@ class LidarCameraSync(Node):
                 T_cam_lidar = T_cam_lidar @ invert(self.poses.at(image_ns)) @ self.poses.at(scan_ns)
             else:
                 self.diagnostics.count("pairs_without_motion_compensation")
+            held = self.unasked.pop(ns, None)  # a newer pair replaces the one held back
+            self.diagnostics.count("pairs_not_requested", int(held is not None))
             if not self.on_request_only() or ns in self.asked:
                 self.asked.discard(ns)
                 self.project(ns, T_cam_lidar, points, msg)
             else:  # held back: projected only if completion asks for this camera before a newer pair comes
-                self.diagnostics.count("pairs_not_requested", int(ns in self.unasked))
                 self.unasked[ns] = (T_cam_lidar, points, msg)
 
     def project(self, ns: str, T_cam_lidar: np.ndarray, points: np.ndarray, msg: Image):
