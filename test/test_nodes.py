@@ -239,85 +239,13 @@ def test_sync_node_projects_the_kept_beams_with_the_motion_between_scan_and_imag
         assert counts["pairs_without_motion_compensation"] == 1  # only the first, before any odometry
 
 
-def test_the_sync_node_projects_only_the_pairs_completion_asks_for(ros, spin_until):
-    """While a node offers completion_requests, a camera's pair is projected only when asked for:
-    the newest one held back at once, else the next to come; the ones nobody asked for are counted.
-    Without such a publisher every pair goes out."""
-    from nav_msgs.msg import Odometry
-    from rclpy.parameter import Parameter
-    from sensor_msgs.msg import CameraInfo, Image, PointCloud2
-    from std_msgs.msg import String
-
-    from depth_completion_ros.msgs import RclpyTypes, array_to_cloud, array_to_image, camera_to_camera_info, matrix_to_odometry
-    from depth_completion_ros.nodes.common import REQUEST_QOS
-    from depth_completion_ros.nodes.lidar_camera_sync import LidarCameraSync
-
-    types, camera = RclpyTypes(), small_camera()
-    node = LidarCameraSync(context=ros, parameter_overrides=[
-        Parameter("lidar_topic", value=LIDAR_TOPIC), Parameter("odometry_topic", value="/odom"),
-        Parameter("every_nth_scan", value=1), Parameter("camera_namespaces", value=["/front"]),
-        Parameter("camera_extrinsics", value=front_extrinsics().reshape(-1).tolist())])
-    with graph(ros, node) as (tester, executor):
-        scans = tester.create_publisher(PointCloud2, LIDAR_TOPIC, 10)
-        images = tester.create_publisher(Image, "/front/image_rect_raw", 10)
-        infos = tester.create_publisher(CameraInfo, "/front/camera_info", 10)
-        odom = tester.create_publisher(Odometry, "/odom", 100)
-        sparse = inbox(tester, Image, "/front/sparse_depth")
-        publishers = (scans, images, infos, odom)
-        spin_until(executor, lambda: all(p.get_subscription_count() for p in publishers))
-        infos.publish(camera_to_camera_info(camera, T0, types))
-        for t in range(0, 1000, 20):
-            odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
-        spin_until(executor, lambda: node.poses.latest_ns == T0 + 980 * MS and "/front" in node.cameras)
-        counts = node.diagnostics.counts
-        image = np.zeros((48, 64), np.uint8)
-
-        def frame(t_ms):
-            seen = counts["pairs_out"] + counts["pairs_not_requested"] + len(node.unasked)
-            scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + t_ms * MS, types))
-            images.publish(array_to_image(image, "mono8", "cam_optical", T0 + (t_ms + 4) * MS, types))
-            spin_until(executor, lambda: counts["pairs_out"] + counts["pairs_not_requested"] + len(node.unasked) > seen)
-
-        def ask(ns="/front"):
-            asked = counts["requests_in"] + counts["malformed_request"]
-            requests.publish(String(data=ns))
-            spin_until(executor, lambda: counts["requests_in"] + counts["malformed_request"] > asked)
-
-        def stamps_ms():
-            return [(m.header.stamp.sec * 10**9 + m.header.stamp.nanosec - T0) // MS for m in sparse]
-
-        frame(100)  # nobody offers requests: every pair goes out
-        spin_until(executor, lambda: len(sparse) == 1)
-        requests = tester.create_publisher(String, "completion_requests", REQUEST_QOS)
-        spin_until(executor, lambda: node.requests.get_publisher_count() == 1)
-        frame(200)
-        frame(300)  # two pairs nobody asked for: the newer one is held, the older one was never projected
-        assert counts["pairs_not_requested"] == 1 and counts["pairs_out"] == 1
-        ask()  # the one held back goes out at once
-        spin_until(executor, lambda: len(sparse) == 2)
-        ask()  # nothing held back: the next pair goes out
-        frame(400)
-        spin_until(executor, lambda: len(sparse) == 3)
-        frame(500)  # not asked for: held
-        assert stamps_ms() == [104, 304, 404] and counts["pairs_not_requested"] == 1
-        ask("/nope")
-        assert counts["malformed_request"] == 1 and counts["pairs_without_motion_compensation"] == 0
-        tester.destroy_publisher(requests)  # the completion node is gone: every pair goes out again
-        spin_until(executor, lambda: node.requests.get_publisher_count() == 0)
-        frame(600)
-        frame(700)
-        spin_until(executor, lambda: len(sparse) == 5)
-        assert stamps_ms() == [104, 304, 404, 604, 704] and counts["pairs_not_requested"] == 2
-
-
 def test_completion_node_completes_every_camera_and_counts_what_it_drops(ros, spin_until, torch_one_thread):
     from rclpy.parameter import Parameter
     from sensor_msgs.msg import Image
-    from std_msgs.msg import String
 
     from depth_completion_ros.completion.inference import DepthCompleter
     from depth_completion_ros.msgs import RclpyTypes, array_to_image, image_to_array
-    from depth_completion_ros.nodes.common import RELAY_QOS, REQUEST_QOS
+    from depth_completion_ros.nodes.common import RELAY_QOS
     from depth_completion_ros.nodes.depth_completion import DepthCompletion
     from depth_completion_ros.pipeline import trusted_pixels
 
@@ -369,12 +297,6 @@ def test_completion_node_completes_every_camera_and_counts_what_it_drops(ros, sp
         before = len(outs[("/b", "depth")])
         send("/b", T0 + 7 * MS)
         spin_until(executor, lambda: len(outs[("/b", "depth")]) == before + 1)
-
-        # Idle, it asks the sync node for the cameras' pairs in turn.
-        asked = inbox(tester, String, "completion_requests", REQUEST_QOS)
-        spin_until(executor, lambda: len(asked) >= 3)
-        names = [m.data for m in asked]
-        assert set(names) == {"/a", "/b"} and all(a != b for a, b in zip(names, names[1:]))
 
 
 def voxel_set(points, resolution=0.065):
@@ -861,9 +783,7 @@ def test_completion_node_keeps_to_its_target_rate_per_camera(ros, spin_until, to
     from sensor_msgs.msg import Image
 
     from depth_completion_ros.msgs import RclpyTypes, array_to_image
-    from std_msgs.msg import String
-
-    from depth_completion_ros.nodes.common import RELAY_QOS, REQUEST_QOS
+    from depth_completion_ros.nodes.common import RELAY_QOS
     from depth_completion_ros.nodes.depth_completion import DepthCompletion
 
     types = RclpyTypes()

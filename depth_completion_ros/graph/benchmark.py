@@ -181,10 +181,7 @@ def realtime(args) -> dict:
         **scan_latencies([s for t, s in listener.scan_latency_s if t_start <= t <= t_end], 1.0 / kept_per_s),
         "completion_dropped": d.get("depth_completion", {}).get("dropped", 0),
         "completion_completed": d.get("depth_completion", {}).get("completed", 0),
-        # The pairs completion asked for, and what the sync node projected and held back unasked.
-        "completion_requests_out": d.get("depth_completion", {}).get("requests_out", 0),
         "sync_pairs_projected": d.get("lidar_camera_sync", {}).get("pairs_out", 0),
-        "sync_pairs_not_requested": d.get("lidar_camera_sync", {}).get("pairs_not_requested", 0),
         "mapper_scans_dropped": d.get("occupancy_mapper", {}).get("scans_dropped", 0),
         "mapper_scans_without_cameras": d.get("occupancy_mapper", {}).get("scans_without_cameras", 0),
         "mapper_views_fused_alone": mapper.get("views_fused_alone", 0),

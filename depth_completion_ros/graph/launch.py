@@ -118,7 +118,6 @@ def plan_graph(args) -> tuple[list[str], list[str], bool]:
         if paced:  # every frame waits for its cameras, however slow, and none is dropped
             overrides["camera_timeout"] = params.get("lockstep_timeout", 60.0)
             overrides["pending_per_camera"] = params.get("lockstep_window", 2)
-            overrides["request_pairs"] = False  # the sync node projects every pair
         if args.rate:
             overrides["rate"] = args.rate
         from_bag = calibration_overrides(args.bag.resolve() / "ground_truth" / "calibration.yaml", params)

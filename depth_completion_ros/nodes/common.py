@@ -30,9 +30,6 @@ POSE_QOS = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST, reliability=Re
 # of these topics both use it; a volatile subscriber (a viewer) still connects, without the history.
 RELAY_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
                        durability=DurabilityPolicy.TRANSIENT_LOCAL)
-# Completion's requests for pairs (completion_requests): volatile, since a request a late reader
-# missed is asked again, and an old one must not reach a sync node that starts later.
-REQUEST_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)
 # Map outputs are latched: a subscriber that joins late gets the latest map at once.
 LATCHED_QOS = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)

@@ -10,10 +10,7 @@ holds only its newest pair (`pending_per_camera` of them in lockstep), and the c
 one frame at a time, in turn (msgs.sync.NewestRoundRobin): when pairs come faster than the network
 completes them, the older ones are dropped and counted, no queue grows, no camera starves, and every
 view leaves one network step after it was taken up (a batch of all the cameras would hold each back
-for the others, for about 5 % more frames a second on a CPU). With `request_pairs`, when it has
-nothing to complete it asks the sync node for the next camera's pair in turn (`completion_requests`,
-std_msgs/String: the namespace; again after REQUEST_RETRY_S without an answer), so the sync node
-projects only the pairs that get completed, each the newest of its camera when asked for.
+for the others, for about 5 % more frames a second on a CPU).
 """
 
 from __future__ import annotations
@@ -23,12 +20,11 @@ import time
 
 from rclpy.node import Node
 from sensor_msgs.msg import Image
-from std_msgs.msg import String
 
 from ..msgs import RclpyTypes, array_to_image, image_to_array, stamp_to_ns
 from ..msgs.sync import ExactPairs, NewestRoundRobin
 from ..pipeline import completion_for_map
-from .common import RELAY_QOS, REQUEST_QOS, RIG_PARAMETERS, Diagnostics, declare_parameters, spin
+from .common import RELAY_QOS, RIG_PARAMETERS, Diagnostics, declare_parameters, spin
 
 PARAMETERS = {
     "camera_namespaces": RIG_PARAMETERS["camera_namespaces"],
@@ -43,10 +39,7 @@ PARAMETERS = {
     "pending_per_camera": (1, "pairs each camera keeps waiting, completed oldest first (1: only the newest, in realtime; "
                               "lockstep pacing sets lockstep_window, so no frame is dropped)"),
     "fuse_untrusted": RIG_PARAMETERS["fuse_untrusted"],
-    "request_pairs": (True, "ask the sync node for each pair when idle, so it projects only those that get completed "
-                            "(lockstep pacing, which completes every pair, turns it off)"),
 }
-REQUEST_RETRY_S = 0.5  # seconds without an answer after which the next camera is asked
 PAIR_BUFFER = 10  # unmatched images or sparse depths kept per camera while their partner is on its way
 
 
@@ -69,11 +62,6 @@ class DepthCompletion(Node):
         self.last_completed_ns = {}  # ns -> stamp of the last pair taken for completion (for target_rate)
         self.condition = threading.Condition()
         self.running = True
-        self.asked_at: float | None = None  # when the open request went out (None: none open)
-        self.next_to_ask = 0  # index into namespaces
-        # Only a node that asks offers the topic: the sync node holds pairs back while it is offered.
-        self.request_publisher = (self.create_publisher(String, "completion_requests", REQUEST_QOS)
-                                  if self.p["request_pairs"] else None)
         self.publishers_ = {ns: (self.create_publisher(Image, f"{ns}/depth", RELAY_QOS),
                                  self.create_publisher(Image, f"{ns}/depth_uncertainty", RELAY_QOS))
                             for ns in self.namespaces}
@@ -106,10 +94,8 @@ class DepthCompletion(Node):
             return
         with self.condition:
             last = self.last_completed_ns.get(ns)
-            self.asked_at = None  # an answer (or a pair pushed): ask afresh when idle
             if self.p["target_rate"] > 0 and last is not None and stamp > last and stamp - last < 1e9 / self.p["target_rate"]:
                 self.diagnostics.count("skipped_for_rate")
-                self.condition.notify()
                 return
             if self.newest.offer(ns, (stamp, image_msg, image, sparse)):
                 self.diagnostics.count("dropped")
@@ -124,11 +110,6 @@ class DepthCompletion(Node):
                     ns, (stamp, *_) = taken
                     self.last_completed_ns[ns] = stamp
                     return taken
-                if self.request_publisher and (self.asked_at is None or time.monotonic() - self.asked_at > REQUEST_RETRY_S):
-                    self.request_publisher.publish(String(data=self.namespaces[self.next_to_ask]))
-                    self.diagnostics.count("requests_out")
-                    self.next_to_ask = (self.next_to_ask + 1) % len(self.namespaces)
-                    self.asked_at = time.monotonic()
                 self.condition.wait(timeout=0.05)
         return None
 

@@ -10,15 +10,6 @@ both stamps, the projection accounts for the motion between scan and image (as `
 pair waits for it at most `pose_wait` seconds, then uses the static extrinsics and is counted. The
 mapper takes the lidar itself, so a scan's way to the map does not pass through this node (which
 runs at a lower priority).
-
-A completion node slower than the cameras asks for each pair it takes up (`completion_requests`,
-std_msgs/String: a camera namespace; the completion node's `request_pairs`). While a publisher of
-that topic is matched, this node projects a camera's pair only when asked for it: the newest
-synchronised pair of that camera, or the next one to come. The pairs nobody asked for are not
-projected (counted as `pairs_not_requested`), where before most of them were projected, sent and
-dropped by completion unseen. With no such publisher (lockstep pacing, which completes every pair,
-or a completion node of the user's own) it projects every pair. The mode follows the publisher, not
-the requests: a completion node that is sent every pair is never idle, so it would never ask.
 """
 
 from __future__ import annotations
@@ -30,7 +21,6 @@ import numpy as np
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from sensor_msgs.msg import CameraInfo, Image, PointCloud2
-from std_msgs.msg import String
 
 from ..bagio.frames import scan_arrays
 from ..msgs import RclpyTypes, array_to_image, camera_info_to_camera, image_to_array, pose_msg_to_matrix, stamp_to_ns
@@ -38,8 +28,7 @@ from ..msgs.sync import ApproximateTimeSynchronizer, EveryNthScan
 from ..pipeline import PipelineConfig
 from ..sensors.projection import project_to_depth
 from ..sensors.se3 import PoseBuffer, invert
-from .common import (POSE_QOS, RELAY_QOS, REQUEST_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics,
-                     declare_parameters, spin)
+from .common import POSE_QOS, RELAY_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics, declare_parameters, spin
 
 PARAMETERS = {
     **RIG_PARAMETERS,
@@ -74,9 +63,6 @@ class LidarCameraSync(Node):
         self.sparse_publishers = {ns: self.create_publisher(Image, f"{ns}/sparse_depth", RELAY_QOS) for ns in namespaces}
         self.image_publishers = {ns: self.create_publisher(Image, f"{ns}/image_sync", RELAY_QOS) for ns in namespaces}
         self.create_subscription(Odometry, self.p["odometry_topic"], self.on_odom, POSE_QOS)
-        self.asked = set()  # cameras whose next pair completion asked for
-        self.unasked: dict = {}  # ns -> (T_cam_lidar, points, image msg) of its newest pair nobody asked for yet
-        self.requests = self.create_subscription(String, "completion_requests", self.on_request, REQUEST_QOS)
         self.create_timer(0.1, self.project_waiting)
         self.get_logger().info(f"input {self.config.input}: every {self.p['every_nth_scan']} scan(s) of "
                                f"{self.p['lidar_topic']}, cameras {namespaces or 'none'}")
@@ -93,7 +79,6 @@ class LidarCameraSync(Node):
             for synchroniser in self.synchronisers.values():
                 synchroniser.forget_after(stamp)
             self.waiting = deque(item for item in self.waiting if item[2] <= stamp)
-            self.unasked.clear()
         if not self.kept_scans.keep(stamp):
             return
         try:
@@ -133,23 +118,6 @@ class LidarCameraSync(Node):
             return
         self.synchronisers[ns].add(1, stamp_to_ns(msg.header.stamp), msg)
 
-    def on_request(self, msg: String):
-        """Completion asks for a camera's next pair: the newest one held back, or the next to come."""
-        ns = msg.data
-        if ns not in self.T_cam_lidar:
-            self.diagnostics.malformed("request", f"completion asked for {ns!r}, not one of {sorted(self.T_cam_lidar)}")
-            return
-        self.diagnostics.count("requests_in")
-        held = self.unasked.pop(ns, None)
-        if held is None:
-            self.asked.add(ns)
-        else:
-            self.asked.discard(ns)
-            self.project(ns, *held)
-
-    def on_request_only(self) -> bool:
-        return self.requests.get_publisher_count() > 0
-
     def on_pair(self, ns: str, scan: tuple, msg: Image):
         self.waiting.append((time.monotonic(), ns, *scan, msg))
         self.project_waiting()
@@ -168,15 +136,9 @@ class LidarCameraSync(Node):
                 T_cam_lidar = T_cam_lidar @ invert(self.poses.at(image_ns)) @ self.poses.at(scan_ns)
             else:
                 self.diagnostics.count("pairs_without_motion_compensation")
-            held = self.unasked.pop(ns, None)  # a newer pair replaces the one held back
-            self.diagnostics.count("pairs_not_requested", int(held is not None))
-            if not self.on_request_only() or ns in self.asked:
-                self.asked.discard(ns)
-                self.project(ns, T_cam_lidar, points, msg)
-            else:  # held back: projected only if completion asks for this camera before a newer pair comes
-                self.unasked[ns] = (T_cam_lidar, points, msg)
+            self.project(ns, points, T_cam_lidar, msg)
 
-    def project(self, ns: str, T_cam_lidar: np.ndarray, points: np.ndarray, msg: Image):
+    def project(self, ns: str, points: np.ndarray, T_cam_lidar: np.ndarray, msg: Image):
         t0 = time.perf_counter()
         camera = self.cameras.get(ns)
         if camera is None:
