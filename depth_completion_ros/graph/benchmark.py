@@ -211,9 +211,13 @@ def scan_waits(start: dict, end: dict) -> dict:
     """Of the scans the mapper fused between two diagnostics snapshots, the share it fused within a
     lidar period of their arrival, and their mean wait from arrival to the map (its scans_fused,
     scans_fused_late and scan_wait_ms_total counters)."""
-    fused, late, wait = (end.get(k, 0) - start.get(k, 0) for k in ("scans_fused", "scans_fused_late", "scan_wait_ms_total"))
+    keys = ("scans_fused", "scans_fused_late", "scan_wait_ms_total", "late_scan_queued_ms_total", "late_scan_locked_ms_total")
+    fused, late, wait, queued, locked = (end.get(k, 0) - start.get(k, 0) for k in keys)
     return {"scans_on_time_share": round(1.0 - late / fused, 4) if fused else None,
-            "scan_wait_ms_mean": round(wait / fused) if fused else None}
+            "scan_wait_ms_mean": round(wait / fused) if fused else None,
+            # A late scan's wait: in the queue (its pose, the fusions before it), then for the map lock.
+            "late_scans": late, "late_scan_queued_ms_mean": round(queued / late) if late else None,
+            "late_scan_locked_ms_mean": round(locked / late) if late else None}
 
 
 def steady_memory(samples: list[tuple[float, dict[str, float]]], minute_s: float = 60.0):

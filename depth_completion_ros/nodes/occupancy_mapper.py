@@ -365,10 +365,12 @@ class OccupancyMapper(Node):
 
     def fuse(self, frame, T_world_lidar, T_world_cams):
         t0 = time.perf_counter()
+        queued_ms = 1e3 * (time.monotonic() - frame.arrived_s)  # for its pose, its views, the fusions before it
         xyz, rings = frame.scan
         projected = self.projected_cameras() if self.pipeline.config.projects_scan else []
         try:
             with self.map_lock:
+                locked_ms = 1e3 * (time.perf_counter() - t0)  # the map held by a view's fusion or a snapshot
                 self.pipeline.integrate_scan(xyz, rings, T_world_lidar, projected)
                 for ns in self.view_namespaces:
                     if ns in T_world_cams:
@@ -391,7 +393,9 @@ class OccupancyMapper(Node):
         wait_ms = 1e3 * (time.monotonic() - frame.arrived_s)
         self.diagnostics.count("scan_wait_ms_total", round(wait_ms))
         if previous_ns is not None and 0 < frame.stamp_ns - previous_ns < 1e9 and wait_ms > (frame.stamp_ns - previous_ns) / 1e6:
-            self.diagnostics.count("scans_fused_late")
+            self.diagnostics.count("scans_fused_late")  # and where their wait went
+            self.diagnostics.count("late_scan_queued_ms_total", round(queued_ms))
+            self.diagnostics.count("late_scan_locked_ms_total", round(locked_ms))
         for ns in T_world_cams:
             self.count_view(ns, frame.views[ns][0])
         self.diagnostics.count("views_projected", len(projected))
