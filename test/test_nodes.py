@@ -549,6 +549,37 @@ def test_a_scan_fused_more_than_a_lidar_period_after_it_came_is_counted_late(ros
         assert counts["scan_wait_ms_total"] >= 400
 
 
+def test_a_background_thread_holds_the_map_at_fusions_priority_and_gets_its_own_back():
+    """realtime_while (the mapper's snapshot): a thread at nice +10 runs the block at SCHED_FIFO where
+    the system allows it, and afterwards is SCHED_OTHER at nice +10 again; priority 0 leaves it alone."""
+    import os
+    import threading
+
+    from depth_completion_ros.nodes.common import realtime_while, run_in_background, run_in_realtime
+
+    seen = {}
+
+    def state():
+        return os.sched_getscheduler(0), os.sched_getparam(0).sched_priority, os.getpriority(os.PRIO_PROCESS, threading.get_native_id())
+
+    def publisher_like():
+        run_in_background()
+        seen["before"] = state()
+        with realtime_while(0):
+            seen["off"] = state()
+        with realtime_while(4):
+            seen["inside"] = state()
+        seen["after"] = state()
+        seen["allowed"] = run_in_realtime(4) is None
+
+    thread = threading.Thread(target=publisher_like)
+    thread.start()
+    thread.join()
+    nice = seen["before"][2]
+    assert seen["before"] == seen["off"] == seen["after"] == (os.SCHED_OTHER, 0, nice) and nice >= 10
+    assert seen["inside"] == ((os.SCHED_FIFO, 4, nice) if seen["allowed"] else seen["before"])
+
+
 def test_the_mappers_fusion_thread_runs_at_realtime_priority_and_its_helpers_inherit_it(ros):
     """run_in_realtime gives the calling thread SCHED_FIFO, which threads it starts inherit, or says
     why not (no rtprio limit); the mapper's fusion thread takes fusion_priority and reports it."""

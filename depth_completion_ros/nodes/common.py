@@ -7,6 +7,7 @@ import random
 import threading
 import time
 from collections import Counter
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -86,6 +87,25 @@ def run_in_realtime(priority: int) -> str | None:
         return f"SCHED_FIFO priority {priority} refused ({exc.strerror}); allow it with an rtprio limit " \
                "(ulimit -r, /etc/security/limits.conf)"
     return None
+
+
+@contextmanager
+def realtime_while(priority: int):
+    """Run the block at SCHED_FIFO `priority`, then give the thread back its own scheduling (its
+    nice value too). A background thread that holds a lock a realtime thread waits for (the
+    publisher's map snapshot) is then not preempted by every process between the two: the priority
+    ceiling protocol (POSIX's PTHREAD_PRIO_PROTECT, which Python's locks lack). Where SCHED_FIFO is
+    refused, the block runs as the thread is."""
+    if priority == 0 or not hasattr(os, "sched_getscheduler"):
+        yield
+        return
+    policy, param = os.sched_getscheduler(0), os.sched_getparam(0)
+    raised = policy != os.SCHED_FIFO and run_in_realtime(priority) is None
+    try:
+        yield
+    finally:
+        if raised:
+            os.sched_setscheduler(0, policy, param)
 
 
 def run_in_background():

@@ -54,7 +54,7 @@ from ..pipeline import BODY_RADIUS_M, PipelineConfig, ReconstructionPipeline
 from ..sensors.lidar import LIDARS
 from ..sensors.se3 import PoseBuffer
 from .common import (LATCHED_QOS, POSE_QOS, RELAY_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics,
-                     declare_parameters, run_in_background, run_in_realtime, spin)
+                     declare_parameters, realtime_while, run_in_background, run_in_realtime, spin)
 
 MAX_BACKLOG = 3  # ready scans beyond which the older are fused without their views (above lockstep's window)
 GIL_SWITCH_S = 0.0005  # the interpreter's switch interval in the mapper's process (Python's default: 0.005)
@@ -425,7 +425,9 @@ class OccupancyMapper(Node):
 
     # ------------------------------------------------------------------ outputs (publisher thread)
     def snapshot(self) -> tuple[int, OccupancyMap]:
-        with self.map_lock:
+        """(version, a copy of the map): taken at fusion's priority, so that a publisher thread at nice
+        10 holding the map is not preempted while fusion waits for it."""
+        with realtime_while(self.p["fusion_priority"]), self.map_lock:
             occupancy = self.pipeline.map.copy()
             occupancy.meta = {"last_scan_ns": self.last_fused_ns}
             return self.version, occupancy
