@@ -66,9 +66,10 @@ PARAMETERS = {
     "voxel_size": (0.065, "metres: the finest voxel (the paper's 0.065 m)"),
     "rejection_ratio": (2.0, "rho: completed depth with sigma_p > rho * sigma(d) is not fused"),
     "map_threads": (2, "threads for one frame's voxel updates"),
-    "fusion_priority": (1, "SCHED_FIFO priority of the fusion thread and its voxel-update threads (Linux, 1-99; 0: "
-                           "ordinary scheduling): a scan then waits for no other process's CPU time, only for the "
-                           "fusion before it; refused without an rtprio limit, which is logged, and fusion goes on"),
+    "fusion_priority": (1, "SCHED_FIFO priority of the fusion thread and its voxel-update threads, and of the "
+                           "publisher's copy of the map (Linux, 1-99; 0: ordinary scheduling): a scan then waits for "
+                           "no other process's CPU time, only for the fusion before it; refused without an rtprio "
+                           "limit, which is logged, and fusion goes on"),
     "publish_period": (1.0, "seconds between map publications (when the map changed)"),
     "publish_free_cells": (False, "also publish free_cells_vis_array"),
     "update_tile": (32, "voxels: the edge of the tiles map_voxels_updates replaces whole (a power of two)"),
