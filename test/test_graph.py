@@ -409,6 +409,20 @@ def test_realtime_memory_is_the_median_of_the_first_and_last_minute_and_plotted(
     assert png.stat().st_size > 10_000
 
 
+def test_late_scans_are_told_by_interval_with_the_hosts_steal_share():
+    """Hand-computed: the mapper's late count goes 0, 0, 3, 4, 9 over five 5 s samples, while the
+    host's steal ticks go 0, 0, 50, 50, 60 of 1000 a sample; the intervals with late scans come worst first."""
+    from depth_completion_ros.graph.benchmark import host_cpu_ticks, late_scan_intervals
+
+    late, steal = (0, 0, 3, 4, 9), (0, 0, 50, 50, 60)
+    samples = [(100.0 + 5 * i, {}, {"occupancy_mapper": {"scans_fused_late": n}}, (s, 1000 * i)) for i, (n, s) in
+               enumerate(zip(late, steal))]
+    assert late_scan_intervals(samples, launched=100.0) == [[20, 5, 0.01], [10, 3, 0.05], [15, 1, 0.0]]
+    assert late_scan_intervals(samples, launched=100.0, most=1) == [[20, 5, 0.01]]
+    stolen, total = host_cpu_ticks()
+    assert 0 <= stolen <= total and total > 0
+
+
 def test_a_scans_latency_runs_from_the_players_clock_at_its_stamp_to_its_integrated_ack():
     """Hand-timed, by the writers' source timestamps: the player's /clock goes out 10 ms apart; a scan
     stamped at the third tick is acked 0.25 s after that tick went out. A looping bag starts its

@@ -56,6 +56,13 @@ def child_rss_mb(pid: int) -> dict[str, float]:
     return out
 
 
+def host_cpu_ticks() -> tuple[int, int]:
+    """(steal, total) CPU ticks of the host since boot (/proc/stat): on a virtual machine, the time
+    its hypervisor gave the cores to someone else, which no process here can see otherwise."""
+    fields = [int(v) for v in Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:]]
+    return fields[7], sum(fields[:8])
+
+
 def bag_seconds(bag: Path) -> float:
     from ..bagio.reader import open_bag
 
@@ -137,7 +144,7 @@ def realtime(args) -> dict:
     try:
         while time.monotonic() < deadline and proc.poll() is None:
             time.sleep(5.0)
-            samples.append((time.monotonic(), child_rss_mb(proc.pid), listener.numbers()))
+            samples.append((time.monotonic(), child_rss_mb(proc.pid), listener.numbers(), host_cpu_ticks()))
     finally:
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGINT)
@@ -148,10 +155,13 @@ def realtime(args) -> dict:
     steady = [sample for sample in samples if sample[0] - launched >= first_pass_s]
     if len(steady) < 4:
         raise ValueError(f"the graph stopped before the measurement was done (run longer than {first_pass_s:.0f} s)")
-    (t_start, _, d_start), (t_end, _, d_end) = steady[0], steady[-1]
-    start, end, peak = steady_memory([(t, rss) for t, rss, _ in steady])
+    (t_start, _, d_start, ticks_start), (t_end, _, d_end, ticks_end) = steady[0], steady[-1]
+    start, end, peak = steady_memory([(t, rss) for t, rss, _, _ in steady])
+    # The second half alone: a leak grows there too, where the first minutes' settling (DDS
+    # histories, allocator arenas reaching their high-water marks) does not.
+    half_start, half_end, _ = steady_memory([(t, rss) for t, rss, _, _ in steady if t >= (t_start + t_end) / 2])
     if args.plot:
-        plot_memory([(t - launched, rss) for t, rss, _ in samples], first_pass_s, args.plot)
+        plot_memory([(t - launched, rss) for t, rss, _, _ in samples], first_pass_s, args.plot)
     span = t_end - t_start
     in_span = [t for t in listener.integrated_at if t_start <= t <= t_end]
     d = listener.numbers()
@@ -165,6 +175,12 @@ def realtime(args) -> dict:
         "rss_mb_start": {k: round(v) for k, v in start.items()}, "rss_mb_end": {k: round(v) for k, v in end.items()},
         "rss_mb_peak": {k: round(v) for k, v in peak.items()},
         "rss_growth_pct": {k: round(100.0 * (end[k] / start[k] - 1.0), 1) for k in start if k in end and start[k]},
+        "rss_growth_pct_second_half": {k: round(100.0 * (half_end[k] / half_start[k] - 1.0), 1)
+                                       for k in half_start if k in half_end and half_start[k]},
+        "host_cpu_steal_share": round((ticks_end[0] - ticks_start[0]) / max(1, ticks_end[1] - ticks_start[1]), 4),
+        # The 5 s intervals in which scans were fused late: (seconds since launch, late scans, the
+        # host's steal share then), the worst first.
+        "late_scan_intervals": late_scan_intervals(steady, launched),
         # The map itself grows while later passes fuse views the first pass missed; the rest of the
         # mapper's growth is the process's.
         "mapper_map_mb_start": d_start.get("occupancy_mapper", {}).get("map_mb"),
@@ -218,6 +234,17 @@ def scan_waits(start: dict, end: dict) -> dict:
             # A late scan's wait: in the queue (its pose, the fusions before it), then for the map lock.
             "late_scans": late, "late_scan_queued_ms_mean": round(queued / late) if late else None,
             "late_scan_locked_ms_mean": round(locked / late) if late else None}
+
+
+def late_scan_intervals(samples: list, launched: float, most: int = 10) -> list[list]:
+    """[seconds since launch, scans fused late, host steal share] of each sample interval with late
+    scans (samples: (time, rss, diagnostics, host ticks)), the most late first, at most `most`."""
+    rows = []
+    for (_, _, d0, k0), (t1, _, d1, k1) in zip(samples, samples[1:]):
+        late = d1.get("occupancy_mapper", {}).get("scans_fused_late", 0) - d0.get("occupancy_mapper", {}).get("scans_fused_late", 0)
+        if late > 0:
+            rows.append([round(t1 - launched), int(late), round((k1[0] - k0[0]) / max(1, k1[1] - k0[1]), 3)])
+    return sorted(rows, key=lambda r: -r[1])[:most]
 
 
 def steady_memory(samples: list[tuple[float, dict[str, float]]], minute_s: float = 60.0):
