@@ -227,13 +227,15 @@ def scan_waits(start: dict, end: dict) -> dict:
     """Of the scans the mapper fused between two diagnostics snapshots, the share it fused within a
     lidar period of their arrival, and their mean wait from arrival to the map (its scans_fused,
     scans_fused_late and scan_wait_ms_total counters)."""
-    keys = ("scans_fused", "scans_fused_late", "scan_wait_ms_total", "late_scan_queued_ms_total", "late_scan_locked_ms_total")
-    fused, late, wait, queued, locked = (end.get(k, 0) - start.get(k, 0) for k in keys)
+    keys = ("scans_fused", "scans_fused_late", "scan_wait_ms_total", "late_scan_queued_ms_total", "late_scan_locked_ms_total",
+            "late_scans_beside_publication")
+    fused, late, wait, queued, locked, beside = (end.get(k, 0) - start.get(k, 0) for k in keys)
     return {"scans_on_time_share": round(1.0 - late / fused, 4) if fused else None,
             "scan_wait_ms_mean": round(wait / fused) if fused else None,
             # A late scan's wait: in the queue (its pose, the fusions before it), then for the map lock.
             "late_scans": late, "late_scan_queued_ms_mean": round(queued / late) if late else None,
-            "late_scan_locked_ms_mean": round(locked / late) if late else None}
+            "late_scan_locked_ms_mean": round(locked / late) if late else None,
+            "late_scans_beside_publication": beside}  # while the map was being published
 
 
 def late_scan_intervals(samples: list, launched: float, most: int = 10) -> list[list]:

@@ -26,6 +26,7 @@ already in the map, not fused twice.
 
 from __future__ import annotations
 
+import math
 import sys
 import threading
 import time
@@ -126,6 +127,7 @@ class OccupancyMapper(Node):
         self.version = 0 if self.pipeline.map.num_blocks == 0 else 1  # a loaded map is published like a fused one
         self.saved_version = self.version
         self.published = {}  # topic -> map version it last carried (none until the first frame)
+        self.publishing = (0.0, 0.0)  # monotonic start and end (inf while it runs) of the latest publication
         self.running = True
         self.stopping = threading.Event()
 
@@ -397,6 +399,8 @@ class OccupancyMapper(Node):
             self.diagnostics.count("scans_fused_late")  # and where their wait went
             self.diagnostics.count("late_scan_queued_ms_total", round(queued_ms))
             self.diagnostics.count("late_scan_locked_ms_total", round(locked_ms))
+            started, ended = self.publishing
+            self.diagnostics.count("late_scans_beside_publication", int(started < time.monotonic() and ended > frame.arrived_s))
         for ns in T_world_cams:
             self.count_view(ns, frame.views[ns][0])
         self.diagnostics.count("views_projected", len(projected))
@@ -440,7 +444,9 @@ class OccupancyMapper(Node):
         wait_s = self.p["publish_period"]
         while not self.stopping.wait(wait_s):
             t0 = time.monotonic()
+            self.publishing = (t0, math.inf)
             self.publish_map()
+            self.publishing = (t0, time.monotonic())
             wait_s = max(self.p["publish_period"] - (time.monotonic() - t0), 2.0 * (time.monotonic() - t0))
 
     def publish_map(self):
