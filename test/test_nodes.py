@@ -860,3 +860,23 @@ def test_every_shipped_config_lets_the_robot_plan_from_its_own_pose(ros, config)
     finally:
         mapper.destroy_node()
         planner.destroy_node()
+
+
+def test_a_scan_taken_serialized_reads_as_rclpy_reads_it_and_garbage_is_named():
+    """The mapper and the sync node take the lidar raw (cloud_from_cdr): the same points and stamp as
+    rclpy's own message, and bytes that are no PointCloud2 a ValueError that says so."""
+    from rclpy.serialization import deserialize_message, serialize_message
+    from sensor_msgs.msg import PointCloud2
+
+    from depth_completion_ros.bagio.frames import scan_arrays
+    from depth_completion_ros.msgs import RclpyTypes, array_to_cloud, stamp_to_ns
+    from depth_completion_ros.nodes.common import cloud_from_cdr
+
+    cdr = serialize_message(array_to_cloud(crafted_scan(), "os1_lidar", T0 + 7, RclpyTypes()))
+    ours, theirs = cloud_from_cdr(cdr), deserialize_message(cdr, PointCloud2)
+    assert stamp_to_ns(ours.header.stamp) == stamp_to_ns(theirs.header.stamp) == T0 + 7
+    assert ours.header.frame_id == "os1_lidar"
+    for a, b in zip(scan_arrays(ours), scan_arrays(theirs)):
+        np.testing.assert_array_equal(a, b)
+    with pytest.raises(ValueError, match="not a serialized PointCloud2"):
+        cloud_from_cdr(cdr[:40])

@@ -26,7 +26,6 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import serialize_message
-from rosbags.typesys import Stores, get_typestore
 from diagnostic_msgs.msg import DiagnosticArray
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Header
@@ -35,7 +34,7 @@ from ..recordings.poses import read_poses_csv
 from ..bagio.reader import open_bag
 from ..msgs import RclpyTypes, matrix_to_odometry, ns_to_stamp, stamp_to_ns
 from ..msgs.sync import EveryNthScan
-from .common import RELAY_QOS, RIG_PARAMETERS, Diagnostics, declare_parameters, spin_forever, use_graph_transport
+from .common import RELAY_QOS, RIG_PARAMETERS, ROS2_TYPES, Diagnostics, declare_parameters, spin_forever, use_graph_transport
 
 PARAMETERS = {
     "bag": ("", "the bag: a ROS 2 bag directory, a .bag/.mcap/.db3 file, or a folder with one .bag"),
@@ -60,7 +59,6 @@ PARAMETERS = {
     **{name: RIG_PARAMETERS[name] for name in ("lidar_topic", "odometry_topic", "map_frame", "every_nth_scan")},
 }
 PLAYER_QOS = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)
-ROS2_TYPES = get_typestore(Stores.ROS2_JAZZY)
 
 
 class LockstepStalled(RuntimeError):

@@ -16,9 +16,25 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rosbags.serde import SerdeError
+from rosbags.typesys import Stores, get_typestore
 
 from ..sensors.se3 import check_rigid
 from ..sensors.calibration import load_calibration
+
+ROS2_TYPES = get_typestore(Stores.ROS2_JAZZY)  # rosbags' message types, for the serialized (CDR) messages
+
+
+def cloud_from_cdr(cdr: bytes):
+    """A PointCloud2 taken serialized (a raw subscription), as a rosbags message whose data is a numpy
+    view of the bytes. rclpy's own conversion copies every point of a scan (a 64-beam one is 3 MB)
+    into a Python array, holding the interpreter lock the mapper's fusion needs between its kernels,
+    though the nodes keep a quarter of the rings of every second scan."""
+    try:
+        return ROS2_TYPES.deserialize_cdr(cdr, "sensor_msgs/msg/PointCloud2")
+    except SerdeError as exc:
+        raise ValueError(f"not a serialized PointCloud2: {exc}") from None
+
 
 # Sensor inputs keep the last few messages; a bag player in lockstep sends bursts of a few per topic.
 SENSOR_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)

@@ -28,7 +28,8 @@ from ..msgs.sync import ApproximateTimeSynchronizer, EveryNthScan
 from ..pipeline import PipelineConfig
 from ..sensors.projection import project_to_depth
 from ..sensors.se3 import PoseBuffer, invert
-from .common import POSE_QOS, RELAY_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics, declare_parameters, spin
+from .common import (POSE_QOS, RELAY_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics, cloud_from_cdr,
+                     declare_parameters, spin)
 
 PARAMETERS = {
     **RIG_PARAMETERS,
@@ -53,7 +54,7 @@ class LidarCameraSync(Node):
         self.cameras = {}
         self.poses = PoseBuffer()
         self.waiting: deque = deque()  # (arrived_s, ns, scan stamp, points, image msg) until posed
-        self.create_subscription(PointCloud2, self.p["lidar_topic"], self.on_scan, SENSOR_QOS)
+        self.create_subscription(PointCloud2, self.p["lidar_topic"], self.on_scan, SENSOR_QOS, raw=True)
         self.synchronisers = {}
         for ns in namespaces:
             self.synchronisers[ns] = ApproximateTimeSynchronizer(
@@ -67,9 +68,14 @@ class LidarCameraSync(Node):
         self.get_logger().info(f"input {self.config.input}: every {self.p['every_nth_scan']} scan(s) of "
                                f"{self.p['lidar_topic']}, cameras {namespaces or 'none'}")
 
-    def on_scan(self, msg: PointCloud2):
+    def on_scan(self, cdr: bytes):
         self.diagnostics.count("scans_in")
         t0 = time.perf_counter()
+        try:
+            msg = cloud_from_cdr(cdr)
+        except ValueError as exc:
+            self.diagnostics.malformed("cloud", exc)
+            return
         stamp = stamp_to_ns(msg.header.stamp)
         last_ns = self.kept_scans.last_ns
         if last_ns is not None and stamp <= last_ns:

@@ -55,7 +55,7 @@ from ..pipeline import BODY_RADIUS_M, PipelineConfig, ReconstructionPipeline
 from ..sensors.lidar import LIDARS
 from ..sensors.se3 import PoseBuffer
 from .common import (LATCHED_QOS, POSE_QOS, RELAY_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, camera_extrinsics,
-                     declare_parameters, realtime_while, run_in_background, run_in_realtime, spin)
+                     cloud_from_cdr, declare_parameters, realtime_while, run_in_background, run_in_realtime, spin)
 
 MAX_BACKLOG = 3  # ready scans beyond which the older are fused without their views (above lockstep's window)
 GIL_SWITCH_S = 0.0005  # the interpreter's switch interval in the mapper's process (Python's default: 0.005)
@@ -141,7 +141,7 @@ class OccupancyMapper(Node):
         self.diff_current = False  # whether map_diff holds the last map published (else the next update is whole)
         # The lidar itself, not a node's relay of it: a scan's way to the map passes no other process.
         self.kept_scans = EveryNthScan(p["every_nth_scan"])
-        self.create_subscription(PointCloud2, p["lidar_topic"], self.on_scan, SENSOR_QOS)
+        self.create_subscription(PointCloud2, p["lidar_topic"], self.on_scan, SENSOR_QOS, raw=True)
         self.create_subscription(Odometry, p["odometry_topic"], self.on_odom, POSE_QOS)
         for ns in self.view_namespaces:
             self.create_subscription(Image, f"{ns}/depth", lambda m, ns=ns: self.on_half(ns, 0, m), RELAY_QOS)
@@ -215,8 +215,13 @@ class OccupancyMapper(Node):
         except ValueError as exc:
             self.diagnostics.malformed("odometry", exc)
 
-    def on_scan(self, msg: PointCloud2):
+    def on_scan(self, cdr: bytes):
         self.diagnostics.count("scans_in")
+        try:
+            msg = cloud_from_cdr(cdr)
+        except ValueError as exc:
+            self.diagnostics.malformed("cloud", exc)
+            return
         stamp = stamp_to_ns(msg.header.stamp)
         if not self.kept_scans.keep(stamp):
             return
