@@ -113,6 +113,31 @@ def test_blocked_grid_clearance_equals_a_dense_distance_transform():
     np.testing.assert_array_equal(space.is_valid(points), inside & reference[tuple(idx.T)])
 
 
+def test_the_erosion_is_exact_out_to_a_whole_block_of_reach_and_refuses_beyond_it():
+    """A robot whose radius (plus margin) spans 15.5 planning cells, so its ball reaches 16 cells, a
+    whole block, into the neighbours: the safe cells still equal a dense distance transform. A radius
+    beyond a block's reach is refused with the remedy named, and works at a coarser planning cell."""
+    from scipy import ndimage
+
+    shape = (72, 72, 72)
+    g = np.stack(np.meshgrid(*[np.arange(n) for n in shape], indexing="ij"), -1)
+    free = np.linalg.norm(g + 0.5 - np.array([36.0, 33.0, 38.0]), axis=-1) < 31
+    free[tuple(np.array([[36, 33, 50], [20, 40, 30], [45, 45, 45]]).T)] = False  # specks of unknown
+    occupied = ~free & ndimage.binary_dilation(free, iterations=1)
+    known = np.argwhere(free | occupied)
+    leaves = ((known + 0.5) * RES, np.full(len(known), RES), np.where(free[tuple(known.T)], -2.0, 2.0).astype(np.float32))
+    margin = np.sqrt(3.0) / 2.0 * RES
+    space = SafeSpace(*leaves, RES, 15.5 * RES - margin)
+    passable = space.dense("state") == -1
+    passable[[0, -1]] = passable[:, [0, -1]] = passable[:, :, [0, -1]] = False
+    reference = ndimage.distance_transform_edt(passable) > 15.5
+    np.testing.assert_array_equal(space.dense("safe"), reference)
+    assert 100 < space.safe_cells == reference.sum()
+    with pytest.raises(ValueError, match=r"spans 17\.9 planning cells.*plan at a coarser resolution"):
+        SafeSpace(*leaves, RES, 1.7)
+    assert SafeSpace(*leaves, RES, 1.7, resolution=2 * RES).safe_cells > 0
+
+
 def test_a_coarser_planning_cell_is_free_only_where_all_its_voxels_are(room):
     """Planning cells of 2 x 2 x 2 voxels (leaves of 1 and 4 voxels cross them): FREE where every voxel
     is known free, OCCUPIED where any is occupied, UNKNOWN else; and never unsafe by brute force."""

@@ -3,12 +3,12 @@
 The planner never walks the octree per state. Once per map, the observed leaves are rasterised
 into a grid at the planning resolution (a cell is free only if every map voxel in it is known
 free), stored in blocks of 16^3 cells where the map knows something (a dense box over an
-outdoor map is mostly unknown air and would cost a byte per cell of it), and a Euclidean distance transform of the free cells marks the safe ones: those whose
-centre is farther than the robot radius (plus the grid's quantisation margin) from every cell
-that is occupied or unknown. The transform is exact but truncated at that radius (a separable
-squared-distance pass per axis over a window of +-radius cells, per block with a halo of its
-neighbours), which is all the test needs and several times faster than a full transform. A state
-query is then two array lookups.
+outdoor map is mostly unknown air and would cost a byte per cell of it), and the free cells are
+eroded by a ball: the safe ones are those whose centre is farther than the robot radius (plus the
+grid's quantisation margin) from every cell that is occupied or unknown. The erosion is exact and
+bit-parallel (a block's rows of cells along z as bit masks, with a halo from its neighbours, ANDed
+once per column of the ball), several times cheaper than a distance transform truncated at the
+radius, which it replaced. A state query is then two array lookups.
 
 A position p is valid iff every map voxel whose centre lies within `robot_radius` of p is known
 free (unknown is not free: the paper plans only into observed free space). The margin
@@ -36,6 +36,24 @@ def _cell_range(first, n, origin, factor, shape, c0, c1, lo):
 
 
 @njit(cache=True, nogil=True)
+def _voxel_boxes(centres, sizes, map_resolution):
+    """Each leaf's first map voxel and edge in voxels, and the box [lo, hi) of them all, in one pass."""
+    first = np.empty((len(sizes), 3), np.int64)
+    extent = np.empty(len(sizes), np.int64)
+    lo = np.full(3, np.iinfo(np.int64).max, np.int64)
+    hi = np.full(3, np.iinfo(np.int64).min, np.int64)
+    for i in range(len(sizes)):
+        n = np.int64(np.rint(sizes[i] / map_resolution))
+        extent[i] = n
+        for a in range(3):
+            f = np.int64(np.rint(centres[i, a] / map_resolution - 0.5 * n))
+            first[i, a] = f
+            lo[a] = min(lo[a], f)
+            hi[a] = max(hi[a], f + n)
+    return first, extent, lo, hi
+
+
+@njit(cache=True, nogil=True)
 def _touch_blocks(first, extent, origin, factor, shape, touched):
     """Mark every block that a leaf overlaps."""
     lo = np.empty(3, np.int64)
@@ -44,8 +62,10 @@ def _touch_blocks(first, extent, origin, factor, shape, touched):
     for i in range(len(first)):
         _cell_range(first[i], extent[i], origin, factor, shape, c0, c1, lo)
         if c1[0] > c0[0] and c1[1] > c0[1] and c1[2] > c0[2]:
-            touched[c0[0] // BLOCK:(c1[0] - 1) // BLOCK + 1, c0[1] // BLOCK:(c1[1] - 1) // BLOCK + 1,
-                    c0[2] // BLOCK:(c1[2] - 1) // BLOCK + 1] = True
+            for bx in range(c0[0] // BLOCK, (c1[0] - 1) // BLOCK + 1):  # loops, not a slice: most leaves are one voxel
+                for by in range(c0[1] // BLOCK, (c1[1] - 1) // BLOCK + 1):
+                    for bz in range(c0[2] // BLOCK, (c1[2] - 1) // BLOCK + 1):
+                        touched[bx, by, bz] = True
 
 
 @njit(cache=True, nogil=True)
@@ -64,8 +84,11 @@ def _paint_voxel_cells(first, extent, is_free, origin, shape, index, state):
                 y0, y1 = max(c0[1] - by * BLOCK, 0), min(c1[1] - by * BLOCK, BLOCK)
                 for bz in range(c0[2] // BLOCK, (c1[2] - 1) // BLOCK + 1):
                     z0, z1 = max(c0[2] - bz * BLOCK, 0), min(c1[2] - bz * BLOCK, BLOCK)
-                    if x1 > x0 and y1 > y0 and z1 > z0:
-                        state[index[bx, by, bz], x0:x1, y0:y1, z0:z1] = value
+                    n = index[bx, by, bz]
+                    for x in range(x0, x1):  # loops, not a slice: most leaves are one voxel
+                        for y in range(y0, y1):
+                            for z in range(z0, z1):
+                                state[n, x, y, z] = value
 
 
 @njit(cache=True, nogil=True)
@@ -130,10 +153,30 @@ def _span(d, k):
     return 0, k, k + BLOCK
 
 
+@njit(cache=True, nogil=True, parallel=True)
+def _row_masks(passable):
+    """Every row of cells along z of every stored block as a bit mask (bit z set: passable)."""
+    rows = np.zeros(passable.shape[:3], np.uint64)
+    one = np.uint64(1)
+    for b in prange(len(passable)):
+        for x in range(BLOCK):
+            for y in range(BLOCK):
+                mask = np.uint64(0)
+                for z in range(BLOCK):
+                    if passable[b, x, y, z]:
+                        mask |= one << np.uint64(z)
+                rows[b, x, y] = mask
+    return rows
+
+
 @njit(cache=True, nogil=True)
-def _gather_window(passable, index, key, k, window):
-    """Copy the passable cells of a block and the k-cell halo from its 26 neighbours into `window`
-    (zeroed: blocks that are not stored are impassable), one slab per neighbour."""
+def _gather_window(rows, index, key, k, window):
+    """The rows of a block's window (the block and a halo of k <= BLOCK cells from its 26 neighbours)
+    as bit masks along z, bit k + z for the block's cell z; cells of blocks not stored are impassable."""
+    w = BLOCK + 2 * k
+    full = (np.uint64(1) << np.uint64(w)) - np.uint64(1)
+    below, above = np.uint64(BLOCK - k), np.uint64(BLOCK + k)
+    window[:] = 0
     for dx in range(-1, 2):
         bx = key[0] + dx
         if bx < 0 or bx >= index.shape[0]:
@@ -151,19 +194,44 @@ def _gather_window(passable, index, key, k, window):
                 n = index[bx, by, bz]
                 if n < 0:
                     continue
-                sz0, sz1, tz = _span(dz, k)
-                window[tx:tx + sx1 - sx0, ty:ty + sy1 - sy0, tz:tz + sz1 - sz0] = passable[n, sx0:sx1, sy0:sy1, sz0:sz1]
+                for x in range(sx0, sx1):
+                    for y in range(sy0, sy1):
+                        row = rows[n, x, y]
+                        if dz < 0:
+                            piece = row >> below
+                        elif dz == 0:
+                            piece = row << np.uint64(k)
+                        else:
+                            piece = (row << above) & full
+                        window[tx + x - sx0, ty + y - sy0] |= piece
+
+
+def _ball_rows(radius_cells: float) -> np.ndarray:
+    """The cell offsets (dx, dy, dz) with dx^2 + dy^2 + dz^2 <= radius_cells^2, as rows along z: one
+    (dx, dy, h) per column of the ball, h the largest |dz| in it."""
+    k = int(np.ceil(radius_cells))
+    d = np.arange(-k, k + 1)
+    dx, dy = (a.ravel() for a in np.meshgrid(d, d, indexing="ij"))
+    rest = radius_cells * radius_cells - (dx * dx + dy * dy)
+    inside = rest >= 0
+    dx, dy, rest = dx[inside], dy[inside], rest[inside]
+    h = np.floor(np.sqrt(rest)).astype(np.int64)
+    h += (h + 1) ** 2 <= rest  # exact despite the square root's rounding
+    h -= h * h > rest
+    return np.stack([dx, dy, h], axis=1).astype(np.int64)
 
 
 @njit(cache=True, nogil=True, parallel=True)
-def _clear_blocks(passable, index, keys, radius_cells):
-    """Per stored block, the cells whose centre is farther than `radius_cells` (in cells) from every
-    impassable cell's centre: an exact squared-distance pass per axis, truncated at the radius, over
-    the block and a halo of that radius gathered from its neighbours. A block with no passable cell,
-    or passable throughout with its neighbours (wide free space), needs no transform."""
-    k = int(np.ceil(radius_cells))
+def _clear_blocks(passable, rows, index, keys, ball, k):
+    """Per stored block, the cells with no impassable cell at any offset of `ball` (`_ball_rows`:
+    the cells within the robot's radius, k = its reach <= BLOCK cells): the passable cells eroded by
+    the ball, exactly. Bit-parallel along z: a cell's row is clear of a ball column (dx, dy, h) where
+    the window's row at (dx, dy) is passable within +-h of it, so a block costs an AND per row and
+    column of the ball. A block with no passable cell, or passable throughout with its neighbours
+    (wide free space), needs none."""
     w = BLOCK + 2 * k
-    limit = radius_cells * radius_cells
+    one = np.uint64(1)
+    full = (one << np.uint64(w)) - one
     clear = np.zeros(passable.shape, np.bool_)
     n_passable = np.zeros(len(keys), np.int64)
     for b in prange(len(keys)):
@@ -172,57 +240,29 @@ def _clear_blocks(passable, index, keys, radius_cells):
     for b in prange(len(keys)):
         if n_passable[b] == 0:
             continue  # nothing here to clear
-        if k <= BLOCK and _neighbours_all_passable(n_passable, index, keys[b], whole):
+        if _neighbours_all_passable(n_passable, index, keys[b], whole):
             clear[b] = True  # every cell of the window is passable: the coarse free space of the map
             continue
-        window = np.zeros((w, w, w), np.bool_)
-        if k <= BLOCK:
-            _gather_window(passable, index, keys[b], k, window)
-        else:
-            x0, y0, z0 = keys[b, 0] * BLOCK - k, keys[b, 1] * BLOCK - k, keys[b, 2] * BLOCK - k
-            for x in range(w):
-                for y in range(w):
-                    for z in range(w):
-                        window[x, y, z] = _passable_at(passable, index, x0 + x, y0 + y, z0 + z)
-        # Each pass runs over whole contiguous rows of cells at a time (a plane, or a row along z), so
-        # the innermost loop is a plain elementwise minimum the compiler can vectorise.
-        cap = (k + 1) * (k + 1)
-        along_x = np.empty((BLOCK, w, w), np.int32)  # squared distance along x, capped at k + 1 cells
-        run = np.full((w, w), k + 1, np.int32)
+        window = np.empty((w, w), np.uint64)
+        _gather_window(rows, index, keys[b], k, window)
+        eroded = np.empty((k + 1, w, w), np.uint64)  # eroded[h]: passable within +-h along z
         for x in range(w):
             for y in range(w):
-                for z in range(w):
-                    run[y, z] = min(run[y, z] + 1, k + 1) if window[x, y, z] else 0
-            if k <= x < k + BLOCK:
-                along_x[x - k] = run
-        run[:] = k + 1
-        for x in range(w - 1, -1, -1):
-            for y in range(w):
-                for z in range(w):
-                    run[y, z] = min(run[y, z] + 1, k + 1) if window[x, y, z] else 0
-            if k <= x < k + BLOCK:
-                plane = along_x[x - k]
-                for y in range(w):
-                    for z in range(w):
-                        plane[y, z] = min(plane[y, z], run[y, z]) ** 2
-        in_xy = np.full((BLOCK, BLOCK, w), cap, np.int32)
+                row = window[x, y]
+                kept = row
+                eroded[0, x, y] = kept
+                for h in range(1, k + 1):
+                    kept &= (row << np.uint64(h)) & (row >> np.uint64(h))
+                    eroded[h, x, y] = kept
         for x in range(BLOCK):
             for y in range(BLOCK):
-                row = in_xy[x, y]
-                for dy in range(-k, k + 1):
-                    source = along_x[x, y + k + dy]
-                    for z in range(w):
-                        row[z] = min(row[z], source[z] + dy * dy)
-        best = np.empty(BLOCK, np.int32)
-        for x in range(BLOCK):
-            for y in range(BLOCK):
-                best[:] = cap
-                source = in_xy[x, y]
-                for dz in range(-k, k + 1):
-                    for z in range(BLOCK):
-                        best[z] = min(best[z], source[z + k + dz] + dz * dz)
+                safe = full
+                for i in range(len(ball)):
+                    safe &= eroded[ball[i, 2], x + k + ball[i, 0], y + k + ball[i, 1]]
+                    if safe == 0:
+                        break
                 for z in range(BLOCK):
-                    clear[b, x, y, z] = best[z] > limit
+                    clear[b, x, y, z] = (safe >> np.uint64(z + k)) & one != 0
     return clear
 
 
@@ -300,10 +340,13 @@ class SafeSpace:
         self.robot_radius = float(robot_radius)
         self.unknown_is_free = bool(unknown_is_free)
         self.margin = np.sqrt(3.0) / 2.0 * (2.0 * self.resolution - self.map_resolution)
+        radius_cells = (self.robot_radius + self.margin) / self.resolution
+        if radius_cells > BLOCK:
+            raise ValueError(f"the robot radius {self.robot_radius} m (plus the grid's margin) spans {radius_cells:.1f} "
+                             f"planning cells of {self.resolution:.3f} m, more than the {BLOCK} a block's neighbours "
+                             f"reach: plan at a coarser resolution (at least {(self.robot_radius + self.margin) / BLOCK:.3f} m)")
 
-        extent = np.rint(sizes / map_resolution).astype(np.int64)
-        first = np.rint(centres / map_resolution - 0.5 * extent[:, None]).astype(np.int64)
-        lo_voxel, hi_voxel = first.min(axis=0), (first + extent[:, None]).max(axis=0)
+        first, extent, lo_voxel, hi_voxel = _voxel_boxes(centres, sizes, self.map_resolution)
         self.bounds = np.stack([lo_voxel, hi_voxel]).astype(np.float64) * map_resolution  # the box of known space
         if z_range is not None:
             z_lo, z_hi = float(z_range[0]), float(z_range[1])
@@ -345,8 +388,9 @@ class SafeSpace:
         passable = self.state != OCCUPIED if unknown_is_free else self.state == FREE
         inner = [(1 <= c) & (c < n - 1) for c, n in zip(self._axis_cells(), self.shape)]  # not the padding
         self._keep_only(passable, *inner)
-        self.safe = _clear_blocks(passable, self.block_index, self.block_keys,
-                                  (self.robot_radius + self.margin) / self.resolution)
+        ball = _ball_rows(radius_cells)
+        self.safe = _clear_blocks(passable, _row_masks(passable), self.block_index, self.block_keys, ball,
+                                  int(np.ceil(radius_cells)))
         if z_range is not None:
             z_centres = (self.origin_cell[2] + self._axis_cells()[2] + 0.5) * self.resolution
             in_band = (z_centres >= self.bounds[0, 2]) & (z_centres <= self.bounds[1, 2])
