@@ -133,7 +133,7 @@ def test_the_erosion_is_exact_out_to_a_whole_block_of_reach_and_refuses_beyond_i
     reference = ndimage.distance_transform_edt(passable) > 15.5
     np.testing.assert_array_equal(space.dense("safe"), reference)
     assert 100 < space.safe_cells == reference.sum()
-    with pytest.raises(ValueError, match=r"spans 17\.9 planning cells.*plan at a coarser resolution"):
+    with pytest.raises(ValueError, match=r"spans 17\.9 planning cells.*plan at a coarser resolution \(0\.200 m or more\)"):
         SafeSpace(*leaves, RES, 1.7)
     assert SafeSpace(*leaves, RES, 1.7, resolution=2 * RES).safe_cells > 0
 

@@ -341,10 +341,12 @@ class SafeSpace:
         self.unknown_is_free = bool(unknown_is_free)
         self.margin = np.sqrt(3.0) / 2.0 * (2.0 * self.resolution - self.map_resolution)
         radius_cells = (self.robot_radius + self.margin) / self.resolution
-        if radius_cells > BLOCK:
+        if radius_cells > BLOCK:  # the coarsest cell needed: (r + sqrt(3)/2 (2 h - res)) / h <= BLOCK
+            needed = (self.robot_radius - np.sqrt(3.0) / 2.0 * self.map_resolution) / (BLOCK - np.sqrt(3.0))
             raise ValueError(f"the robot radius {self.robot_radius} m (plus the grid's margin) spans {radius_cells:.1f} "
                              f"planning cells of {self.resolution:.3f} m, more than the {BLOCK} a block's neighbours "
-                             f"reach: plan at a coarser resolution (at least {(self.robot_radius + self.margin) / BLOCK:.3f} m)")
+                             f"reach: plan at a coarser resolution ({np.ceil(needed / self.map_resolution - 1e-9) * self.map_resolution:.3f} m "
+                             f"or more)")
 
         first, extent, lo_voxel, hi_voxel = _voxel_boxes(centres, sizes, self.map_resolution)
         self.bounds = np.stack([lo_voxel, hi_voxel]).astype(np.float64) * map_resolution  # the box of known space
