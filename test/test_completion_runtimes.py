@@ -165,3 +165,37 @@ def test_the_bundled_int8_twin_passes_the_accuracy_check_on_bench_nets_scene():
     reference = runtimes.TorchLogits(net, torch.device("cpu"), torch.float32)(x, d)
     depth_change, sigma_change = runtimes.agreement(net.finish(*twin(x, d), s), net.finish(*reference, s))
     assert depth_change <= runtimes.DEPTH_TOLERANCE and sigma_change <= runtimes.SIGMA_TOLERANCE
+
+
+def test_auto_rates_each_runtime_by_its_fastest_frame_timed_in_turn_so_a_burst_does_not_pick(tmp_path, monkeypatch):
+    """Three runners of known cost: 'slow' takes 20 ms a frame; 'fast' 8 ms, but its first timed frame
+    meets a 150 ms burst of other work; 'wrong' is fastest and moves depth by 10 %. Timed one after
+    the other over a few frames, the burst made 'slow' look faster; rated by fastest frames in turn,
+    'fast' wins at about 1 / 8 ms and 'wrong' is rated 0."""
+    import time
+
+    monkeypatch.setenv("DCR_CACHE_DIR", str(tmp_path))
+
+    class Net(torch.nn.Module):
+        def logits(self, image, depth):
+            return depth + 1.0, torch.zeros_like(depth)
+
+    class Factory:
+        net, digest, threads = Net(), "test", 1
+
+        def build(self, candidate, height, width):
+            calls = []
+
+            def run(image, depth):
+                calls.append(1)
+                seconds = {"fast/float32": 0.008, "slow/float32": 0.020, "wrong/float32": 0.002}[candidate.name]
+                time.sleep(seconds + (0.150 if candidate.name == "fast/float32" and len(calls) == 2 else 0.0))
+                scale = 1.1 if candidate.name == "wrong/float32" else 1.0
+                return (depth + 1.0) * scale, torch.zeros_like(depth)
+            return run
+
+    pool = [runtimes.Candidate(name, "float32") for name in ("slow", "fast", "wrong")]
+    frame = (torch.zeros(1, 1, 4, 6), torch.ones(1, 1, 4, 6))
+    best, _, rates = runtimes.choose(Factory(), pool, lambda image, depth: (image, depth), lambda d, s, _: (d, s), frame)
+    assert best.name == "fast/float32" and rates["wrong/float32"] == 0.0
+    assert 60 < rates["fast/float32"] <= 125 and rates["slow/float32"] <= 50

@@ -15,6 +15,7 @@ import hashlib
 import importlib.util
 import json
 import logging
+import math
 import os
 import platform
 import time
@@ -253,10 +254,14 @@ class RuntimeFactory:
             return runner(path, *args)
 
 
+CHOICE_RULE = 2  # how choose() times the candidates: a choice cached under another rule is measured again
+
+
 def choice_key(digest: str, threads: int, height: int, width: int) -> str:
     versions = {name: importlib.import_module(name).__version__ for name in available_backends()}
     return json.dumps({"cpu": platform.processor() or platform.machine(), "cpu_model": _cpu_model(), "threads": threads,
-                       "size": [height, width], "model": digest, "versions": versions}, sort_keys=True)
+                       "size": [height, width], "model": digest, "versions": versions, "rule": CHOICE_RULE},
+                      sort_keys=True)
 
 
 def _cpu_model() -> str:
@@ -277,10 +282,14 @@ def agreement(out: tuple, reference: tuple) -> tuple[float, float]:
             _median_relative(torch.exp(0.5 * out[1]), torch.exp(0.5 * reference[1])))
 
 
-def choose(factory: RuntimeFactory, pool: list[Candidate], prepare, finish, frame, frames: int = 3):
+def choose(factory: RuntimeFactory, pool: list[Candidate], prepare, finish, frame, frames: int = 5):
     """(candidate, runner, {name: Hz}) of the fastest candidate in `pool` that passes the accuracy check
     on `frame` (image, sparse tensors). Rates measured before on this machine, for this size and
-    model, come from the cache; only the candidates never measured are run (0 Hz: failed the check)."""
+    model, come from the cache; only the candidates never measured are run (0 Hz: failed the check).
+    The candidates are timed in turn, a frame each per round, and each rated by its fastest frame:
+    on a shared host a burst of other work then slows one frame of each, not all frames of one
+    (timed one after the other, 3 frames each, a 1.2x faster int8 twin lost to float32 on a noisy
+    2-core host, and the cache kept that choice)."""
     image, depth = prepare(*frame)
     height, width = image.shape[-2:]
     key = choice_key(factory.digest, factory.threads, height, width)
@@ -294,21 +303,26 @@ def choose(factory: RuntimeFactory, pool: list[Candidate], prepare, finish, fram
     runners, failed = {}, set()
     if missing:
         reference = finish(*TorchLogits(factory.net, torch.device("cpu"), torch.float32)(image, depth), frame[1])
+    fastest = {}  # the accurate candidates' fastest frame, in seconds
     for candidate in missing:
         try:
             runner = factory.build(candidate, height, width)
-            out = finish(*runner(image, depth), frame[1])
+            out = finish(*runner(image, depth), frame[1])  # (also the warm-up)
             depth_change, sigma_change = agreement(out, reference)
-            accurate = depth_change <= DEPTH_TOLERANCE and sigma_change <= SIGMA_TOLERANCE
-            start = time.perf_counter()
-            for _ in range(frames):
-                finish(*runner(image, depth), frame[1])
-            rates[candidate.name] = round(frames / (time.perf_counter() - start), 2) if accurate else 0.0
+            rates[candidate.name] = 0.0
             runners[candidate.name] = runner
+            if depth_change <= DEPTH_TOLERANCE and sigma_change <= SIGMA_TOLERANCE:
+                fastest[candidate.name] = math.inf
         except Exception as exc:  # a runtime that cannot run this network here is not a candidate
             log.warning("completion runtime %s failed: %s", candidate.name, exc)
             rates[candidate.name] = 0.0
             failed.add(candidate.name)
+    for _ in range(frames):
+        for name in fastest:
+            start = time.perf_counter()
+            finish(*runners[name](image, depth), frame[1])
+            fastest[name] = min(fastest[name], time.perf_counter() - start)
+    rates.update({name: round(1.0 / seconds, 2) for name, seconds in fastest.items()})
     if missing:
         known[key] = rates
         store.parent.mkdir(parents=True, exist_ok=True)
