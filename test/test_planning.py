@@ -114,8 +114,8 @@ def test_blocked_grid_clearance_equals_a_dense_distance_transform():
 
 
 def test_the_erosion_is_exact_out_to_a_whole_block_of_reach_and_refuses_beyond_it():
-    """A robot whose radius (plus margin) spans 15.5 planning cells, so its ball reaches 16 cells, a
-    whole block, into the neighbours: the safe cells still equal a dense distance transform. A radius
+    """A robot whose radius (plus margin) spans 15.5 planning cells, so each block gathers a halo of 16
+    cells, a whole block, from its neighbours: the safe cells still equal a dense distance transform. A radius
     beyond a block's reach is refused with the remedy named, and works at a coarser planning cell."""
     from scipy import ndimage
 

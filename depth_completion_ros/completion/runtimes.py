@@ -305,17 +305,16 @@ def choose(factory: RuntimeFactory, pool: list[Candidate], prepare, finish, fram
         reference = finish(*TorchLogits(factory.net, torch.device("cpu"), torch.float32)(image, depth), frame[1])
     fastest = {}  # the accurate candidates' fastest frame, in seconds
     for candidate in missing:
+        rates[candidate.name] = 0.0  # until timed below
         try:
             runner = factory.build(candidate, height, width)
             out = finish(*runner(image, depth), frame[1])  # (also the warm-up)
             depth_change, sigma_change = agreement(out, reference)
-            rates[candidate.name] = 0.0
             runners[candidate.name] = runner
             if depth_change <= DEPTH_TOLERANCE and sigma_change <= SIGMA_TOLERANCE:
                 fastest[candidate.name] = math.inf
         except Exception as exc:  # a runtime that cannot run this network here is not a candidate
             log.warning("completion runtime %s failed: %s", candidate.name, exc)
-            rates[candidate.name] = 0.0
             failed.add(candidate.name)
     for _ in range(frames):
         for name in fastest:

@@ -63,6 +63,11 @@ def host_cpu_ticks() -> tuple[int, int]:
     return fields[7], sum(fields[:8])
 
 
+def steal_share(ticks_start: tuple[int, int], ticks_end: tuple[int, int]) -> float:
+    """The share of the host's CPU time its hypervisor took between two host_cpu_ticks() readings."""
+    return (ticks_end[0] - ticks_start[0]) / max(1, ticks_end[1] - ticks_start[1])
+
+
 def bag_seconds(bag: Path) -> float:
     from ..bagio.reader import open_bag
 
@@ -177,7 +182,7 @@ def realtime(args) -> dict:
         "rss_growth_pct": {k: round(100.0 * (end[k] / start[k] - 1.0), 1) for k in start if k in end and start[k]},
         "rss_growth_pct_second_half": {k: round(100.0 * (half_end[k] / half_start[k] - 1.0), 1)
                                        for k in half_start if k in half_end and half_start[k]},
-        "host_cpu_steal_share": round((ticks_end[0] - ticks_start[0]) / max(1, ticks_end[1] - ticks_start[1]), 4),
+        "host_cpu_steal_share": round(steal_share(ticks_start, ticks_end), 4),
         # The 5 s intervals in which scans were fused late: (seconds since launch, late scans, the
         # host's steal share then), the worst first.
         "late_scan_intervals": late_scan_intervals(steady, launched),
@@ -245,7 +250,7 @@ def late_scan_intervals(samples: list, launched: float, most: int = 10) -> list[
     for (_, _, d0, k0), (t1, _, d1, k1) in zip(samples, samples[1:]):
         late = d1.get("occupancy_mapper", {}).get("scans_fused_late", 0) - d0.get("occupancy_mapper", {}).get("scans_fused_late", 0)
         if late > 0:
-            rows.append([round(t1 - launched), int(late), round((k1[0] - k0[0]) / max(1, k1[1] - k0[1]), 3)])
+            rows.append([round(t1 - launched), int(late), round(steal_share(k0, k1), 3)])
     return sorted(rows, key=lambda r: -r[1])[:most]
 
 

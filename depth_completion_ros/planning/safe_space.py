@@ -222,7 +222,7 @@ def _ball_rows(radius_cells: float) -> np.ndarray:
 
 
 @njit(cache=True, nogil=True, parallel=True)
-def _clear_blocks(passable, rows, index, keys, ball, k):
+def _clear_blocks(passable, index, keys, ball, k):
     """Per stored block, the cells with no impassable cell at any offset of `ball` (`_ball_rows`:
     the cells within the robot's radius, k = its reach <= BLOCK cells): the passable cells eroded by
     the ball, exactly. Bit-parallel along z: a cell's row is clear of a ball column (dx, dy, h) where
@@ -232,6 +232,7 @@ def _clear_blocks(passable, rows, index, keys, ball, k):
     w = BLOCK + 2 * k
     one = np.uint64(1)
     full = (one << np.uint64(w)) - one
+    rows = _row_masks(passable)
     clear = np.zeros(passable.shape, np.bool_)
     n_passable = np.zeros(len(keys), np.int64)
     for b in prange(len(keys)):
@@ -391,8 +392,7 @@ class SafeSpace:
         inner = [(1 <= c) & (c < n - 1) for c, n in zip(self._axis_cells(), self.shape)]  # not the padding
         self._keep_only(passable, *inner)
         ball = _ball_rows(radius_cells)
-        self.safe = _clear_blocks(passable, _row_masks(passable), self.block_index, self.block_keys, ball,
-                                  int(np.ceil(radius_cells)))
+        self.safe = _clear_blocks(passable, self.block_index, self.block_keys, ball, int(np.ceil(radius_cells)))
         if z_range is not None:
             z_centres = (self.origin_cell[2] + self._axis_cells()[2] + 0.5) * self.resolution
             in_band = (z_centres >= self.bounds[0, 2]) & (z_centres <= self.bounds[1, 2])
