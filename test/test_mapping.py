@@ -71,6 +71,35 @@ def sigma_tau(d, cfg):
     return np.clip(cfg.k_sigma * d, cfg.sigma_min, cfg.sigma_max), np.clip(cfg.k_tau * d, cfg.tau_min, cfg.tau_max)
 
 
+def edge_ranges(image, valid, wrap):
+    """Each pixel's nearest range at its four cell edges, by shifting whole images: toward the
+    nearest valid pixel within 4 along its row or column, inverse range moves halfway to the
+    neighbour's divided by the gap; the pixel's own range where none is nearer."""
+    inverse = np.where(valid, 1.0 / np.where(valid, image, 1.0), np.nan)
+    nearest = inverse.copy()
+    for axis in (0, 1):
+        for sign in (1, -1):
+            found = np.zeros(image.shape, bool)
+            for gap in range(1, 5):
+                shifted = np.full(image.shape, np.nan)
+                if axis == 1 and wrap:
+                    shifted = np.roll(inverse, -sign * gap, axis=1)
+                elif axis == 0:
+                    if sign > 0:
+                        shifted[:-gap] = inverse[gap:]
+                    else:
+                        shifted[gap:] = inverse[:-gap]
+                else:
+                    if sign > 0:
+                        shifted[:, :-gap] = inverse[:, gap:]
+                    else:
+                        shifted[:, gap:] = inverse[:, :-gap]
+                take = ~found & np.isfinite(shifted)
+                nearest = np.where(take, np.fmax(nearest, inverse + (shifted - inverse) / (2 * gap)), nearest)
+                found |= take
+    return 1.0 / nearest
+
+
 class DenseGrid:
     """Every voxel of a box, fused exactly as the paper says, one voxel centre at a time."""
 
@@ -83,9 +112,13 @@ class DenseGrid:
         self.weight = np.zeros(len(idx))
         self.cfg = cfg
 
-    def fuse(self, measured, measurement, ok):
+    def fuse(self, measured, measurement, ok, edge):
+        """measured: each voxel's pixel's range; measurement: the voxel's own; edge: the pixel's
+        nearest edge range (free only nearer than it less 3 sigma)."""
         sigma, tau = sigma_tau(measured, self.cfg)
-        value = model(measurement - measured, sigma, tau)
+        delta = measurement - measured
+        value = model(delta, sigma, tau)
+        value = np.where((delta <= -3 * sigma) & (measurement >= edge - 3 * sigma), np.nan, value)
         upd = ok & np.isfinite(value)
         w = self.weight[upd]
         self.mean[upd] = (self.mean[upd] * w + value[upd]) / (w + 1)
@@ -98,8 +131,11 @@ class DenseGrid:
             u = np.floor(CAMERA.K[0, 0] * p[:, 0] / z + CAMERA.K[0, 2] + 0.5)
             v = np.floor(CAMERA.K[1, 1] * p[:, 1] / z + CAMERA.K[1, 2] + 0.5)
         ok = (z > 0) & (u >= 0) & (u < CAMERA.width) & (v >= 0) & (v < CAMERA.height)
-        measured = np.where(ok, depth[np.where(ok, v, 0).astype(int), np.where(ok, u, 0).astype(int)], np.nan)
-        self.fuse(measured, z, ok & (measured <= self.cfg.max_range))
+        pixel = np.where(ok, v, 0).astype(int), np.where(ok, u, 0).astype(int)
+        measured = np.where(ok, depth[pixel], np.nan)
+        with np.errstate(invalid="ignore"):
+            edge = edge_ranges(depth, np.isfinite(depth) & (depth > 0) & (depth <= self.cfg.max_range), wrap=False)
+        self.fuse(measured, z, ok & (measured <= self.cfg.max_range), np.where(ok, edge[pixel], np.nan))
 
     def add_scan(self, ranges, T_world_lidar, lidar=OS1_64):
         p = transform_points(invert(T_world_lidar), self.centres)
@@ -111,8 +147,13 @@ class DenseGrid:
         ring = np.searchsorted(-edges, -el) - 1  # edges descend; ring i spans edges[i+1] .. edges[i]
         col = np.floor((np.pi - np.arctan2(p[:, 1], p[:, 0])) / (2 * np.pi) * lidar.columns).astype(int) % lidar.columns
         ok = (ring >= 0) & (ring < lidar.rings)
-        measured = np.where(ok, ranges[np.clip(ring, 0, lidar.rings - 1), col], np.nan)
-        self.fuse(measured, rng, ok & (measured >= lidar.min_range) & (measured <= self.cfg.max_range))
+        pixel = np.clip(ring, 0, lidar.rings - 1), col
+        measured = np.where(ok, ranges[pixel], np.nan)
+        with np.errstate(invalid="ignore"):
+            valid = np.isfinite(ranges) & (ranges >= lidar.min_range) & (ranges <= self.cfg.max_range)
+            edge = edge_ranges(ranges, valid, wrap=True)
+        self.fuse(measured, rng, ok & (measured >= lidar.min_range) & (measured <= self.cfg.max_range),
+                  np.where(ok, edge[pixel], np.nan))
 
     @property
     def state(self):
@@ -220,6 +261,46 @@ def test_one_ray_free_then_occupied_band_then_unknown():
     assert np.all(np.isnan(got[t >= measured + tau]))
     beside = origin + np.array([[5.0, 1.0, 0.0], [5.0, 0.0, -1.0], [-5.0, 0.0, 0.0]])
     assert np.all(occ_map.classify(beside) == 0)
+
+
+def test_a_cells_edge_range_is_interpolated_in_inverse_range_toward_the_nearest_return():
+    """Hand-computed: halfway to a neighbour one pixel away, an eighth of the way to one four rows
+    away (a 16-beam scan's next kept ring), across the seam of a lidar's columns only when they
+    wrap; a farther neighbour or none leaves the pixel's own range."""
+    from depth_completion_ros.mapping.sensor_model import nearest_edge_range
+
+    nan = np.nan
+    row = np.array([10.0, 5.0, nan], np.float32)
+    np.testing.assert_allclose(nearest_edge_range(row, 1, 3, False)[:2], [1 / 0.15, 5.0], rtol=1e-6)
+    assert np.isnan(nearest_edge_range(row, 1, 3, False)[2])
+    column = np.array([20.0, nan, nan, nan, 10.0], np.float32)
+    np.testing.assert_allclose(nearest_edge_range(column, 5, 1, False)[[0, 4]], [1 / (0.05 + 0.05 / 8), 10.0],
+                               rtol=1e-6)
+    seam = np.array([10.0, nan, nan, 5.0], np.float32)
+    assert nearest_edge_range(seam, 1, 4, True)[0] == pytest.approx(1 / 0.15, rel=1e-6)
+    assert nearest_edge_range(seam, 1, 4, False)[0] == pytest.approx(1 / (0.1 + 0.1 / 6), rel=1e-6)
+
+
+def test_grazing_rings_free_nothing_below_the_floor_they_hit():
+    """A 16-beam scan of a flat floor from 1.5 m: each kept ring's cell reaches a fifth of a degree
+    below its ray, where the floor is nearer than the ray's return (at 30 m, 3 m nearer). Every cell
+    the scan frees outright (l_min) lies above the floor, though the cells reach to 45 m; the
+    ramp through the surface (within 3 sigma of the return) is the sensor's own uncertainty."""
+    T = make_pose(np.eye(3), [0.0, 0.0, 1.5 + RES / 2])
+
+    def floor(origin, dirs):
+        with np.errstate(divide="ignore"):
+            t = np.where(dirs[:, 2] < 0, -origin[2] / dirs[:, 2], np.inf)
+        return np.where(t <= 45.0, t, np.inf)
+
+    ranges = render_ranges(T, hits=floor)
+    ranges[~beam_mask(np.arange(OS1_64.rings), 4)] = 0.0
+    occ_map = OccupancyMap()
+    occ_map.integrate_scan(np.nan_to_num(ranges, posinf=0.0), OS1_64, T)
+    centres, sizes, log_odds = occ_map.leaves()
+    freed = log_odds <= np.float32(L_MIN)
+    assert np.max(np.linalg.norm(centres[freed][:, :2], axis=1)) > 25.0
+    assert np.all(centres[freed][:, 2] - sizes[freed] / 2 >= -1e-6)
 
 
 @pytest.fixture(scope="module")

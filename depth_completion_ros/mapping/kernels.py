@@ -687,16 +687,16 @@ def _spherical_cells(offsets, origin, sp, bands, n_bands, scratch, cells, pixels
 
 
 @njit(cache=True, nogil=True)
-def pixel_rays(measurement, sigma, tau, l_min):
-    """What update_blocks reads of each pixel, side by side (one cache line where three arrays
-    took three): its measurement (NaN: no ray), surface thickness and ramp slope, float32, padded
-    to 16 bytes a pixel so that no pixel straddles two cache lines."""
+def pixel_rays(measurement, sigma, tau, free_end, l_min):
+    """What update_blocks reads of each pixel, side by side (one cache line where four arrays
+    took four): its measurement (NaN: no ray), surface thickness, ramp slope and free end, float32,
+    16 bytes a pixel so that no pixel straddles two cache lines."""
     rays = np.empty((measurement.shape[0], 4), np.float32)
     for i in range(measurement.shape[0]):
         rays[i, 0] = measurement[i]
         rays[i, 1] = tau[i]
         rays[i, 2] = ramp_slope(sigma[i], l_min)
-        rays[i, 3] = 0.0
+        rays[i, 3] = free_end[i]
     return rays
 
 
@@ -704,14 +704,15 @@ def pixel_rays(measurement, sigma, tau, l_min):
 def _update_cell(cell_mean, cell_weight, i, m, rays, pix, l_min, cap, inverse_counts):
     """Fuse the inverse sensor model of pixel pix into cell i, m along the pixel's ray. The fused
     value is computed wherever the cell lies on the ray and stored only in front of the band's
-    end, so the choice is a select, not a mispredicted branch. inverse_counts[w] = 1 / (w + 1).
+    end and, where it would be free, in front of the pixel's free end (sensor_model.PixelModel),
+    so the choice is a select, not a mispredicted branch. inverse_counts[w] = 1 / (w + 1).
     Returns 1 if it stored, else 0."""
     delta = m - rays[pix, 0]
     thickness = rays[pix, 1]
     w = cell_weight[i]
     sample = sloped_sensor_model(delta, np.float64(rays[pix, 2]), np.float64(thickness), l_min)
     fused = encode_mean((decode_mean(cell_mean[i], l_min) * np.float64(w) + sample) * inverse_counts[w], l_min)
-    update = delta < thickness  # False for NaN: that pixel casts no ray
+    update = (delta < thickness) & ((m < rays[pix, 3]) | (sample > l_min))  # False for NaN: no ray
     cell_mean[i] = fused if update else cell_mean[i]
     cell_weight[i] = min(w + 1, cap) if update else w
     return np.int64(update)

@@ -171,7 +171,7 @@ class OccupancyMap:
         if np.any(np.diff(elevations) >= 0):
             raise ValueError(f"lidar {lidar.name!r} rings must be ordered from the top beam down")
         self._integrate_spherical(lidar, pixel_model(ranges, sigma, self.config, lidar.min_range,
-                                                     min(self.config.max_range, lidar.max_range)), T)
+                                                     min(self.config.max_range, lidar.max_range), wrap=True), T)
 
     def _integrate_spherical(self, lidar: SphericalLidar, pm: PixelModel, T_world_lidar: np.ndarray):
         elevations = lidar.elevations
@@ -196,9 +196,10 @@ class OccupancyMap:
             return
         sensor = _BALL_SENSOR
         shape = (sensor.rings, sensor.columns)
-        pm = PixelModel(np.full(shape[0] * shape[1], reach, np.float32),
-                        np.full(shape[0] * shape[1], self.config.resolution / 3.0, np.float32),
-                        np.zeros(shape[0] * shape[1], np.float32))
+        sigma = self.config.resolution / 3.0
+        pm = PixelModel(np.full(shape[0] * shape[1], reach, np.float32), np.full(shape[0] * shape[1], sigma, np.float32),
+                        np.zeros(shape[0] * shape[1], np.float32),
+                        np.full(shape[0] * shape[1], reach - 3.0 * sigma, np.float32))
         T = np.eye(4)
         T[:3, 3] = centre
         self._integrate_spherical(sensor, pm, T)
@@ -223,7 +224,7 @@ class OccupancyMap:
         row_rays = valid.reshape(height, width).any(axis=1).astype(np.uint8)
         t_update = time.perf_counter()
         cumulative_cells = np.cumsum((8 >> self._arrays[4][jobs].astype(np.int64)) ** 3)
-        rays = kernels.pixel_rays(pm.measurement, pm.sigma, pm.tau, l_min)
+        rays = kernels.pixel_rays(pm.measurement, pm.sigma, pm.tau, pm.free_end, l_min)
         updated = self._update_blocks(jobs, job_corner, cumulative_cells,
                                       sensor + (rays, l_min, cap, row_rays))
         t_release = time.perf_counter()
