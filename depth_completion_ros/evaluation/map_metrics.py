@@ -25,6 +25,10 @@ from ..mapping.octree import finest_voxels
 from ..sim.render import Raycaster
 
 MESH_SAMPLES = 200_000
+# Part of the ground truth's cache key: raised whenever integration changes what a dense sensor maps
+# (2: a pixel's cell is freed only up to the surface its edges reach), so no map is scored against
+# a cached truth that the integrator of its build would not make.
+GROUND_TRUTH_RULES = 2
 
 
 def ground_truth_positions(gt_dir: Path, rate_hz: float = 5.0) -> np.ndarray:
@@ -41,7 +45,7 @@ def ground_truth_occupancy(gt_dir: Path, config, progress: bool = True) -> Occup
     gt_dir = Path(gt_dir)
     positions = ground_truth_positions(gt_dir)
     settings = {k: v for k, v in config.to_dict().items() if k != "threads"}  # threads change no voxel
-    key = hashlib.sha256(json.dumps(settings, sort_keys=True).encode() + positions.tobytes()
+    key = hashlib.sha256(json.dumps([settings, GROUND_TRUTH_RULES], sort_keys=True).encode() + positions.tobytes()
                          + (gt_dir / "world.ply").read_bytes()).hexdigest()[:16]
     cached = gt_dir / "cache" / f"ground_truth_{key}.npz"
     if cached.is_file():
