@@ -195,11 +195,10 @@ class OccupancyMap:
         if reach <= 0:
             return
         sensor = _BALL_SENSOR
-        shape = (sensor.rings, sensor.columns)
+        pixels = sensor.rings * sensor.columns
         sigma = self.config.resolution / 3.0
-        pm = PixelModel(np.full(shape[0] * shape[1], reach, np.float32), np.full(shape[0] * shape[1], sigma, np.float32),
-                        np.zeros(shape[0] * shape[1], np.float32),
-                        np.full(shape[0] * shape[1], reach - 3.0 * sigma, np.float32))
+        pm = PixelModel(np.full(pixels, reach, np.float32), np.full(pixels, sigma, np.float32),
+                        np.zeros(pixels, np.float32), np.full(pixels, reach - 3.0 * sigma, np.float32))
         T = np.eye(4)
         T[:3, 3] = centre
         self._integrate_spherical(sensor, pm, T)

@@ -65,10 +65,11 @@ def nearest_edge_range(measurement, height, width, wrap):
     A pixel's cell is wider than its ray: a 16-beam ring's cell is 0.53 deg tall, 0.28 m at 30 m.
     Freeing the whole cell up to the pixel's own range carves through what the cell's edge sees
     nearer: the ground below a grazing ray, an object's rim beside a depth edge (on a campus bag,
-    the cell, not the ray, carved most of the free space a 360 deg map got wrong). At each edge the surface is
-    interpolated between the pixel and the nearest return within EDGE_SEARCH_PIXELS along its row
-    or column, in inverse range, which is exact for a plane seen by a pinhole and close to it for a
-    lidar's rows; with no return there, or a farther one, the pixel's own range bounds that edge.
+    the cell, not the ray, carved most of the free space a 360 deg map got wrong). At each edge
+    the surface is interpolated between the pixel and the nearest return within
+    EDGE_SEARCH_PIXELS along its row or column, in inverse range, which is exact for a plane seen
+    by a pinhole and close to it for a lidar's rows; with no return there, or a farther one, the
+    pixel's own range bounds that edge.
     `wrap`: columns wrap around (a spinning lidar). NaN for a pixel without a ray.
     """
     out = np.empty(height * width, np.float32)
