@@ -145,7 +145,7 @@ class ReconstructionPipeline:
     def integrate_scan(self, xyz: np.ndarray, rings: np.ndarray, T_world_lidar: np.ndarray, cameras=()) -> int:
         """Fuse one scan (organised or not) of the kept beams as the input says: as a 360-degree range
         image, or projected into each of `cameras` [(camera, T_lidar_cam)] as a sparse depth image.
-        The completing inputs fuse their cameras in integrate_cameras. Returns the returns used."""
+        The completing inputs fuse their cameras with complete_views and fuse_completion. Returns the returns used."""
         points, kept_rings = self.config.kept_returns(xyz, rings)
         if np.any(kept_rings >= self.lidar.rings) or np.any(kept_rings < 0):
             raise ValueError(f"ring indices must lie in [0, {self.lidar.rings}) for lidar {self.lidar.name!r}")
@@ -165,19 +165,16 @@ class ReconstructionPipeline:
         """Fuse completed depth and its sigma; pixels with sigma > rho * sigma(d) are rejected by the map."""
         self.map.integrate_depth(depth, sigma, camera, T_world_cam)
 
-    def integrate_cameras(self, views: list, xyz: np.ndarray, rings: np.ndarray, T_world_lidar: np.ndarray) -> list:
+    def complete_views(self, views: list, xyz: np.ndarray, rings: np.ndarray, T_world_lidar: np.ndarray) -> list:
         """Complete the sparse projection of a scan in every camera of `views` [(image, camera, T_world_cam)]
-        as one batch, and fuse each. Returns [(sparse, depth, sigma)] in the order of `views`."""
+        as one batch. Returns [(sparse, depth, sigma)] in the order of `views`, depth and sigma as the map
+        takes them (fuse each with fuse_completion): completing and fusing are timed apart."""
         if self.completer is None:
             raise ValueError("integrating camera images needs a depth completer (a network or a baseline)")
         points, _ = self.config.kept_returns(xyz, rings)
         sparses = [project_to_depth(points, invert(check_rigid(T_world_cam, "T_world_cam")) @ check_rigid(T_world_lidar, "T_world_lidar"),
                                     camera, max_range=self.map.config.max_range)
                    for _, camera, T_world_cam in views]
-        fused = []
         completions = self.completer.complete_batch([image for image, _, _ in views], sparses)
-        for (_, camera, T_world_cam), sparse, (depth, sigma) in zip(views, sparses, completions):
-            depth, sigma = completion_for_map(depth, sigma, sparse, self.config.fuse_untrusted, self.map.config)
-            self.fuse_completion(depth, sigma, camera, T_world_cam)
-            fused.append((sparse, depth, sigma))
-        return fused
+        return [(sparse, *completion_for_map(depth, sigma, sparse, self.config.fuse_untrusted, self.map.config))
+                for sparse, (depth, sigma) in zip(sparses, completions)]

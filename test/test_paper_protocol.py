@@ -70,8 +70,9 @@ def test_completed_only_fuses_the_completed_images_without_the_scan():
                  for kind in ("completed", "completed_only")}
     for pipeline in pipelines.values():
         pipeline.integrate_scan(xyz, rings, T_WORLD_LIDAR)
-        (sparse, depth, sigma), = pipeline.integrate_cameras([(image, CAMERA, T_WORLD_LIDAR @ T_LIDAR_CAM)], xyz, rings,
-                                                             T_WORLD_LIDAR)
+        (sparse, depth, sigma), = pipeline.complete_views([(image, CAMERA, T_WORLD_LIDAR @ T_LIDAR_CAM)], xyz, rings,
+                                                          T_WORLD_LIDAR)
+        pipeline.fuse_completion(depth, sigma, CAMERA, T_WORLD_LIDAR @ T_LIDAR_CAM)
     reference = OccupancyMap(MapConfig())
     reference.integrate_depth(depth, sigma, CAMERA, T_WORLD_LIDAR @ T_LIDAR_CAM)
     for ours, theirs in zip(pipelines["completed_only"].map.leaves(), reference.leaves()):

@@ -129,7 +129,7 @@ def run(args) -> int:
     results["planning"] = {key: plan_step(steps, gt, maps[key], held_out / "plan" / key, args.plan_runs) for key in MAPS}
     results["passage_query"] = passage_coverage(gt, float(HELD_OUT_BAG[HELD_OUT_BAG.index("--duration") + 1]))
     if not args.skip_runtime:
-        results["runtime"] = runtime(steps, args.bag, held_out, results["table_2"])
+        results["runtime"] = runtime(steps, args.bag, held_out, maps)
     results["claims"] = claims(results)
     results["commands"] = steps.commands
     out.mkdir(parents=True, exist_ok=True)
@@ -182,7 +182,7 @@ def map_step(steps: Steps, bag: Path, gt: Path, map_dir: Path, extra: list) -> d
                              map_dir / "evaluation.json"))
     summary = read(map_dir / "summary.json")
     return {**metrics, "scans": summary["scans"], "camera_frames": summary["camera_frames"],
-            "mean_scan_s": summary["mean_scan_s"], "mean_camera_s": summary["mean_camera_s"],
+            "mean_scan_s": summary["mean_scan_s"],
             "completed_pixels_by_band": summary.get("completed_pixels_by_band")}
 
 
@@ -222,15 +222,19 @@ def plan_step(steps: Steps, gt: Path, map_dir: Path, out: Path, runs: int) -> di
 
 
 def runtime(steps: Steps, bag: Path, work: Path, maps: dict) -> dict:
+    """The networks' and the lockstep graph's rates, and the mean costs timed while the maps (their
+    directories: `maps`) were built."""
     net = read(steps.dcr(["bench-net", "--arch", "all", "--json", work / "runtime" / "bench_net.json"],
                          work / "runtime" / "bench_net.json"))
     graph = read(steps.dcr(["bench-graph", "--bag", bag, "--json", work / "runtime" / "bench_graph.json"],
                            work / "runtime" / "bench_graph.json"))
+    summaries = {key: read(maps[key] / "summary.json") for key in ("raw16", "raw64", "completed_3cam")}
     return {"completion": {arch: {"whole_step_hz": r["cpu_hz"], "backend": f"{r['cpu_backend']}/{r['cpu_precision']}",
                                   "per_backend_hz": r["backends"]} for arch, r in net.items()},
-            "mapping_s_per_scan_raw16": maps["raw16"]["mean_scan_s"],
-            "mapping_s_per_scan_raw64": maps["raw64"]["mean_scan_s"],
-            "mapping_s_per_completed_image": maps["completed_3cam"]["mean_camera_s"],
+            "mapping_s_per_scan_raw16": summaries["raw16"]["mean_scan_s"],
+            "mapping_s_per_scan_raw64": summaries["raw64"]["mean_scan_s"],
+            "completion_s_per_completed_image": summaries["completed_3cam"]["mean_completion_s"],
+            "fusion_s_per_completed_image": summaries["completed_3cam"]["mean_fusion_s"],
             "lockstep_graph": {k: graph[k] for k in ("offline_frames_per_s", "graph_frames_per_s", "graph_over_offline",
                                                      "share_outside_core")}}
 
@@ -447,7 +451,9 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
         rows += [[f"  {arch} on {name}", f"{hz:.2f} Hz"] for arch, r in rt["completion"].items() for name, hz in r["per_backend_hz"].items()]
         rows += [["mapping, one raw 16 scan", f"{rt['mapping_s_per_scan_raw16'] * 1e3:.0f} ms"],
                  ["mapping, one raw 64 scan", f"{rt['mapping_s_per_scan_raw64'] * 1e3:.0f} ms"],
-                 ["mapping, one completed image", f"{rt['mapping_s_per_completed_image'] * 1e3:.0f} ms"]]
+                 ["completion in `dcr map`, one image (half the cores, as the completion node)",
+                  f"{rt['completion_s_per_completed_image'] * 1e3:.0f} ms"],
+                 ["mapping, one completed image", f"{rt['fusion_s_per_completed_image'] * 1e3:.0f} ms"]]
         g = rt["lockstep_graph"]
         rows += [["lockstep graph (completed, 3 cameras)", f"{g['graph_frames_per_s']:.2f} frames/s against {g['offline_frames_per_s']:.2f} "
                   f"offline ({g['graph_over_offline']:.2f}x), {100 * (g['share_outside_core'] or 0):.1f} % of core CPU outside the core"]]

@@ -50,7 +50,7 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
     projected = [(c.camera, c.T_lidar_cam) for c in selected] if config.projects_scan else []
     extrinsics = {c.name: c.T_lidar_cam for c in selected}
     every = max(1, round(SCAN_RATE_HZ / LIDAR_RATE_HZ))
-    timings = {"scan_s": [], "camera_s": [], "camera_frames": 0}
+    timings = {"scan_s": [], "completion_s": [], "fusion_s": [], "camera_frames": 0}
     frames = 0
     first_ns = None
     loop_start = time.perf_counter()
@@ -69,9 +69,13 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
                  for name, (stamp, image, camera) in frame.images.items() if trajectory.covers(stamp)]
         if views:
             t0 = time.perf_counter()
-            for _, depth, sigma in pipeline.integrate_cameras(views, frame.xyz, frame.rings, T_world_lidar):
+            completed = pipeline.complete_views(views, frame.xyz, frame.rings, T_world_lidar)
+            t1 = time.perf_counter()
+            for (_, camera, T_world_cam), (_, depth, sigma) in zip(views, completed):
+                pipeline.fuse_completion(depth, sigma, camera, T_world_cam)
                 gate.add(depth, sigma)
-            timings["camera_s"].append((time.perf_counter() - t0) / len(views))
+            timings["completion_s"].append((t1 - t0) / len(views))
+            timings["fusion_s"].append((time.perf_counter() - t1) / len(views))
             timings["camera_frames"] += len(views)
         frames += 1
     loop_s = time.perf_counter() - loop_start
@@ -87,7 +91,8 @@ def build_map(bag: Path, out: Path, input_kind: str, cameras: str = "front", mod
         "runtime": getattr(completer, "chosen", None), "rho": rho, "fuse_untrusted": fuse_untrusted, "until_s": until_s, "scans": frames,
         "camera_frames": timings["camera_frames"], "loop_s": loop_s,
         "mean_scan_s": float(np.mean(timings["scan_s"])),
-        "mean_camera_s": float(np.mean(timings["camera_s"])) if timings["camera_s"] else None,
+        **{f"mean_{step}_s": float(np.mean(timings[f"{step}_s"])) if timings[f"{step}_s"] else None
+           for step in ("completion", "fusion")},
         "free_volume_m3": occupancy.free_volume(), "occupied_volume_m3": occupancy.occupied_volume(),
         "memory_mb": occupancy.memory_bytes() / 2**20, "map_config": occupancy.config.to_dict(),
         "completed_pixels_by_band": gate.result() if gate else None,
