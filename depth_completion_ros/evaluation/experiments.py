@@ -48,6 +48,11 @@ MAP_LABELS = {"sparse16": "sparse 16 beams, 3 cameras", "sparse64": "sparse 64 b
               "raw16": "360° raw 16 beams", "raw64": "360° raw 64 beams",
               "completed_3cam": "360° raw 16 + completed, 3 cameras"}
 ABLATED = "completed_only_3cam"  # the rho ablation's map (its rho = 2 map is Table II's)
+# The beyond-the-paper aim at a rho of its own, chosen on the validation bag (maths3cam seed 252, 55 s)
+# in a later sitting, once this bag's ablation had long been in the report: the smallest rho of RHOS at
+# which completed only, 3 cameras held as much correct free space as sparse 64 at no larger incorrect
+# share there (rho 3: 1580 vs 1514 m³, 3.31 vs 4.39 %; rho 2: 1433 m³, 0.95x).
+RHO_BEYOND = 3.0
 RAW_SIGMA = "_raw_sigma"  # Table I rows of a network scored with its uncalibrated sigma
 PLAN_RUNS = 20
 # The planner node's defaults: the start may move 1 m to known free space (a map in the cameras' view never
@@ -272,6 +277,13 @@ def claims(results: dict) -> list[dict]:
         {"claim": "... and in at least 20 points fewer on sparse 16", "value": f"{plan['sparse16']['success_rate']:.0%}{unreached}",
          "holds": plan["sparse16"]["success_rate"] <= plan["completed_only_3cam"]["success_rate"] - 0.2},
     ]
+    beyond = results["rho_ablation"].get(str(RHO_BEYOND))
+    if beyond is not None:  # (an ablation run without it leaves the row out)
+        out.insert(4, {"claim": f"... at ρ {RHO_BEYOND:g} (chosen on the validation bag), with no larger incorrect share than sparse 64",
+                       "value": f"{beyond['correct_free_m3'] / free['sparse64']:.2f}x sparse 64, {beyond['incorrect_free_pct']:.2f} "
+                                f"vs {t2['sparse64']['incorrect_free_pct']:.2f} %",
+                       "holds": beyond["correct_free_m3"] >= free["sparse64"]
+                       and beyond["incorrect_free_pct"] <= t2["sparse64"]["incorrect_free_pct"]})
     kitti = results["kitti_maps"]
     if "sparse16" in kitti and "completed_only_rho_2" in kitti:
         sparse, completed = kitti["sparse16"], kitti["completed_only_rho_2"]
@@ -369,7 +381,10 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
              "a validation bag (maths3cam, seed 252, 40 s; the README has its table), before any map of the held-out bag "
              "was built. The rule that a pixel's cell is freed only as far as its edges see was kept on a validation "
              "bag too (seed 252, 55 s); its first form was tried once on this bag's raw 16 map before that, and its form "
-             "did not change after (the README says so).\n\n"
+             "did not change after (the README says so). The ρ of the beyond-the-paper aim's second row was chosen on "
+             "that validation bag, in a later sitting, when this bag's ρ ablation had long been in this report: the "
+             f"smallest ρ of the ablation ({RHO_BEYOND:g}) at which completed only held as much correct free space as "
+             "sparse 64 there, at no larger incorrect share.\n\n"
              "Two protocols. **The paper's** (Table II as Tao et al. measure it): depth images in the cameras' view; a "
              "voxel is updated only where a camera pixel holds depth. Sparse 16 / 64 are each scan's kept returns projected "
              "into the cameras with the linear σ model; completed only is the completed depth and its σ alone, ρ-gated. "
