@@ -145,7 +145,8 @@ class ReconstructionPipeline:
     def integrate_scan(self, xyz: np.ndarray, rings: np.ndarray, T_world_lidar: np.ndarray, cameras=()) -> int:
         """Fuse one scan (organised or not) of the kept beams as the input says: as a 360-degree range
         image, or projected into each of `cameras` [(camera, T_lidar_cam)] as a sparse depth image.
-        The completing inputs fuse their cameras with complete_views and fuse_completion. Returns the returns used."""
+        The completing inputs fuse their cameras with complete_views and fuse_completion. Returns the
+        returns used."""
         points, kept_rings = self.config.kept_returns(xyz, rings)
         if np.any(kept_rings >= self.lidar.rings) or np.any(kept_rings < 0):
             raise ValueError(f"ring indices must lie in [0, {self.lidar.rings}) for lidar {self.lidar.name!r}")
