@@ -189,6 +189,17 @@ def test_hand_packed_cloud_through_rosbags_and_rclpy(order, height):
         assert stamp_to_ns(parsed.header.stamp) == 3_000_000_007
 
 
+def test_rclpy_messages_hold_numpy_sequences_as_given_and_serialise_them():
+    """No copy of a cloud's bytes is made building the message (copies held the interpreter lock
+    while fusion waited); rclpy's serialiser still reads them, as rosbags does."""
+    points = random_points(OUSTER_POINT_DTYPE_RING16, (2, 6))
+    msg = array_to_cloud(points, "os", 9, RCLPY)
+    assert np.shares_memory(np.asarray(msg.data), points)
+    raw = serialize_message(msg)
+    assert bytes(deserialize_message(raw, type(msg)).data) == points.tobytes()
+    np.testing.assert_array_equal(cloud_to_array(JAZZY.deserialize_cdr(raw, "sensor_msgs/msg/PointCloud2")), points)
+
+
 def test_cross_library_cloud_and_image():
     """Bytes from rclpy's serialiser read by rosbags, and bytes from rosbags read by rclpy."""
     from sensor_msgs.msg import Image, PointCloud2

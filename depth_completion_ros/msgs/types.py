@@ -38,16 +38,19 @@ class RclpyTypes(MessageTypes):
             raise ValueError(f"no ROS 2 message type {msgtype} is installed ({exc})") from exc
 
     def new(self, msgtype: str, **fields):
+        """Sequence fields given as numpy arrays are held as they are (contiguous, of the field's
+        dtype), shared with the caller's array: the generated setters copy every sequence into an
+        array.array, twice from the constructor, and for a map of 20 MB those copies held the
+        interpreter lock for 20 ms at a time while fusion waited for it. rclpy's conversion to C
+        reads any buffer, so the field's slot takes the array."""
         cls = self.message_class(msgtype)
         typecodes = self._typecodes(cls)
-        for key, value in fields.items():
-            # Generated setters accept numpy only for fixed-size arrays; sequences want array.array
-            # (anything else is checked element by element in Python, far too slow for a cloud).
-            if key in typecodes and isinstance(value, np.ndarray):
-                converted = array.array(typecodes[key])
-                converted.frombytes(np.ascontiguousarray(value, dtype=typecodes[key]).reshape(-1).view(np.uint8))
-                fields[key] = converted
-        return cls(**fields)
+        buffers = {key: np.ascontiguousarray(value, dtype=typecodes[key]).reshape(-1)
+                   for key, value in fields.items() if key in typecodes and isinstance(value, np.ndarray)}
+        msg = cls(**{key: value for key, value in fields.items() if key not in buffers})
+        for key, value in buffers.items():
+            setattr(msg, f"_{key}", value)
+        return msg
 
     def _typecodes(self, cls) -> dict[str, str]:
         if cls not in self._sequence_typecodes:
