@@ -171,7 +171,7 @@ class ReconstructionPipeline:
         as one batch. Returns [(sparse, depth, sigma)] in the order of `views`, depth and sigma as the map
         takes them (fuse each with fuse_completion): completing and fusing are timed apart."""
         if self.completer is None:
-            raise ValueError("integrating camera images needs a depth completer (a network or a baseline)")
+            raise ValueError("completing camera images needs a depth completer (a network or a baseline)")
         points, _ = self.config.kept_returns(xyz, rings)
         sparses = [project_to_depth(points, invert(check_rigid(T_world_cam, "T_world_cam")) @ check_rigid(T_world_lidar, "T_world_lidar"),
                                     camera, max_range=self.map.config.max_range)

@@ -258,6 +258,7 @@ def claims(results: dict) -> list[dict]:
                                                        "bag ends, so no map knows it)")
     free = {k: r["correct_free_m3"] for k, r in t2.items()}
     c3 = t2["completed_only_3cam"]
+    beyond = results["rho_ablation"].get(str(RHO_BEYOND))  # (an ablation run without it leaves its row out)
     out = [
         {"claim": "completed only, 3 cameras: correct free space >= 1.4x sparse 16",
          "value": f"{free['completed_only_3cam'] / free['sparse16']:.2f}x ({free['completed_only_3cam']:.0f} vs {free['sparse16']:.0f} m³)",
@@ -268,6 +269,11 @@ def claims(results: dict) -> list[dict]:
         {"claim": "beyond the paper: completed only, 3 cameras holds as much correct free space as sparse 64",
          "value": f"{free['completed_only_3cam'] / free['sparse64']:.2f}x sparse 64",
          "holds": free["completed_only_3cam"] >= free["sparse64"]},
+        *([{"claim": f"... at ρ {RHO_BEYOND:g} (chosen on the validation bag), with no larger incorrect share than sparse 64",
+            "value": f"{beyond['correct_free_m3'] / free['sparse64']:.2f}x sparse 64, {beyond['incorrect_free_pct']:.2f} "
+                     f"vs {t2['sparse64']['incorrect_free_pct']:.2f} %",
+            "holds": beyond["correct_free_m3"] >= free["sparse64"]
+            and beyond["incorrect_free_pct"] <= t2["sparse64"]["incorrect_free_pct"]}] if beyond is not None else []),
         {"claim": "three cameras >= 1.5x the correct free space of one (completed only)",
          "value": f"{free['completed_only_3cam'] / free['completed_only_mono']:.2f}x",
          "holds": free["completed_only_3cam"] / free["completed_only_mono"] >= 1.5},
@@ -277,13 +283,6 @@ def claims(results: dict) -> list[dict]:
         {"claim": "... and in at least 20 points fewer on sparse 16", "value": f"{plan['sparse16']['success_rate']:.0%}{unreached}",
          "holds": plan["sparse16"]["success_rate"] <= plan["completed_only_3cam"]["success_rate"] - 0.2},
     ]
-    beyond = results["rho_ablation"].get(str(RHO_BEYOND))
-    if beyond is not None:  # (an ablation run without it leaves the row out)
-        out.insert(4, {"claim": f"... at ρ {RHO_BEYOND:g} (chosen on the validation bag), with no larger incorrect share than sparse 64",
-                       "value": f"{beyond['correct_free_m3'] / free['sparse64']:.2f}x sparse 64, {beyond['incorrect_free_pct']:.2f} "
-                                f"vs {t2['sparse64']['incorrect_free_pct']:.2f} %",
-                       "holds": beyond["correct_free_m3"] >= free["sparse64"]
-                       and beyond["incorrect_free_pct"] <= t2["sparse64"]["incorrect_free_pct"]})
     kitti = results["kitti_maps"]
     if "sparse16" in kitti and "completed_only_rho_2" in kitti:
         sparse, completed = kitti["sparse16"], kitti["completed_only_rho_2"]
