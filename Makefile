@@ -36,7 +36,7 @@ clean-demo:
 	rm -rf $(DEMO_BAG) out/demo
 
 # ---------------------------------------------------------------------------------------------
-# Retrain the bundled models from scratch (about 50 minutes on 2 CPU cores once the datasets exist),
+# Retrain the bundled models from scratch (about an hour on 2 CPU cores once the datasets exist),
 # train the paper's schemes and score everything.
 # Seeds: train 11-18 (campus) and 1-8 (street) / 21-26 (kitti rig), validation 50 / 60, held-out test 100.
 TRAIN := $(DCR) train --arch fastdepth --seed 0
@@ -64,6 +64,13 @@ datasets: $(DATASETS)
 runs/default_depth.pt: $(DATASETS)
 	$(TRAIN) --stage depth --data data/campus_train,data/street_train --val data/campus_val $(CAMPUS_CROP) --gt dense --loss logl1 --epochs 8 --max-steps-per-epoch 100 --lr 5e-4 --lr-step 6 --out $@
 runs/default_unc.pt: runs/default_depth.pt
+	$(TRAIN) --stage unc --init $< $(CAMPUS) --gt dense --epochs 4 --lr 1e-3 --lr-step 3 --out $@
+
+# fast: the default's recipe at half width (MobileNet's alpha 0.5: a quarter of the multiply-adds), for
+# two-core CPUs that cannot complete the full width at the cameras' rate.
+runs/fast_depth.pt: $(DATASETS)
+	$(TRAIN) --width 0.5 --stage depth --data data/campus_train,data/street_train --val data/campus_val $(CAMPUS_CROP) --gt dense --loss logl1 --epochs 8 --max-steps-per-epoch 100 --lr 5e-4 --lr-step 6 --out $@
+runs/fast_unc.pt: runs/fast_depth.pt
 	$(TRAIN) --stage unc --init $< $(CAMPUS) --gt dense --epochs 4 --lr 1e-3 --lr-step 3 --out $@
 
 # The paper's schemes with its losses and the same number of depth steps (400): "vKITTI rel" depth on
@@ -100,21 +107,25 @@ runs/kitti_real_unc.pt: runs/kitti_unc.pt data/kitti_real_train/manifest.json da
 # predicted depth, sigma is made the 68.3 % quantile of |error| (what a Gaussian 1 sigma holds).
 runs/default_calibrated.pt: runs/default_unc.pt data/campus_val/manifest.json
 	$(DCR) calibrate-sigma --model $< --data data/campus_val --out $@ --json runs/default_calibration.json
+runs/fast_calibrated.pt: runs/fast_unc.pt data/campus_val/manifest.json
+	$(DCR) calibrate-sigma --model $< --data data/campus_val --out $@ --json runs/fast_calibration.json
 runs/kitti_calibrated.pt: runs/kitti_real_unc.pt data/kitti_real_val/manifest.json
 	$(DCR) calibrate-sigma --model $< --data data/kitti_real_val --gt depth64 --out $@ --json runs/kitti_calibration.json
 
 # Each bundled model's int8 twin for OpenVINO (NNCF), its activation ranges calibrated on training
 # frames only; `auto` measures it and takes it where it is the fastest and matches float32.
-models: runs/default_calibrated.pt runs/kitti_calibrated.pt data/kitti_real_train/manifest.json
+models: runs/default_calibrated.pt runs/fast_calibrated.pt runs/kitti_calibrated.pt data/kitti_real_train/manifest.json
 	cp runs/default_calibrated.pt depth_completion_ros/models/fastdepth_unc.pt
+	cp runs/fast_calibrated.pt depth_completion_ros/models/fastdepth_fast.pt
 	cp runs/kitti_calibrated.pt depth_completion_ros/models/fastdepth_kitti.pt
 	$(DCR) quantize --model default --data data/campus_train --frames 32
+	$(DCR) quantize --model fast --data data/campus_train --frames 32
 	$(DCR) quantize --model kitti --data data/kitti_real_train --gt depth64 --frames 16 --check-frames 4
 
 paper-schemes: runs/street_rel_campus_unc.pt runs/campus_rel_campus_unc.pt
 
 evaluate-models: $(DATASETS) data/kitti_real_test/manifest.json
-	for m in default linear ipbasic prior runs/street_rel_campus_unc.pt runs/campus_rel_campus_unc.pt; do \
+	for m in default fast linear ipbasic prior runs/street_rel_campus_unc.pt runs/campus_rel_campus_unc.pt; do \
 	  case $$m in runs/*) test -e $$m || continue;; esac; \
 	  $(DCR) eval-depth --model $$m --data data/campus_test --json runs/test_$$(basename $$m .pt).json --plot runs/test_$$(basename $$m .pt).png; done
 	for m in kitti runs/kitti_unc.pt linear ipbasic prior; do \

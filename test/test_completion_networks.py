@@ -197,14 +197,41 @@ def test_checkpoint_round_trip_and_refusals(tmp_path):
         read_checkpoint(tmp_path / "absent.pt")
 
 
+def test_a_half_width_fastdepth_has_a_quarter_of_the_weights_and_keeps_its_width_in_checkpoints(tmp_path):
+    torch.manual_seed(0)
+    full, half = build_network("fastdepth"), build_network("fastdepth", width=0.5)
+    assert full.config == {"depth_scale": 10.0}  # full width: the digest of checkpoints before the option
+    count = lambda net: sum(p.numel() for p in net.parameters())
+    assert 0.22 < count(half) / count(full) < 0.3  # pointwise layers dominate: channels^2 scales by 1/4
+    assert half.encoder[-1][1][0].out_channels == 512 and half.image_stem[0].out_channels == 16
+    save_checkpoint(tmp_path / "half.pt", half, {"stage": "depth"})
+    loaded, ckpt = load_network(tmp_path / "half.pt")
+    assert ckpt["config"] == {"depth_scale": 10.0, "width": 0.5}
+    image, sparse = random_frame(48, 64)
+    x, d = torch.tensor(image)[None, None], torch.tensor(sparse)[None, None]
+    with torch.inference_mode():
+        for a, b in zip(half.eval()(x, d), loaded.eval()(x, d)):
+            assert torch.equal(a, b)
+    checkpoint = torch.load(tmp_path / "half.pt", weights_only=False)
+    del checkpoint["config"]["width"]  # a checkpoint written before the option: full width
+    torch.save(checkpoint, tmp_path / "old.pt")
+    with pytest.raises(ValueError, match=r"old\.pt does not match a fastdepth network"):
+        load_network(tmp_path / "old.pt")
+    for width in (0.0, 1.5):
+        with pytest.raises(ValueError, match="width must be in"):
+            build_network("fastdepth", width=width)
+
+
 def test_bundled_names_resolve_to_package_models():
-    for name, file in (("default", "fastdepth_unc.pt"), ("kitti", "fastdepth_kitti.pt")):
+    for name, file in (("default", "fastdepth_unc.pt"), ("fast", "fastdepth_fast.pt"), ("kitti", "fastdepth_kitti.pt")):
         if (MODELS_DIR / file).is_file():
             assert resolve_checkpoint(name) == MODELS_DIR / file
         else:
             with pytest.raises(FileNotFoundError, match=file):
                 resolve_checkpoint(name)
     assert resolve_checkpoint("runs/model.pt") == Path("runs/model.pt")
+    if (MODELS_DIR / "fastdepth_fast.pt").is_file():
+        assert load_network(resolve_checkpoint("fast"))[0].width == 0.5
 
 
 def test_make_completer_knows_baselines():

@@ -155,6 +155,20 @@ def test_unc_stage_trains_only_the_uncertainty_decoder(tiny, tmp_path, unc_loss,
     assert any(not torch.equal(before[k], after[k]) for k in unc if before[k].is_floating_point())
 
 
+def test_a_fresh_fastdepth_trains_at_its_width_and_later_stages_keep_it(tiny, tmp_path):
+    train(config(tiny, tmp_path / "depth.pt", epochs=1, width=0.5))
+    net, ckpt = load_network(tmp_path / "depth.pt")
+    assert ckpt["config"]["width"] == 0.5 and net.encoder[0][1][0].out_channels == 32
+    train(config(tiny, tmp_path / "unc.pt", stage="unc", init=str(tmp_path / "depth.pt"), epochs=1))
+    assert read_checkpoint(tmp_path / "unc.pt")["config"]["width"] == 0.5
+    with pytest.raises(ValueError, match="--init .* take none"):
+        config(tiny, tmp_path / "x.pt", stage="unc", init=str(tmp_path / "depth.pt"), width=0.5)
+    with pytest.raises(ValueError, match="other architectures"):
+        config(tiny, tmp_path / "x.pt", arch="s2d", width=0.5)
+    with pytest.raises(ValueError, match=r"depth\.pt\.last holds a network built with .*'width': 0\.5"):
+        train(config(tiny, tmp_path / "depth.pt", epochs=2, resume=True))
+
+
 def test_resume_continues_exactly(tiny, tmp_path):
     straight = train(config(tiny, tmp_path / "a.pt", epochs=3))
     train(config(tiny, tmp_path / "b.pt", epochs=2))

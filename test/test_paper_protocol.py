@@ -214,7 +214,7 @@ def test_the_checkpoints_calibration_is_applied_to_every_runtimes_sigma(tmp_path
 
 
 def test_the_bundled_models_carry_a_calibration_fitted_on_validation_data():
-    for name in ("default", "kitti"):
+    for name in ("default", "fast", "kitti"):
         fitted_on = read_checkpoint(resolve_checkpoint(name))["sigma_calibration"]["fitted_on"]
         assert "val" in fitted_on or "20-29" in fitted_on, (name, fitted_on)
         assert DepthCompleter(name).calibration is not None

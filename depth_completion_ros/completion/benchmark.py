@@ -4,8 +4,9 @@ Each network is measured in a fresh process, so its peak resident memory is its 
 what an earlier network left in the allocator. Timing covers the whole `DepthCompleter.complete`
 call (array conversion, the lidar prior, the network, sigma) at the runtime a node gets by default
 ("auto", measured) and at every runtime and precision installed here, with torch float32 as the
-peer in the same run; the network alone is timed too. FastDepth* is the bundled default model with
-its int8 twin, as a node runs it (auto takes int8 only where it passes the accuracy check); S2D
+peer in the same run; the network alone is timed too. FastDepth* is timed as the bundled models run it,
+`fastdepth` the default and `fastdepth_fast` the half-width `fast` model, each with its int8 twin
+(auto takes int8 only where it passes the accuracy check); S2D
 and U-S2D have random weights, which run as fast as trained ones, and an int8 twin quantized on
 shifted copies of the timed frame.
 
@@ -25,6 +26,11 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 import torch
+
+# The benched networks; the FastDepth* rows are bundled models (their trained weights, sigma calibration
+# and int8 twin), the others random weights of their architecture.
+BUNDLED = {"fastdepth": "default", "fastdepth_fast": "fast"}
+BENCHED = (*BUNDLED, "s2d", "us2d")
 
 
 def _status_kb(field: str) -> int:
@@ -101,8 +107,8 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
     # measure_network runs in a process of its own (benchmark_networks), so the setting dies with it.
     with tempfile.TemporaryDirectory() as scratch:
         os.environ["DCR_CACHE_DIR"] = str(Path(scratch) / "cache")
-        if arch == "fastdepth":  # the bundled model (its sigma calibration and int8 twin included)
-            net, twin = "default", None
+        if arch in BUNDLED:
+            net, twin = BUNDLED[arch], None
         else:
             net = build_network(arch)
             folded = DepthCompleter(net, device="cpu", precision="float32", backend="torch").net

@@ -67,6 +67,9 @@ def register(subparsers) -> None:
     p.add_argument("--lr-step", type=int, default=5, help="epochs between x0.1 learning-rate steps (default 5)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--num-workers", type=int, default=0, help="data-loader worker processes (default 0)")
+    p.add_argument("--width", type=float,
+                   help="FastDepth*'s width multiplier (MobileNet's alpha) for a fresh network (default 1; the `fast` "
+                        "model is 0.5)")
     p.set_defaults(func=run_train, omp_wait_policy="PASSIVE")
 
     p = subparsers.add_parser(
@@ -74,7 +77,7 @@ def register(subparsers) -> None:
         description="Score depth and uncertainty against ground truth within 80 m (sky scored apart) and "
         "write the metrics as JSON: rmse, mae (m), rel (%%), imae (1/km), delta_1_05/1_10/1_25 (%%), l_unc, ause.",
     )
-    frame_source_arguments(p, "checkpoint path, default, kitti, or a baseline: linear, ipbasic, prior",
+    frame_source_arguments(p, "checkpoint path, a bundled model (default, fast, kitti), or a baseline: linear, ipbasic, prior",
                            "dataset directory written by `dcr dataset`")
     p.add_argument("--json", required=True, help="metrics output file")
     p.add_argument("--save-predictions", help="directory for per-frame npz (depth, sigma, gt, sparse)")
@@ -127,7 +130,8 @@ def register(subparsers) -> None:
         "(all torch threads; at the default precision and in float32) and on CUDA when present; each network "
         "runs in a fresh process.",
     )
-    p.add_argument("--arch", default="all", choices=("all", "fastdepth", "s2d", "us2d"))
+    p.add_argument("--arch", default="all", choices=("all", "fastdepth", "fastdepth_fast", "s2d", "us2d"),
+                   help="fastdepth: the bundled default model; fastdepth_fast: the bundled half-width fast one")
     p.add_argument("--size", type=_size, default=(848, 480), help="image WxH (default 848x480)")
     p.add_argument("--repeats", type=int, default=5, help="timed frames per network and device")
     p.add_argument("--json", help="write {arch: {cpu_hz, cuda_hz, peak_memory_mb, ...}}")
@@ -141,7 +145,7 @@ def run_train(args) -> int:
         arch=args.arch, stage=args.stage, data=[d for d in args.data.split(",") if d], val=args.val, out=args.out,
         gt=args.gt, loss=args.loss, unc_loss=args.unc_loss, epochs=args.epochs, init=args.init, resume=args.resume,
         batch_size=args.batch_size, crop=args.crop, max_steps_per_epoch=args.max_steps_per_epoch,
-        lr=args.lr, lr_step=args.lr_step, seed=args.seed, num_workers=args.num_workers,
+        lr=args.lr, lr_step=args.lr_step, seed=args.seed, num_workers=args.num_workers, width=args.width,
     )
     result = train(cfg)
     print(f"best validation loss {result['best_val']:.4f} -> {result['out']}")
@@ -264,7 +268,7 @@ def run_calibrate_sigma(args) -> int:
 
 # CPU targets at 848x480 on 2 cores for the whole step (three cameras at the lidar's 5 Hz for FastDepth*;
 # the paper's mobile GPU: 9.7, 8.3 and 1.4 Hz).
-CPU_TARGET_HZ_848x480 = {"fastdepth": 15.0, "s2d": 5.0, "us2d": 2.5}
+CPU_TARGET_HZ_848x480 = {"fastdepth": 15.0, "fastdepth_fast": 12.0, "s2d": 5.0, "us2d": 2.5}
 
 
 def run_quantize(args) -> int:
@@ -312,10 +316,9 @@ def run_quantize(args) -> int:
 def run_bench_net(args) -> int:
     import torch
 
-    from .benchmark import benchmark_networks
-    from .networks import ARCHS
+    from .benchmark import BENCHED, benchmark_networks
 
-    archs = ARCHS if args.arch == "all" else (args.arch,)
+    archs = BENCHED if args.arch == "all" else (args.arch,)
     width, height = args.size
     results = benchmark_networks(archs, width, height, repeats=args.repeats)
     targets = CPU_TARGET_HZ_848x480 if (width, height) == (848, 480) else {}

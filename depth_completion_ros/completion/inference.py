@@ -21,11 +21,11 @@ from .prefill import RingPrior, prior_array
 from .runtimes import BACKENDS, Candidate, RuntimeFactory, TorchLogits, candidates, choose, int8_twin, native_bfloat16
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
-BUNDLED_MODELS = {"default": "fastdepth_unc.pt", "kitti": "fastdepth_kitti.pt"}
+BUNDLED_MODELS = {"default": "fastdepth_unc.pt", "fast": "fastdepth_fast.pt", "kitti": "fastdepth_kitti.pt"}
 
 
 def resolve_checkpoint(name_or_path) -> Path:
-    """A bundled model name ("default", "kitti") or a path to a checkpoint file."""
+    """A bundled model name ("default", "fast", "kitti") or a path to a checkpoint file."""
     if str(name_or_path) in BUNDLED_MODELS:
         path = MODELS_DIR / BUNDLED_MODELS[str(name_or_path)]
         if not path.is_file():
@@ -202,7 +202,7 @@ def use_inference_threads(threads: int = 0) -> int:
 def make_completer(name: str, device: str = "auto", precision: str = "auto", backend: str = "auto",
                    calibrated: bool = True):
     """Anything with `.complete(image, sparse) -> (depth, sigma)` by name: "linear", "ipbasic",
-    "prior" (the lidar ring prior the networks refine), a bundled network ("default", "kitti") or a
+    "prior" (the lidar ring prior the networks refine), a bundled network ("default", "fast", "kitti") or a
     checkpoint path."""
     baselines = {cls.name: cls for cls in (LinearInterpolation, IPBasic, RingPrior)}
     return baselines[name]() if name in baselines else DepthCompleter(name, device, precision, backend, calibrated)

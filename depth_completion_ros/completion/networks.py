@@ -265,16 +265,25 @@ class FastDepthStar(CompletionNet):
     MOBILENET = ((64, 1), (128, 2), (128, 1), (256, 2), (256, 1), (512, 2)) + ((512, 1),) * 5 + ((1024, 2), (1024, 1))
     DEPTH_CHANNELS = 16  # output of the single depth-input convolution
 
-    def __init__(self, depth_scale: float = 10.0):
+    def __init__(self, depth_scale: float = 10.0, width: float = 1.0):
+        """`width` multiplies every layer's channels but the depth stem's (MobileNet's alpha): at 0.5 the
+        network has a quarter of the multiply-adds, for CPUs that cannot complete full width in time."""
         super().__init__(depth_scale)
-        self.image_stem = conv_bn(1, 32, 3, 2)
+        if not 0.0 < width <= 1.0:
+            raise ValueError(f"width must be in (0, 1], got {width}")
+        self.width = float(width)
+
+        def channels(full: int) -> int:
+            return max(8, round(full * self.width))
+
+        self.image_stem = conv_bn(1, channels(32), 3, 2)
         self.depth_stem = conv_bn(1, self.DEPTH_CHANNELS, 3, 2)
-        layers, cin = [], 32 + self.DEPTH_CHANNELS
+        layers, cin = [], channels(32) + self.DEPTH_CHANNELS
         for cout, stride in self.MOBILENET:
-            layers.append(depthwise_separable(cin, cout, 3, stride))
-            cin = cout
+            layers.append(depthwise_separable(cin, channels(cout), 3, stride))
+            cin = channels(cout)
         self.encoder = nn.ModuleList(layers)
-        widths = (1024, 512, 256, 128, 64, 32)
+        widths = tuple(channels(w) for w in (1024, 512, 256, 128, 64, 32))
         # Decoder layer i (0-based) output gets encoder layer j's feature added: strides 8, 4, 2.
         self.depth_decoder = NNConv5Decoder(widths, {1: 4, 2: 2, 3: 0})
         self.unc_decoder = NNConv5Decoder(widths[3:], {0: 0})
@@ -288,6 +297,12 @@ class FastDepthStar(CompletionNet):
         depth_logit, stride4 = self.depth_decoder(x, features, keep=2)
         log_var, _ = self.unc_decoder(stride4, features)
         return depth_logit, log_var
+
+    @property
+    def config(self) -> dict:
+        """The width only where it is not the full one, so full-width checkpoints keep their digest (and
+        their int8 twins and cached exports stay valid)."""
+        return {**super().config, **({} if self.width == 1.0 else {"width": self.width})}
 
 
 NETWORKS = {cls.arch: cls for cls in (FastDepthStar, S2D, US2D)}

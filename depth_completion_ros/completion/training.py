@@ -51,6 +51,7 @@ class TrainConfig:
     lr_gamma: float = 0.1
     seed: int = 0
     num_workers: int = 0
+    width: float | None = None  # FastDepth*'s width multiplier for a fresh network (default 1; --init keeps its own)
 
     def __post_init__(self):
         if self.arch not in ARCHS:
@@ -65,6 +66,9 @@ class TrainConfig:
             raise ValueError(
                 f"epochs and batch size must be >= 1 and lr > 0, got {self.epochs}, {self.batch_size}, {self.lr}"
             )
+        if self.width is not None and (self.arch != "fastdepth" or self.init):
+            raise ValueError("width sets a fresh FastDepth*'s channels; other architectures and --init (which keeps "
+                             "its checkpoint's width) take none")
 
     @property
     def last_path(self) -> Path:
@@ -145,7 +149,7 @@ def _train(cfg: TrainConfig, device: torch.device, world: int, rank: int) -> dic
     if cfg.init:
         net, _ = load_network(cfg.init, arch=cfg.arch)
     else:
-        net = build_network(cfg.arch)
+        net = build_network(cfg.arch, **({} if cfg.width is None else {"width": cfg.width}))
     params = configure_stage(net, cfg.stage)
     net.to(device, memory_format=torch.channels_last)
     model = DistributedDataParallel(net, device_ids=[device.index] if device.type == "cuda" else None) if world > 1 else net
@@ -158,6 +162,8 @@ def _train(cfg: TrainConfig, device: torch.device, world: int, rank: int) -> dic
             raise ValueError(
                 f"{cfg.last_path} is a {last['arch']}/{last['meta'].get('stage')} run, not {cfg.arch}/{cfg.stage}"
             )
+        if {**net.config, **last["config"]} != net.config:
+            raise ValueError(f"{cfg.last_path} holds a network built with {last['config']}, this run builds {net.config}")
         net.load_state_dict(last["state_dict"])
         optimizer.load_state_dict(last["optimizer"])
         scheduler.load_state_dict(last["scheduler"])

@@ -18,7 +18,7 @@ def register(sub: argparse._SubParsersAction):
                         "paper's camera-view protocol: sparse16, sparse64 (kept returns as sparse depth images), "
                         "completed_only (the completed images alone)")
     p.add_argument("--cameras", default="front", help="front | left | right | all")
-    p.add_argument("--model", default="default", help="checkpoint, default, kitti, or a baseline: linear, ipbasic, prior")
+    p.add_argument("--model", default="default", help="checkpoint, a bundled model (default, fast, kitti), or a baseline: linear, ipbasic, prior")
     p.add_argument("--rho", type=float, default=2.0, help="reject completed pixels with sigma > rho * sigma(d)")
     p.add_argument("--fuse-untrusted", action="store_true",
                    help="also fuse completed pixels that no kept return above and below brackets, and those on depth "

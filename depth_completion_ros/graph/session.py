@@ -104,17 +104,15 @@ class GraphListener:
 
         self.integrated_at: list[float] = []  # time.monotonic() of each /integrated message
         # Each ack as (time.monotonic() heard, scan stamp, sent), and the player's /clock (bag time,
-        # sent) per pass of the bag: a bag played in a loop starts its clock again. "Sent" is the
-        # writer's source timestamp (system clock, ns), so this process's own delays in hearing either
-        # do not count, and an ack heard before its scan's /clock still finds it.
+        # sent) per pass of the bag: a bag played in a loop starts its clock again, and a scan of the
+        # last pass may still be on its way. "Sent" is the writer's source timestamp (system clock, ns),
+        # so this process's own delays in hearing either do not count, and an ack heard before its
+        # scan's /clock still finds it.
         self._acks: list[tuple[float, int, int]] = []
         self._passes: list[tuple[list[int], list[int]]] = [([], [])]
         self.diagnostics: dict[str, dict[str, str]] = {}
-        # The player's /clock (bag time, when it went out) over this pass and the one before: a bag
-        # played in a loop starts its clock again, and a scan of the last pass may still be on its way.
-        self._passes: list[tuple[list[int], list[float]]] = [([], [])]
         self.context = rclpy.Context()
-        rclpy.init(context=self.context)
+        rclpy.init(args=[], context=self.context)  # not the command line, whose -p NAME:=VALUE rcl takes for remaps
         self.node = rclpy.create_node(name, context=self.context)
         self.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diagnostics, 100)
         self.node.create_subscription(Header, "/integrated", self._on_integrated, RELAY_QOS)

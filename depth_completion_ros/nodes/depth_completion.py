@@ -28,7 +28,7 @@ from .common import RELAY_QOS, RIG_PARAMETERS, Diagnostics, declare_parameters, 
 
 PARAMETERS = {
     "camera_namespaces": RIG_PARAMETERS["camera_namespaces"],
-    "model": ("default", "bundled network (default, kitti), a checkpoint path, or a baseline (linear, ipbasic)"),
+    "model": ("default", "bundled network (default, fast: half width for two-core CPUs, kitti), a checkpoint path, or a baseline (linear, ipbasic)"),
     "device": ("auto", "torch device for networks: auto | cpu | cuda"),
     "precision": ("auto", "network precision: auto | float32 | bfloat16"),
     "backend": ("auto", "network runtime: auto (the fastest measured here that matches torch) | torch | onnxruntime | openvino"),
