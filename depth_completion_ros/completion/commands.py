@@ -266,8 +266,9 @@ def run_calibrate_sigma(args) -> int:
     return 0
 
 
-# CPU targets at 848x480 on 2 cores for the whole step (three cameras at the lidar's 5 Hz for FastDepth*;
-# the paper's mobile GPU: 9.7, 8.3 and 1.4 Hz).
+# CPU targets at 848x480 on 2 cores for the whole step (three cameras at the lidar's 5 Hz for FastDepth*,
+# and issue 25's 12 Hz for the half-width model that two cores without AMX run; the paper's mobile GPU:
+# 9.7, 8.3 and 1.4 Hz).
 CPU_TARGET_HZ_848x480 = {"fastdepth": 15.0, "fastdepth_fast": 12.0, "s2d": 5.0, "us2d": 2.5}
 
 
