@@ -478,6 +478,36 @@ def test_a_float_parameter_takes_an_integer_and_refuses_a_string(ros):
         RrtStarPlanner(context=ros, parameter_overrides=[Parameter("map_wait", value="soon")])
 
 
+def test_spin_forever_logs_a_failed_callback_and_goes_on_but_ends_quietly_at_shutdown(ros, capfd):
+    """A callback that raises is logged and the node spins on; one that fails because the context was
+    shut down under it (Ctrl-C, the launcher's SIGINT) ends the spin without a spurious error."""
+    from rclpy.context import Context
+    from rclpy.executors import SingleThreadedExecutor
+
+    from depth_completion_ros.nodes.common import spin_forever
+
+    context = Context()
+    rclpy.init(context=context)
+    node = rclpy.create_node("spin_forever_test", context=context)
+    calls = []
+
+    def tick():
+        calls.append(len(calls) + 1)
+        if len(calls) == 3:
+            rclpy.shutdown(context=context)
+        raise RuntimeError(f"failure {len(calls)}")
+
+    node.create_timer(0.01, tick)
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(node)
+    spin_forever(executor, node)
+    err = capfd.readouterr().err
+    assert calls == [1, 2, 3]
+    assert "a callback failed and was skipped: failure 1" in err and "skipped: failure 2" in err
+    assert "failure 3" not in err
+    node.destroy_node()
+
+
 def test_the_same_pose_twice_is_a_duplicate_not_a_restart(ros, spin_until):
     """Two sources of one trajectory (a bag's odometry and its poses CSV) send each pose twice: the
     mapper and the sync node keep their poses and the mapper still fuses the scan."""

@@ -219,13 +219,16 @@ class Diagnostics:
 
 def spin_forever(executor, node, until=lambda: False):
     """Spin until shutdown or `until()`; a message that fails to come in (rclpy raises from inside the
-    executor) is logged and counted, and the node goes on."""
+    executor) is logged and counted, and the node goes on. A callback that fails because the context
+    was shut down under it (Ctrl-C, the launcher's SIGINT) ends the spin quietly instead."""
     while rclpy.ok(context=node.context) and not until():
         try:
             executor.spin_once(timeout_sec=0.1)
         except (KeyboardInterrupt, ExternalShutdownException):
             raise
         except RuntimeError as exc:
+            if not rclpy.ok(context=node.context):
+                return
             getattr(node, "diagnostics", None) and node.diagnostics.count("executor_errors")
             node.get_logger().error(f"a callback failed and was skipped: {exc}")
 
