@@ -61,16 +61,14 @@ datasets: $(DATASETS)
 
 # default: log-L1 depth on campus + street frames, then sigma on campus (the unc stage). A joint
 # stage after it is worse on validation (see the model card), so the bundle stops here.
-runs/default_depth.pt: $(DATASETS)
-	$(TRAIN) --stage depth --data data/campus_train,data/street_train --val data/campus_val $(CAMPUS_CROP) --gt dense --loss logl1 --epochs 8 --max-steps-per-epoch 100 --lr 5e-4 --lr-step 6 --out $@
-runs/default_unc.pt: runs/default_depth.pt
-	$(TRAIN) --stage unc --init $< $(CAMPUS) --gt dense --epochs 4 --lr 1e-3 --lr-step 3 --out $@
-
-# fast: the default's recipe at half width (MobileNet's alpha 0.5: a quarter of the multiply-adds), for
+# fast: the same recipe at half width (MobileNet's alpha 0.5: a quarter of the multiply-adds), for
 # two-core CPUs that cannot complete the full width at the cameras' rate.
-runs/fast_depth.pt: $(DATASETS)
-	$(TRAIN) --width 0.5 --stage depth --data data/campus_train,data/street_train --val data/campus_val $(CAMPUS_CROP) --gt dense --loss logl1 --epochs 8 --max-steps-per-epoch 100 --lr 5e-4 --lr-step 6 --out $@
-runs/fast_unc.pt: runs/fast_depth.pt
+CAMPUS_DEPTH := --stage depth --data data/campus_train,data/street_train --val data/campus_val $(CAMPUS_CROP) --gt dense --loss logl1 --epochs 8 --max-steps-per-epoch 100 --lr 5e-4 --lr-step 6
+WIDTH_default :=
+WIDTH_fast := --width 0.5
+runs/default_depth.pt runs/fast_depth.pt: runs/%_depth.pt: $(DATASETS)
+	$(TRAIN) $(WIDTH_$*) $(CAMPUS_DEPTH) --out $@
+runs/default_unc.pt runs/fast_unc.pt: runs/%_unc.pt: runs/%_depth.pt
 	$(TRAIN) --stage unc --init $< $(CAMPUS) --gt dense --epochs 4 --lr 1e-3 --lr-step 3 --out $@
 
 # The paper's schemes with its losses and the same number of depth steps (400): "vKITTI rel" depth on
@@ -105,10 +103,8 @@ runs/kitti_real_unc.pt: runs/kitti_unc.pt data/kitti_real_train/manifest.json da
 
 # Sigma calibrated on the validation splits only (campus seed 50; real KITTI frames 20-29): per band of
 # predicted depth, sigma is made the 68.3 % quantile of |error| (what a Gaussian 1 sigma holds).
-runs/default_calibrated.pt: runs/default_unc.pt data/campus_val/manifest.json
-	$(DCR) calibrate-sigma --model $< --data data/campus_val --out $@ --json runs/default_calibration.json
-runs/fast_calibrated.pt: runs/fast_unc.pt data/campus_val/manifest.json
-	$(DCR) calibrate-sigma --model $< --data data/campus_val --out $@ --json runs/fast_calibration.json
+runs/default_calibrated.pt runs/fast_calibrated.pt: runs/%_calibrated.pt: runs/%_unc.pt data/campus_val/manifest.json
+	$(DCR) calibrate-sigma --model $< --data data/campus_val --out $@ --json runs/$*_calibration.json
 runs/kitti_calibrated.pt: runs/kitti_real_unc.pt data/kitti_real_val/manifest.json
 	$(DCR) calibrate-sigma --model $< --data data/kitti_real_val --gt depth64 --out $@ --json runs/kitti_calibration.json
 

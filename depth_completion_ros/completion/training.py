@@ -162,7 +162,7 @@ def _train(cfg: TrainConfig, device: torch.device, world: int, rank: int) -> dic
             raise ValueError(
                 f"{cfg.last_path} is a {last['arch']}/{last['meta'].get('stage')} run, not {cfg.arch}/{cfg.stage}"
             )
-        if {**net.config, **last["config"]} != net.config:
+        if last["config"] != net.config:
             raise ValueError(f"{cfg.last_path} holds a network built with {last['config']}, this run builds {net.config}")
         net.load_state_dict(last["state_dict"])
         optimizer.load_state_dict(last["optimizer"])
