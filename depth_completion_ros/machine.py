@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ctypes
 import os
 from collections import deque
 from concurrent.futures import ThreadPoolExecutor
@@ -10,6 +11,30 @@ from concurrent.futures import ThreadPoolExecutor
 def usable_cpus() -> int:
     """CPUs this process may run on (its affinity, e.g. a container's cpuset), at least 1."""
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+
+
+# glibc's mallopt parameters (malloc.h) and the values the nodes run with: see reuse_large_buffers.
+M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3
+MMAP_THRESHOLD_BYTES = 32 << 20  # glibc's largest: a 6 MB scan, its arrays and 1.6 MB images all come from the heap
+TRIM_THRESHOLD_BYTES = 256 << 20  # free memory at the heap's top kept for the next message, not given back
+
+
+def reuse_large_buffers() -> bool:
+    """Make glibc reuse freed message-sized buffers instead of mapping fresh pages for each one.
+
+    By default every allocation above 128 KB (a 6 MB scan as it is taken, the arrays made from it,
+    each 1.6 MB image) is mapped from the kernel and unmapped when freed, so each message faults its
+    pages in again: a quarter of the mapper's CPU time went to page faults in the realtime graph.
+    With a fixed threshold they are reused from the heap, which then stays at its working size (flat,
+    not growing). Call it first in a node's process. Returns False where the C library is not glibc
+    or GLIBC_TUNABLES already sets malloc's behaviour (the user's choice is kept)."""
+    if "glibc.malloc." in os.environ.get("GLIBC_TUNABLES", ""):
+        return False
+    try:
+        mallopt = ctypes.CDLL("libc.so.6").mallopt
+    except (OSError, AttributeError):
+        return False
+    return bool(mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD_BYTES)) and bool(mallopt(M_TRIM_THRESHOLD, TRIM_THRESHOLD_BYTES))
 
 
 def in_order(pool: ThreadPoolExecutor, fn, items, ahead: int):

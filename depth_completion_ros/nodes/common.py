@@ -19,6 +19,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from rosbags.serde import SerdeError
 from rosbags.typesys import Stores, get_typestore
 
+from ..machine import reuse_large_buffers
 from ..sensors.se3 import check_rigid
 from ..sensors.calibration import load_calibration
 
@@ -235,6 +236,7 @@ def spin_forever(executor, node, until=lambda: False):
 
 def spin(node_class, args=None):
     """The main loop of a node's console script: init, spin until Ctrl-C or shutdown, clean up."""
+    reuse_large_buffers()
     use_graph_transport()
     rclpy.init(args=args)
     node = node_class()
