@@ -7,6 +7,8 @@ import importlib
 import os
 import sys
 
+from .machine import reuse_large_buffers
+
 # Modules that define `register(subparsers)`; heavy imports (torch, numba) stay inside handlers.
 COMMAND_MODULES = (
     "depth_completion_ros.sim.commands",
@@ -42,6 +44,7 @@ def main(argv: list[str] | None = None) -> int:
     # default spinning, which FastDepth* needs for its many small kernels (127 ms instead of 190 ms).
     if getattr(args, "omp_wait_policy", None):
         os.environ.setdefault("OMP_WAIT_POLICY", args.omp_wait_policy)
+    reuse_large_buffers()  # as the nodes do: dcr map's frames allocate alike (its loop 2-4 % faster)
     try:
         return int(args.func(args) or 0)
     except (ValueError, FileNotFoundError) as exc:

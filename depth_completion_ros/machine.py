@@ -26,8 +26,9 @@ def reuse_large_buffers() -> bool:
     each 1.6 MB image) is mapped from the kernel and unmapped when freed, so each message faults its
     pages in again: a quarter of the mapper's CPU time went to page faults in the realtime graph.
     With a fixed threshold they are reused from the heap, which then stays at its working size (flat,
-    not growing). Call it first in a node's process. Returns False where the C library is not glibc
-    or GLIBC_TUNABLES already sets malloc's behaviour (the user's choice is kept)."""
+    not growing). Every process of the package calls it first (the nodes, `dcr`). Returns False where
+    the C library is not glibc or GLIBC_TUNABLES already sets malloc's behaviour (the user's choice
+    is kept)."""
     if "glibc.malloc." in os.environ.get("GLIBC_TUNABLES", ""):
         return False
     try:
