@@ -16,7 +16,7 @@ def usable_cpus() -> int:
 # glibc's mallopt parameters (malloc.h) and the values the nodes run with: see reuse_large_buffers.
 M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3
 MMAP_THRESHOLD_BYTES = 32 << 20  # glibc's largest: a 6 MB scan, its arrays and 1.6 MB images all come from the heap
-TRIM_THRESHOLD_BYTES = 256 << 20  # free memory at the heap's top kept for the next message, not given back
+TRIM_THRESHOLD_BYTES = 64 << 20  # free memory at the heap's top kept for the next message (256 MB held no less)
 
 
 def reuse_large_buffers() -> bool:
