@@ -1,4 +1,4 @@
-"""What this process may use of the machine, and work spread over it in order."""
+"""What this process may use of the machine, how it allocates, and work spread over it in order."""
 
 from __future__ import annotations
 
