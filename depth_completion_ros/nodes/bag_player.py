@@ -34,8 +34,7 @@ from ..recordings.poses import read_poses_csv
 from ..bagio.reader import open_bag
 from ..msgs import RclpyTypes, matrix_to_odometry, ns_to_stamp, stamp_to_ns
 from ..msgs.sync import EveryNthScan
-from ..machine import reuse_large_buffers
-from .common import RELAY_QOS, RIG_PARAMETERS, ROS2_TYPES, Diagnostics, declare_parameters, spin_forever, use_graph_transport
+from .common import RELAY_QOS, RIG_PARAMETERS, ROS2_TYPES, Diagnostics, declare_parameters, init_node_process, spin_forever
 
 PARAMETERS = {
     "bag": ("", "the bag: a ROS 2 bag directory, a .bag/.mcap/.db3 file, or a folder with one .bag"),
@@ -264,9 +263,7 @@ class BagPlayer(Node):
 
 def main(args=None):
     """Play until the bag ends (with exit_on_end) or Ctrl-C; exit 1 if the bag could not be played."""
-    reuse_large_buffers()
-    use_graph_transport()
-    rclpy.init(args=args)
+    init_node_process(args)
     try:
         node = BagPlayer()
     except ValueError as exc:

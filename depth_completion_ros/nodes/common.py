@@ -234,11 +234,16 @@ def spin_forever(executor, node, until=lambda: False):
             node.get_logger().error(f"a callback failed and was skipped: {exc}")
 
 
-def spin(node_class, args=None):
-    """The main loop of a node's console script: init, spin until Ctrl-C or shutdown, clean up."""
+def init_node_process(args=None):
+    """What a node's process does first: glibc reusing message buffers, the graph's DDS profile, rclpy."""
     reuse_large_buffers()
     use_graph_transport()
     rclpy.init(args=args)
+
+
+def spin(node_class, args=None):
+    """The main loop of a node's console script: init, spin until Ctrl-C or shutdown, clean up."""
+    init_node_process(args)
     node = node_class()
     executor = SingleThreadedExecutor()
     executor.add_node(node)
