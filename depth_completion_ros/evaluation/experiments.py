@@ -398,8 +398,12 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
             parts.append(f"## Table I: {title}\n\nSkipped: {rows['skipped']}.")
             continue
         parts.append(f"## Table I: {title}\n\n`NAME{RAW_SIGMA}`: the same network scored with the σ it predicts, before "
-                     "calibration.\n\n" + _table(["model", *(t for _, t, _ in DEPTH_COLUMNS)], [
-                         [name, *("-" if r.get(k) is None else f.format(r[k]) for k, _, f in DEPTH_COLUMNS)] for name, r in rows.items()]))
+                     "calibration. Runtime: what `auto` chose in that run, the fastest measured of those that match torch on one "
+                     "frame, so a rerun on a busier or quieter host may score another (the default model on KITTI: "
+                     "REL 8.16 % on openvino/int8, 8.52 % on float32).\n\n" + _table(
+                         ["model", *(t for _, t, _ in DEPTH_COLUMNS), "runtime"], [
+                             [name, *("-" if r.get(k) is None else f.format(r[k]) for k, _, f in DEPTH_COLUMNS),
+                              ", ".join((r.get("runtime") or {"": "-"}).values())] for name, r in rows.items()]))
     band_rows = [row for data, rows in results["table_1"].items() if "skipped" not in rows
                  for name in ("default", "kitti") if name in rows and name + RAW_SIGMA in rows
                  for label, key in ((f"{name}, {data}, calibrated", name), (f"{name}, {data}, raw σ", name + RAW_SIGMA))
