@@ -1,6 +1,7 @@
 """Deployment runtimes: ONNX export parity, the measured choice, its cache and its fallbacks."""
 
 import json
+import os
 import logging
 
 import numpy as np
@@ -199,3 +200,21 @@ def test_auto_rates_each_runtime_by_its_fastest_frame_timed_in_turn_so_a_burst_d
     best, _, rates = runtimes.choose(Factory(), pool, lambda image, depth: (image, depth), lambda d, s, _: (d, s), frame)
     assert best.name == "fast/float32" and rates["wrong/float32"] == 0.0
     assert 60 < rates["fast/float32"] <= 125 and rates["slow/float32"] <= 50
+
+
+def test_inference_threads_set_torch_and_opencv_alike():
+    import cv2
+    import torch
+
+    from depth_completion_ros.completion.inference import use_inference_threads
+
+    before = torch.get_num_threads(), cv2.getNumThreads()
+    try:
+        assert use_inference_threads(1) == 1 and torch.get_num_threads() == 1 and cv2.getNumThreads() == 1
+        halves = use_inference_threads(0)  # half the cores this process may use, at least one
+        assert halves == max(1, len(os.sched_getaffinity(0)) // 2) == cv2.getNumThreads()
+        with pytest.raises(ValueError, match="threads"):
+            use_inference_threads(-1)
+    finally:
+        torch.set_num_threads(before[0])
+        cv2.setNumThreads(before[1])

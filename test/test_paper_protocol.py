@@ -158,6 +158,32 @@ def test_lidar_support_brackets_the_pixels_between_two_returns_of_their_column()
     np.testing.assert_array_equal(lidar_support(np.stack([sparse, sparse]), reach=2), np.stack([expected, expected]))
 
 
+def test_trusted_pixels_match_scipy_filters_on_random_images():
+    """The brute-force reference: a dilation per row and cumulative maxima for the support, scipy's
+    maximum_filter and minimum_filter for the depth edges."""
+    from scipy.ndimage import maximum_filter, maximum_filter1d, minimum_filter
+
+    def support_reference(sparse, reach):
+        near = maximum_filter1d(sparse > 0, size=2 * reach + 1, axis=-1)
+        above = np.maximum.accumulate(near, axis=-2)
+        return above & np.flip(np.maximum.accumulate(np.flip(near, axis=-2), axis=-2), axis=-2)
+
+    rng = np.random.default_rng(0)
+    for trial in range(60):
+        h, w = rng.integers(1, 30, 2)
+        depth = (rng.uniform(1, 2, (h, w)) * rng.choice([1.0, 1.05, 1.2], (h, w))).astype(np.float32)
+        sparse = np.where(rng.random((h, w)) < [0.0, 0.03, 0.2, 0.6][trial % 4], depth, 0).astype(np.float32)
+        for reach in (0, 1, 4):
+            np.testing.assert_array_equal(lidar_support(sparse, reach), support_reference(sparse, reach))
+        span = (maximum_filter(depth, 5) - minimum_filter(depth, 5)) / depth
+        np.testing.assert_array_equal(trusted_pixels(depth, sparse), support_reference(sparse, 4) & (span <= 0.1))
+    depth = np.full((9, 9), 5.0, np.float32)
+    depth[4, 4] = np.nan  # a NaN puts its whole window on an edge
+    expected = np.ones((9, 9), bool)
+    expected[2:7, 2:7] = False
+    np.testing.assert_array_equal(trusted_pixels(depth, np.full((9, 9), 5.0, np.float32)), expected)
+
+
 def test_a_malformed_calibration_is_refused_naming_what_is_wrong():
     with pytest.raises(ValueError, match="increase"):
         SigmaCalibration((0.0, 5.0), ((0.2, 0.1),), ((0.1, 0.2),), 0.68, "x")

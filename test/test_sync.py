@@ -200,3 +200,18 @@ def test_pose_buffer_interpolates_like_the_trajectory_and_keeps_the_newest():
         buffer.at(int(stamps[0]))
     with pytest.raises(ValueError, match="not after"):
         buffer.append(int(stamps[-1]), poses[-1])
+
+
+def test_pose_buffer_interpolates_large_turns_like_scipys_slerp():
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(3)
+    stamps = np.cumsum(rng.integers(1, 40, 60)) * MS
+    poses = np.stack([make_pose(Rotation.random(random_state=i), rng.normal(0, 5, 3)) for i in range(60)])
+    buffer = PoseBuffer()
+    for stamp, pose in zip(stamps, poses):
+        buffer.append(int(stamp), pose)
+    full = PoseTrajectory(stamps, poses)
+    for query in rng.integers(stamps[0], stamps[-1], 500):
+        np.testing.assert_allclose(buffer.at(int(query)), full.at(int(query)), atol=1e-9)
+

@@ -6,6 +6,7 @@ import copy
 import os
 from pathlib import Path
 
+import cv2
 import numpy as np
 import torch
 from numba import njit, prange
@@ -192,10 +193,13 @@ def use_inference_threads(threads: int = 0) -> int:
     map. On 2 cores one thread completes FastDepth* at 848x480 as fast as two (68-69 against 66-76 ms
     a frame) and the graph in lockstep ran at 1.17-1.34x `dcr map` instead of 0.82-0.89x. `dcr map` and the
     completion node follow the same rule, so both measure and pick the same runtime and the graph
-    in lockstep builds `dcr map`'s map. Returns the thread count."""
+    in lockstep builds `dcr map`'s map. OpenCV, which the trust mask runs on (pipeline.trusted_pixels),
+    gets the same count: on its default of every core, a frame's mask cost 8.5 ms of CPU against 7.0
+    on one thread, beside a busy graph. Returns the thread count."""
     if threads < 0:
         raise ValueError(f"threads must be >= 0, got {threads}")
     torch.set_num_threads(threads or max(1, len(os.sched_getaffinity(0)) // 2))
+    cv2.setNumThreads(torch.get_num_threads())
     return torch.get_num_threads()
 
 

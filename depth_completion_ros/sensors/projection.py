@@ -51,13 +51,21 @@ SUPPORT_REACH_PX = 4  # columns either side in which a return brackets a pixel (
 
 def lidar_support(sparse: np.ndarray, reach: int = SUPPORT_REACH_PX) -> np.ndarray:
     """True where the sparse depth brackets a pixel: a return above and one below it in its column
-    (within `reach` columns either side). The network interpolates there and extrapolates elsewhere."""
-    from scipy.ndimage import maximum_filter1d
-
+    (within `reach` columns either side). The network interpolates there and extrapolates elsewhere.
+    Per column, the rows from its first return to its last, widened by `reach` columns: 1.0 ms at
+    848x480 on the AMD EPYC, where a dilation of the image and two cumulative maxima took 3.5-4.5 ms."""
     valid = np.asarray(sparse) > 0
     if valid.ndim < 2:
         raise ValueError(f"sparse depth must be H x W (or N x H x W), got shape {valid.shape}")
-    near = maximum_filter1d(valid, size=2 * reach + 1, axis=-1)
-    above = np.maximum.accumulate(near, axis=-2)
-    below = np.flip(np.maximum.accumulate(np.flip(near, axis=-2), axis=-2), axis=-2)
-    return above & below
+    height = valid.shape[-2]
+    seen = valid.any(axis=-2)
+    first = np.where(seen, valid.argmax(axis=-2), height)
+    last = np.where(seen, height - 1 - valid[..., ::-1, :].argmax(axis=-2), -1)
+    low, high = first.copy(), last.copy()
+    for d in range(1, reach + 1):
+        np.minimum(low[..., :-d], first[..., d:], out=low[..., :-d])
+        np.minimum(low[..., d:], first[..., :-d], out=low[..., d:])
+        np.maximum(high[..., :-d], last[..., d:], out=high[..., :-d])
+        np.maximum(high[..., d:], last[..., :-d], out=high[..., d:])
+    rows = np.arange(height)[:, None]
+    return (rows >= low[..., None, :]) & (rows <= high[..., None, :])
