@@ -202,19 +202,22 @@ def test_auto_rates_each_runtime_by_its_fastest_frame_timed_in_turn_so_a_burst_d
     assert 60 < rates["fast/float32"] <= 125 and rates["slow/float32"] <= 50
 
 
-def test_inference_threads_set_torch_and_opencv_alike():
+def test_inference_threads_set_torch_opencv_and_numba_alike():
     import cv2
+    import numba
     import torch
 
     from depth_completion_ros.completion.inference import use_inference_threads
 
-    before = torch.get_num_threads(), cv2.getNumThreads()
+    before = torch.get_num_threads(), cv2.getNumThreads(), numba.get_num_threads()
     try:
-        assert use_inference_threads(1) == 1 and torch.get_num_threads() == 1 and cv2.getNumThreads() == 1
+        assert use_inference_threads(1) == 1
+        assert torch.get_num_threads() == cv2.getNumThreads() == numba.get_num_threads() == 1
         halves = use_inference_threads(0)  # half the cores this process may use, at least one
-        assert halves == max(1, len(os.sched_getaffinity(0)) // 2) == cv2.getNumThreads()
+        assert halves == max(1, len(os.sched_getaffinity(0)) // 2) == cv2.getNumThreads() == numba.get_num_threads()
         with pytest.raises(ValueError, match="threads"):
             use_inference_threads(-1)
     finally:
         torch.set_num_threads(before[0])
         cv2.setNumThreads(before[1])
+        numba.set_num_threads(before[2])

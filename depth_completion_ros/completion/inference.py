@@ -7,6 +7,7 @@ import os
 from pathlib import Path
 
 import cv2
+import numba
 import numpy as np
 import torch
 from numba import njit, prange
@@ -195,11 +196,15 @@ def use_inference_threads(threads: int = 0) -> int:
     completion node follow the same rule, so both measure and pick the same runtime and the graph
     in lockstep builds `dcr map`'s map. OpenCV, which the trust mask runs on (pipeline.trusted_pixels),
     gets the same count: on its default of every core, a frame's mask cost 8.5 ms of CPU against 7.0
-    on one thread, beside a busy graph. Returns the thread count."""
+    on one thread, beside a busy graph. So do numba's kernels (the prior, the output transform), for the
+    calling thread only (numba counts per thread), so the thread that completes calls this: with the
+    other core busy, a `fast` frame took 87-96 ms on one numba thread against 105-113 ms on two.
+    Returns the thread count."""
     if threads < 0:
         raise ValueError(f"threads must be >= 0, got {threads}")
     torch.set_num_threads(threads or max(1, len(os.sched_getaffinity(0)) // 2))
     cv2.setNumThreads(torch.get_num_threads())
+    numba.set_num_threads(min(torch.get_num_threads(), numba.config.NUMBA_NUM_THREADS))
     return torch.get_num_threads()
 
 

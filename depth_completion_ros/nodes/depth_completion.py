@@ -114,6 +114,9 @@ class DepthCompletion(Node):
         return None
 
     def complete_loop(self):
+        from ..completion.inference import use_inference_threads
+
+        use_inference_threads(self.p["threads"])  # numba's threads are this thread's own
         while self.running:
             taken = self.next_frame()
             if taken is None:
