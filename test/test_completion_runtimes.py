@@ -1,8 +1,8 @@
 """Deployment runtimes: ONNX export parity, the measured choice, its cache and its fallbacks."""
 
 import json
-import os
 import logging
+import os
 
 import numpy as np
 import pytest

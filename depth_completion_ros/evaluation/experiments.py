@@ -399,8 +399,7 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
             continue
         parts.append(f"## Table I: {title}\n\n`NAME{RAW_SIGMA}`: the same network scored with the σ it predicts, before "
                      "calibration. Runtime: what `auto` chose in that run, the fastest measured of those that match torch on one "
-                     "frame, so a rerun on a busier or quieter host may score another (the default model on KITTI: "
-                     "REL 8.16 % on openvino/int8, 8.52 % on float32).\n\n" + _table(
+                     "frame, so a rerun on a busier or quieter host may score another, whose depth differs a little.\n\n" + _table(
                          ["model", *(t for _, t, _ in DEPTH_COLUMNS), "runtime"], [
                              [name, *("-" if r.get(k) is None else f.format(r[k]) for k, _, f in DEPTH_COLUMNS),
                               ", ".join((r.get("runtime") or {"": "-"}).values())] for name, r in rows.items()]))

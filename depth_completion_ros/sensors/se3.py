@@ -101,7 +101,6 @@ class PoseBuffer:
     def __init__(self, max_poses: int = 3000):
         self.stamps_ns = np.empty(0, np.int64)
         self.poses = np.empty((0, 4, 4))
-        self.quats = np.empty((0, 4))  # each pose's rotation (x, y, z, w), for at()
         self.max_poses = max_poses
 
     def __len__(self) -> int:
@@ -118,11 +117,9 @@ class PoseBuffer:
         """Add the newest pose; ValueError if its stamp is not after the last one's."""
         if len(self.stamps_ns) and stamp_ns <= self.stamps_ns[-1]:
             raise ValueError(f"pose stamp {stamp_ns} ns is not after the previous {self.stamps_ns[-1]} ns")
-        pose = check_rigid(pose, "odometry pose")
         keep = max(0, len(self.stamps_ns) + 1 - self.max_poses)
         self.stamps_ns = np.append(self.stamps_ns[keep:], np.int64(stamp_ns))
-        self.poses = np.concatenate([self.poses[keep:], pose[None]])
-        self.quats = np.concatenate([self.quats[keep:], Rotation.from_matrix(pose[:3, :3]).as_quat()[None]])
+        self.poses = np.concatenate([self.poses[keep:], check_rigid(pose, "odometry pose")[None]])
 
     def offer(self, stamp_ns: int, pose: np.ndarray) -> str:
         """Take a pose from a live stream: "appended"; "duplicate", ignored, for the same stamp as the
@@ -146,15 +143,15 @@ class PoseBuffer:
 
     def at(self, stamp_ns: int) -> np.ndarray:
         """The pose at `stamp_ns` from the two poses around it, as PoseTrajectory interpolates (slerp,
-        linear translation), in closed form: 20 us where a two-pose PoseTrajectory took 0.8 ms (scipy's
-        Slerp), and the sync node asks twice a pair. ValueError outside the buffer."""
+        linear translation), the slerp in closed form: 0.2 ms a call where a two-pose PoseTrajectory
+        (scipy's Slerp) took 0.8 ms, and the sync node asks twice a pair. ValueError outside the buffer."""
         if not self.covers(stamp_ns):
             raise ValueError(f"no pose for stamp {stamp_ns} ns: {self.span()}")
         i = int(np.searchsorted(self.stamps_ns, stamp_ns, side="left"))
         if self.stamps_ns[i] == stamp_ns:
             return self.poses[i].copy()
         t = (stamp_ns - self.stamps_ns[i - 1]) / (self.stamps_ns[i] - self.stamps_ns[i - 1])
-        q0, q1 = self.quats[i - 1], self.quats[i]
+        q0, q1 = Rotation.from_matrix(self.poses[i - 1:i + 1, :3, :3]).as_quat()
         cos = float(np.dot(q0, q1))
         if cos < 0.0:  # the shorter way round
             q1, cos = -q1, -cos
@@ -164,14 +161,6 @@ class PoseBuffer:
         else:
             q = (np.sin((1.0 - t) * angle) * q0 + np.sin(t * angle) * q1) / np.sin(angle)
         pose = np.eye(4)
-        pose[:3, :3] = _quat_matrix(q / np.linalg.norm(q))
+        pose[:3, :3] = Rotation.from_quat(q).as_matrix()
         pose[:3, 3] = (1.0 - t) * self.poses[i - 1, :3, 3] + t * self.poses[i, :3, 3]
         return pose
-
-
-def _quat_matrix(q: np.ndarray) -> np.ndarray:
-    """The rotation matrix of a unit quaternion (x, y, z, w)."""
-    x, y, z, w = q
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
