@@ -38,6 +38,21 @@ def reuse_large_buffers() -> bool:
     return bool(mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD_BYTES)) and bool(mallopt(M_TRIM_THRESHOLD, TRIM_THRESHOLD_BYTES))
 
 
+def release_free_memory() -> bool:
+    """Hand the heap's free pages back to the kernel (glibc's malloc_trim, every arena), for a
+    thread that has just dropped a large working set it builds again only later: the planner after
+    each checker rebuild. reuse_large_buffers keeps freed buffers for the next message, which is right
+    for a stream of messages; a rebuild's temporaries (about 280 MB on the 55 s completed map) stayed
+    resident between rebuilds instead, 550-660 MB against 365 MB after trimming, for 3-5 ms a trim.
+    Returns False where the C library is not glibc."""
+    try:
+        trim = ctypes.CDLL("libc.so.6").malloc_trim
+    except (OSError, AttributeError):
+        return False
+    trim(0)
+    return True
+
+
 def in_order(pool: ThreadPoolExecutor, fn, items, ahead: int):
     """fn(*item) for every item, computed up to `ahead` items in advance on the pool, yielded in order."""
     pending = deque()

@@ -202,6 +202,49 @@ def test_auto_rates_each_runtime_by_its_fastest_frame_timed_in_turn_so_a_burst_d
     assert 60 < rates["fast/float32"] <= 125 and rates["slow/float32"] <= 50
 
 
+def test_bench_net_times_every_runtime_in_turn_a_call_of_each_per_round(monkeypatch):
+    """Two calls on a fake clock: 'slow' costs 0.5 s, 'fast' 0.1 s, and a 5 s burst of other work hits
+    one round of 'fast'. Timed in turn, a call of each per round after the warm-up rounds, the burst
+    falls on one round of five, so the median rounds are 0.5 and 0.1 s."""
+    from depth_completion_ros.completion import benchmark
+
+    clock, order = [0.0], []
+
+    def call(name, seconds):
+        def run():
+            order.append(name)
+            burst = 5.0 if name == "fast" and order.count("fast") == 4 else 0.0
+            clock[0] += seconds + burst
+        return run
+
+    monkeypatch.setattr(benchmark.time, "perf_counter", lambda: clock[0])
+    times = benchmark.interleaved_times({"slow": call("slow", 0.5), "fast": call("fast", 0.1)}, warmup=2, repeats=5)
+    assert order == ["slow", "fast"] * 7
+    assert times["slow"] == pytest.approx([0.5] * 5)
+    assert times["fast"] == pytest.approx([0.1, 5.1, 0.1, 0.1, 0.1])
+    assert np.median(times["fast"]) == pytest.approx(0.1)
+
+
+@pytest.mark.parametrize("arch", ARCHS)
+def test_bench_net_counts_a_frames_multiply_adds_as_its_convolutions_do(arch):
+    """The ceiling's yardstick: torch's FLOP counter against each convolution's output size times
+    its kernel's reach (input channels per group x kernel area), summed with forward hooks, at a
+    size the stride pads (61 x 97 -> 64 x 128)."""
+    from depth_completion_ros.completion.benchmark import multiply_adds
+
+    net = build_network(arch).eval()
+    counted = []
+    for module in net.modules():
+        if isinstance(module, torch.nn.Conv2d):
+            reach = module.in_channels // module.groups * module.kernel_size[0] * module.kernel_size[1]
+            module.register_forward_hook(lambda m, i, out, reach=reach: counted.append(out.numel() * reach))
+    with torch.inference_mode():
+        net.logits(torch.zeros(1, 1, 64, 128), torch.zeros(1, 1, 64, 128))
+    expected = sum(counted)
+    counted.clear()
+    assert multiply_adds(net, 61, 97) == expected > 0
+
+
 def test_inference_threads_set_torch_opencv_and_numba_alike():
     import cv2
     import numba

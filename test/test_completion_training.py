@@ -212,6 +212,7 @@ def test_commands_train_eval_and_bench(tiny, tmp_path, capsys):
     assert numbers["fastdepth"]["cpu_hz"] > 0 and numbers["fastdepth"]["peak_memory_mb"] > 0
     fastdepth = numbers["fastdepth"]
     assert fastdepth["cpu_hz_torch_float32"] == fastdepth["backends"]["torch/float32"] > 0
+    assert fastdepth["multiply_adds"] > 0 and fastdepth["float32_matmul_rate"] > 0
     # The bundled model's int8 twin passes the check on bench-net's scene, so auto may take it where it is fastest.
     assert fastdepth["cpu_precision"] in ("float32", "bfloat16", "int8") and fastdepth["cpu_backend"] in ("torch", "onnxruntime", "openvino")
     assert fastdepth["cpu_precision"] != "int8" or fastdepth["cpu_backend"] == "openvino"

@@ -53,3 +53,32 @@ def test_a_users_malloc_tunables_are_kept():
     out = subprocess.run([sys.executable, "-c", MESSAGE_ROUNDS, "reuse"], capture_output=True, text=True, check=True,
                          timeout=120, env={**os.environ, "GLIBC_TUNABLES": "glibc.malloc.mmap_threshold=131072"})
     assert out.stdout.split()[0] == "False"
+
+
+# A rebuild's pattern: large buffers with small ones kept between them, then the large ones dropped.
+REBUILD_AND_RELEASE = """
+import numpy as np
+from depth_completion_ros.machine import release_free_memory, reuse_large_buffers
+resident = lambda: int(open("/proc/self/statm").read().split()[1]) * 4096 >> 20
+reuse_large_buffers()
+start = resident()
+blocks, pins = [], []
+for _ in range(300):
+    blocks.append(np.ones(1 << 17))  # 1 MB: below the mmap threshold, from the heap
+    pins.append(np.ones(512))  # kept: the freed blocks are holes, not the heap's top
+del blocks
+dropped = resident()
+print(start, dropped, release_free_memory(), resident())
+"""
+
+
+def test_released_memory_of_a_dropped_working_set_leaves_the_process():
+    """With buffers reused from the heap, 300 MB dropped between small live buffers stay resident;
+    release_free_memory (after each planner rebuild) hands them back."""
+    start, dropped, applied, released = subprocess.run(
+        [sys.executable, "-c", REBUILD_AND_RELEASE], capture_output=True, text=True, check=True, timeout=120,
+        env={k: v for k, v in os.environ.items() if k != "GLIBC_TUNABLES"}).stdout.split()
+    if applied != "True":
+        pytest.skip("the C library is not glibc: malloc_trim is not there")
+    assert int(dropped) - int(start) > 250, (start, dropped)
+    assert int(released) - int(start) < 50, (start, released)

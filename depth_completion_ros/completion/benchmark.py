@@ -4,7 +4,8 @@ Each network is measured in a fresh process, so its peak resident memory is its 
 what an earlier network left in the allocator. Timing covers the whole `DepthCompleter.complete`
 call (array conversion, the lidar prior, the network, sigma) at the runtime a node gets by default
 ("auto", measured) and at every runtime and precision installed here, with torch float32 as the
-peer in the same run; the network alone is timed too. FastDepth* is timed as the bundled models run it,
+peer in the same run; the network alone is timed too. All of them are timed interleaved, a frame of
+each per round (`interleaved_times`), so their ratios compare like with like on a noisy host. FastDepth* is timed as the bundled models run it,
 `fastdepth` the default and `fastdepth_fast` the half-width `fast` model, each with its int8 twin
 (auto takes int8 only where it passes the accuracy check); S2D
 and U-S2D have random weights, which run as fast as trained ones, and an int8 twin quantized on
@@ -41,6 +42,26 @@ def _status_kb(field: str) -> int:
     raise ValueError(f"/proc/self/status has no {field}")
 
 
+def multiply_adds(net, height: int, width: int) -> float:
+    """Multiply-adds of one frame through the network's convolutional part (`logits`, at the
+    stride-padded size), counted by torch's FLOP counter."""
+    from torch.utils.flop_counter import FlopCounterMode
+
+    pad = lambda n: -(-n // net.stride) * net.stride  # noqa: E731
+    x = torch.zeros(1, 1, pad(height), pad(width))
+    with torch.inference_mode(), FlopCounterMode(display=False) as counter:
+        net.logits(x, x)
+    return counter.get_total_flops() / 2.0
+
+
+def float32_matmul(n: int = 2048):
+    """A float32 multiply of two n x n matrices (torch, on its threads) as a call of no arguments, and
+    its multiply-adds. Timed in the rounds with the networks, its best rate is about what a float32
+    network could at most sustain here: the yardstick of bench-net's ceilings."""
+    a, b = torch.randn(n, n), torch.randn(n, n)
+    return (lambda: a @ b), float(n) ** 3
+
+
 def scene_frame(height: int, width: int) -> tuple[np.ndarray, np.ndarray]:
     """A grey image and its sparse depth as a camera sees a street: a ground plane 1 m below the
     camera and a wall 4-23 m away, textured, with 16 lidar rings from 15 % of the height above the
@@ -60,37 +81,37 @@ def scene_frame(height: int, width: int) -> tuple[np.ndarray, np.ndarray]:
     return image, sparse
 
 
-def _time_frames(completer, image, sparse, warmup: int, repeats: int) -> float:
+def interleaved_times(calls: dict, warmup: int, repeats: int) -> dict[str, list[float]]:
+    """Seconds of each of `calls` (name -> function of no arguments) in each of `repeats` rounds, the
+    calls timed in turn, one of each per round. On a shared host a burst of other work then slows one
+    call of each rather than every call of one: timed one after the other, `auto` and the same runtime
+    fixed differed by up to 1.3x in one run on the 2-core AMD EPYC (S2D 5.32 against 4.64 Hz)."""
     for _ in range(warmup):
-        completer.complete(image, sparse)
-    times = []
+        for call in calls.values():
+            call()
+    times = {name: [] for name in calls}
     for _ in range(repeats):
-        start = time.perf_counter()
-        completer.complete(image, sparse)
-        times.append(time.perf_counter() - start)
-    return 1.0 / float(np.median(times))
+        for name, call in calls.items():
+            start = time.perf_counter()
+            call()
+            times[name].append(time.perf_counter() - start)
+    return times
 
 
-def _time_network(completer, image, sparse, warmup: int, repeats: int) -> float:
-    """Hz of the convolutional part alone, on the runtime the completer chose."""
+def _network_call(completer, image, sparse):
+    """The convolutional part alone, on the runtime the completer chose, as a call of no arguments."""
     x = torch.tensor(image)[None, None]
     d = torch.tensor(sparse)[None, None]
     _, runner = completer.runtime(x, d)
     inputs = completer.net.prepare(x, d)
-    for _ in range(warmup):
-        runner(*inputs)
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        runner(*inputs)
-        times.append(time.perf_counter() - start)
-    return 1.0 / float(np.median(times))
+    return lambda: runner(*inputs)
 
 
 def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats: int = 5) -> dict:
     """For one network: the whole completion step (prior, network, sigma) at the runtime "auto" picks
     (cpu_hz, cpu_backend, cpu_precision) and at every runtime and precision here (backends), the
-    network alone (network_hz), the peer torch float32, peak resident memory, and CUDA."""
+    network alone (network_hz), the peer torch float32, peak resident memory, CUDA, and the yardstick
+    of a ceiling: the network's multiply-adds a frame and this CPU's float32 matrix-multiply rate."""
     import tempfile
     from pathlib import Path
 
@@ -116,23 +137,36 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
                                      torch.tensor(np.roll(sparse, 97 * k, axis=1))[None, None]) for k in range(4)]
             twin = quantize_int8(folded, frames, Path(scratch) / f"{arch}.int8.xml")
         auto = DepthCompleter(net, device="cpu", int8_model=twin)
-        auto.complete(image, sparse)
+        for _ in range(1 + warmup):
+            auto.complete(image, sparse)
         backend, precision = next(iter(auto.chosen.values())).split("/")
-        result = {"size": f"{width}x{height}", "cpu_hz": _time_frames(auto, image, sparse, warmup, repeats),
-                  "cpu_backend": backend, "cpu_precision": precision,
-                  "peak_memory_mb": (_status_kb("VmHWM") - rss_before) / 1024.0, "backends": {}, "network_hz": {}}
+        result = {"size": f"{width}x{height}", "cpu_backend": backend, "cpu_precision": precision,
+                  "peak_memory_mb": (_status_kb("VmHWM") - rss_before) / 1024.0,
+                  "multiply_adds": multiply_adds(auto.net, height, width)}
+        calls = {"auto": lambda: auto.complete(image, sparse)}
+        names = []
         for candidate in candidates(int8=auto.int8_model is not None):
             fixed = DepthCompleter(net, device="cpu", backend=candidate.backend, precision=candidate.precision,
                                    int8_model=twin)
-            result["backends"][candidate.name] = _time_frames(fixed, image, sparse, warmup, repeats)
-            result["network_hz"][candidate.name] = _time_network(fixed, image, sparse, warmup, repeats)
+            calls[candidate.name] = lambda fixed=fixed: fixed.complete(image, sparse)
+            calls[f"{candidate.name} network"] = _network_call(fixed, image, sparse)
+            names.append(candidate.name)
+        calls["float32 matmul"], matmul_multiply_adds = float32_matmul()
+        times = interleaved_times(calls, warmup, repeats)
+        rates = {name: 1.0 / float(np.median(seconds)) for name, seconds in times.items()}
+        # The ceiling is what the CPU did at its best; each runtime is rated by its median round.
+        result["float32_matmul_rate"] = matmul_multiply_adds / min(times["float32 matmul"])
+        result["cpu_hz"] = rates["auto"]
+        result["backends"] = {name: rates[name] for name in names}
+        result["network_hz"] = {name: rates[f"{name} network"] for name in names}
     result["cpu_hz_torch_float32"] = result["backends"]["torch/float32"]
     result["cuda_hz"] = result["cuda_peak_memory_mb"] = None
     if torch.cuda.is_available():
         torch.cuda.reset_peak_memory_stats()
         gpu = DepthCompleter(net, device="cuda")
         # More warm-up (cuDNN chooses its algorithms on the first calls) and frames: they are cheap.
-        result["cuda_hz"] = _time_frames(gpu, image, sparse, warmup + 3, repeats * 4)
+        seconds = interleaved_times({"cuda": lambda: gpu.complete(image, sparse)}, warmup + 3, repeats * 4)["cuda"]
+        result["cuda_hz"] = 1.0 / float(np.median(seconds))
         result["cuda_peak_memory_mb"] = torch.cuda.max_memory_allocated() / 2**20
     return result
 

@@ -332,6 +332,10 @@ def run_bench_net(args) -> int:
               f"{r['cpu_hz'] / r['cpu_hz_torch_float32']:.2f}x torch/float32{target}{cuda}, peak {r['peak_memory_mb']:.0f} MB")
         for name, hz in r["backends"].items():
             print(f"    {name:<22} {hz:7.2f}  ({r['network_hz'][name]:.2f})  {hz / r['cpu_hz_torch_float32']:5.2f}x")
+        gmac, matmul = r["multiply_adds"] / 1e9, r["float32_matmul_rate"] / 1e9
+        need = f"; the target needs {targets[arch] * gmac / matmul:.2f}x that rate" if arch in targets else ""
+        print(f"    {gmac:.1f} G multiply-adds a frame; at this CPU's float32 matrix-multiply rate ({matmul:.0f} G a "
+              f"second, measured) the network alone would run {matmul / gmac:.2f} Hz{need}")
     if args.json:
         write_json(args.json, results)
     return 0

@@ -25,6 +25,7 @@ from nav_msgs.srv import GetPlan
 from rclpy.node import Node
 from sensor_msgs.msg import PointCloud2
 
+from ..machine import release_free_memory
 from ..msgs import RclpyTypes, cloud_to_leaves, matrix_to_pose_stamped, pose_msg_to_matrix, stamp_to_ns
 from ..planning import SafeSpace, plan
 from .common import LATCHED_QOS, POSE_QOS, RIG_PARAMETERS, Diagnostics, declare_parameters, run_in_background, spin
@@ -96,26 +97,32 @@ class RrtStarPlanner(Node):
                 msg, self.newest_map = self.newest_map, None
             t0 = time.perf_counter()
             try:
-                centres, sizes, log_odds = cloud_to_leaves(msg)
-                z_range = (self.p["z_min"], self.p["z_max"]) if self.p["use_z_band"] else None
-                resolution = self.p["planning_resolution"] or None
-                space = SafeSpace(centres, sizes, log_odds, float(sizes.min()),  # the finest leaf is the voxel
-                                  self.p["robot_radius"], resolution=resolution,
-                                  unknown_is_free=self.p["unknown_is_free"], z_range=z_range)
+                space, leaves = self.checker_from(msg)
             except ValueError as exc:
                 self.diagnostics.malformed("map_voxels", exc)
                 continue
             with self.map_arrived:
                 self.space, self.map_stamp_ns = space, stamp_to_ns(msg.header.stamp)
                 self.map_arrived.notify_all()
+            del msg  # the map and the old checker dropped: their memory goes back to the system until the next rebuild
+            release_free_memory()
             self.diagnostics.gauge("checker_map_stamp_ns", self.map_stamp_ns)
             took = time.perf_counter() - t0
             self.diagnostics.latency(took)
-            self.get_logger().info(f"checker rebuilt from {len(sizes)} leaves in {took:.2f} s ({space.safe_cells} safe cells)")
+            self.get_logger().info(f"checker rebuilt from {leaves} leaves in {took:.2f} s ({space.safe_cells} safe cells)")
             self.wake.wait(took * (1.0 / self.p["rebuild_share"] - 1.0))
             self.wake.clear()
             if self.stopping.is_set():
                 return
+
+    def checker_from(self, msg: PointCloud2) -> tuple[SafeSpace, int]:
+        """The safe-space checker of a map_voxels cloud, and its leaf count; ValueError naming what is wrong."""
+        centres, sizes, log_odds = cloud_to_leaves(msg)
+        z_range = (self.p["z_min"], self.p["z_max"]) if self.p["use_z_band"] else None
+        space = SafeSpace(centres, sizes, log_odds, float(sizes.min()),  # the finest leaf is the voxel
+                          self.p["robot_radius"], resolution=self.p["planning_resolution"] or None,
+                          unknown_is_free=self.p["unknown_is_free"], z_range=z_range)
+        return space, len(sizes)
 
     def destroy_node(self):
         self.stopping.set()
