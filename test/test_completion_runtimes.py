@@ -48,6 +48,36 @@ def test_exported_logits_match_torch_at_an_odd_size(arch, tmp_path, monkeypatch)
     assert len(list((tmp_path / "onnx").glob(f"{arch}_*_64x64.onnx"))) == 1
 
 
+def test_onnx_runtime_threads_sleep_between_runs_instead_of_spinning(tmp_path):
+    """ONNX Runtime's workers, left to their default, spin after a run and burn CPU that the mapper (or
+    the next runtime choose() times) needs; ours idle. Measured as the process's CPU time in the 0.3 s
+    after a run on two threads."""
+    import time
+
+    import onnxruntime
+
+    if len(os.sched_getaffinity(0)) < 2:
+        pytest.skip("needs two cores: one thread has no workers to spin")
+    path = runtimes.export_onnx(build_network("fastdepth").eval(), tmp_path / "m.onnx", 96, 128)
+    x = torch.zeros(1, 1, 96, 128)
+
+    def idle_cpu_after_a_run(run):
+        run()
+        run()
+        start = time.process_time()
+        time.sleep(0.3)
+        return time.process_time() - start
+
+    options = onnxruntime.SessionOptions()
+    options.intra_op_num_threads = 2
+    default = onnxruntime.InferenceSession(str(path), options, providers=["CPUExecutionProvider"])
+    spun = idle_cpu_after_a_run(lambda: default.run(None, {"image": x.numpy(), "depth": x.numpy()}))
+    if spun < 0.02:
+        pytest.skip(f"ONNX Runtime's default threads did not spin here ({spun:.3f} s CPU after a run)")
+    ours = runtimes.OnnxRuntimeLogits(path, threads=2)
+    assert idle_cpu_after_a_run(lambda: ours(x, x)) < 0.01 < spun
+
+
 def test_auto_picks_a_measured_runtime_logs_it_once_and_reuses_the_cached_choice(tmp_path, monkeypatch, caplog):
     monkeypatch.setenv("DCR_CACHE_DIR", str(tmp_path))
     net = trained_like("fastdepth")

@@ -153,11 +153,16 @@ class TorchLogits:
 
 
 class OnnxRuntimeLogits:
+    """ONNX Runtime on the exported model. Its worker threads sleep between runs instead of spinning
+    (ONNX Runtime's default), which kept a core busy after each run: the mapper beside it, or the
+    next runtime that `choose` timed, lost it."""
+
     def __init__(self, onnx_path: Path, threads: int):
         import onnxruntime
 
         options = onnxruntime.SessionOptions()
         options.intra_op_num_threads = threads
+        options.add_session_config_entry("session.intra_op.allow_spinning", "0")
         self.session = onnxruntime.InferenceSession(str(onnx_path), options, providers=["CPUExecutionProvider"])
 
     def __call__(self, image: torch.Tensor, depth: torch.Tensor):
@@ -254,7 +259,7 @@ class RuntimeFactory:
             return runner(path, *args)
 
 
-CHOICE_RULE = 2  # how choose() times the candidates: a choice cached under another rule is measured again
+CHOICE_RULE = 3  # how choose() times the candidates (3: ONNX Runtime without spinning): a choice cached under another rule is measured again
 
 
 def choice_key(digest: str, threads: int, height: int, width: int) -> str:
