@@ -266,10 +266,10 @@ def run_calibrate_sigma(args) -> int:
     return 0
 
 
-# CPU targets at 848x480 on 2 cores for the whole step (three cameras at the lidar's 5 Hz for FastDepth*,
-# and issue 25's 12 Hz for the half-width model that two cores without AMX run; the paper's mobile GPU:
-# 9.7, 8.3 and 1.4 Hz).
-CPU_TARGET_HZ_848x480 = {"fastdepth": 15.0, "fastdepth_fast": 12.0, "s2d": 5.0, "us2d": 2.5}
+# CPU targets at 848x480 on 2 cores for the whole step: issue 25's, for a two-core CPU without AMX (the
+# paper's mobile GPU: 9.7, 8.3 and 1.4 Hz). An earlier issue's, on a 2-core Xeon with AMX, were 15 Hz
+# for FastDepth* (three cameras at the lidar's 5 Hz) and 2.5 Hz for U-S2D.
+CPU_TARGET_HZ_848x480 = {"fastdepth": 12.0, "fastdepth_fast": 12.0, "s2d": 5.0, "us2d": 2.0}
 
 
 def run_quantize(args) -> int:
@@ -333,7 +333,7 @@ def run_bench_net(args) -> int:
         for name, hz in r["backends"].items():
             print(f"    {name:<22} {hz:7.2f}  ({r['network_hz'][name]:.2f})  {hz / r['cpu_hz_torch_float32']:5.2f}x")
         gmac, matmul = r["multiply_adds"] / 1e9, r["float32_matmul_rate"] / 1e9
-        need = f"; the target needs {targets[arch] * gmac / matmul:.2f}x that rate" if arch in targets else ""
+        need = f"; at the target it would need {targets[arch] * gmac / matmul:.2f}x that rate" if arch in targets else ""
         print(f"    {gmac:.1f} G multiply-adds a frame; at this CPU's float32 matrix-multiply rate ({matmul:.0f} G a "
               f"second, measured) the network alone would run {matmul / gmac:.2f} Hz{need}")
     if args.json:

@@ -4,7 +4,8 @@ Subscribes to `map_voxels` (latched) and rebuilds the safe-space checker from th
 one arrives, never per request, on a background thread at low priority that idles after each
 rebuild so that rebuilding takes at most `rebuild_share` of a core: a mapper that publishes every
 second does not keep a core busy with checkers nobody asks for, and a small map is still rebuilt
-often; the rig's
+often. After each rebuild the rebuild's memory goes back to the system (machine.release_free_memory),
+so the planner's footprint between rebuilds is its checker, not its largest rebuild. The rig's
 `odometry_topic` gives the robot's latest pose. A request answers from the checker of the newest map
 received: when a newer map has not been turned into a checker yet, it waits for it (at most
 `map_wait` seconds, the idle between rebuilds cut short), and its log line and the diagnostics
