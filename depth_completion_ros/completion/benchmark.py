@@ -4,12 +4,12 @@ Each network is measured in a fresh process, so its peak resident memory is its 
 what an earlier network left in the allocator. Timing covers the whole `DepthCompleter.complete`
 call (array conversion, the lidar prior, the network, sigma) at the runtime a node gets by default
 ("auto", measured) and at every runtime and precision installed here, with torch float32 as the
-peer in the same run; the network alone is timed too. All of them are timed interleaved, a frame of
-each per round (`interleaved_times`), so their ratios compare like with like on a noisy host. FastDepth* is timed as the bundled models run it,
-`fastdepth` the default and `fastdepth_fast` the half-width `fast` model, each with its int8 twin
-(auto takes int8 only where it passes the accuracy check); S2D
-and U-S2D have random weights, which run as fast as trained ones, and an int8 twin quantized on
-shifted copies of the timed frame.
+peer in the same run; the network alone is timed too. All of them are timed in turn, a frame of
+each per round (`interleaved_times`), so their ratios compare like with like on a noisy host.
+FastDepth* is timed as the bundled models run it, `fastdepth` the default and `fastdepth_fast` the
+half-width `fast` model, each with its int8 twin (auto takes int8 only where it passes the accuracy
+check); S2D and U-S2D have random weights, which run as fast as trained ones, and an int8 twin
+quantized on shifted copies of the timed frame.
 
 The timed frame is a scene, not noise: `auto` takes a runtime only where it matches float32 on the
 first frame, and int8, its activation ranges calibrated on real frames, is judged on what it was
@@ -47,10 +47,9 @@ def multiply_adds(net, height: int, width: int) -> float:
     stride-padded size), counted by torch's FLOP counter."""
     from torch.utils.flop_counter import FlopCounterMode
 
-    pad = lambda n: -(-n // net.stride) * net.stride  # noqa: E731
-    x = torch.zeros(1, 1, pad(height), pad(width))
+    frame = torch.zeros(1, 1, height, width)
     with torch.inference_mode(), FlopCounterMode(display=False) as counter:
-        net.logits(x, x)
+        net.logits(*net.prepare(frame, frame))
     return counter.get_total_flops() / 2.0
 
 
