@@ -22,7 +22,7 @@ import time
 from pathlib import Path
 
 import rclpy
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import serialize_message
@@ -34,7 +34,8 @@ from ..recordings.poses import read_poses_csv
 from ..bagio.reader import open_bag
 from ..msgs import RclpyTypes, matrix_to_odometry, ns_to_stamp, stamp_to_ns
 from ..msgs.sync import EveryNthScan
-from .common import RELAY_QOS, RIG_PARAMETERS, ROS2_TYPES, Diagnostics, declare_parameters, init_node_process, spin_forever
+from .common import (RELAY_QOS, RIG_PARAMETERS, ROS2_TYPES, Diagnostics, declare_parameters, init_node_process, node_executor,
+                     spin_forever)
 
 PARAMETERS = {
     "bag": ("", "the bag: a ROS 2 bag directory, a .bag/.mcap/.db3 file, or a folder with one .bag"),
@@ -270,7 +271,7 @@ def main(args=None):
         print(f"bag_player: error: {exc}")
         rclpy.try_shutdown()
         raise SystemExit(1) from None
-    executor = SingleThreadedExecutor()
+    executor = node_executor()
     executor.add_node(node)
     try:
         spin_forever(executor, node, until=lambda: node.p["exit_on_end"] and node.finished.is_set())
