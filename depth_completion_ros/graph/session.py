@@ -165,6 +165,7 @@ class GraphListener:
 
     def close(self):
         self.executor.shutdown()
+        self.spinner.join(timeout=10)  # its last wait may still hold the node's handles: destroyed after it
         self.node.destroy_node()
         self.context.try_shutdown()
 
