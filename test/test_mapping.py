@@ -393,6 +393,35 @@ def test_nodes_that_pruning_frees_are_reused_so_repeated_frames_leave_no_garbage
         np.testing.assert_array_equal(ours, theirs)
 
 
+def test_a_walk_sized_by_the_last_one_gives_every_leaf_as_a_counting_walk_does():
+    """Walks size their arrays by the last walk's count (shared with copies, as a publisher's snapshot
+    is): a map that has grown past that guess is walked again, one that shrank returns only its own
+    leaves, and both give exactly what a fresh map that counts first gives."""
+
+    def counted_first(occ_map, **kw):
+        fresh = occ_map.copy()
+        fresh._leaf_counts = {}
+        return fresh.leaves(**kw)
+
+    occ_map = OccupancyMap()
+    occ_map.integrate_scan(render_ranges(LIDAR_POSES[0]), OS1_64, LIDAR_POSES[0])
+    first = occ_map.copy().leaves(merge_free=True)
+    assert occ_map._leaf_counts[True] == len(first[0]), "the copy's walk taught the map its count"
+    for T in LIDAR_POSES[1:]:
+        occ_map.integrate_scan(render_ranges(T), OS1_64, T)
+    occ_map._leaf_counts[True] = 1000  # as if the last walk had seen the map when it was small
+    grown = occ_map.leaf_records(merge_free=True)
+    assert len(grown) > 1000 * 9 // 8 + 1024 and occ_map._leaf_counts[True] == len(grown)
+    reference = counted_first(occ_map, merge_free=True)
+    np.testing.assert_array_equal(grown[:, :3], reference[0].astype(np.float32))
+    np.testing.assert_array_equal(grown[:, 4], reference[2])
+    occ_map._leaf_counts[True] = 10 * len(grown)  # a guess far too large: only the leaves come back
+    for ours, theirs in zip(occ_map.leaves(merge_free=True), reference):
+        np.testing.assert_array_equal(ours, theirs)
+    for ours, theirs in zip(occ_map.leaves(), counted_first(occ_map)):
+        np.testing.assert_array_equal(ours, theirs)
+
+
 def test_rejected_pixels_change_nothing_accepted_ones_update():
     T = CAMERA_POSES[0]
     depth = render_depth(T)

@@ -913,10 +913,10 @@ def _level_index(nb, level):
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _emit(centres, sizes, values, totals, fill, x, y, z, size, value):
-    """Count one leaf (totals: count, free volume, occupied volume) and, when filling, store it."""
+def _emit(centres, sizes, values, totals, x, y, z, size, value):
+    """Count one leaf (totals: count, free volume, occupied volume) and store it where the arrays have room."""
     count = np.int64(totals[0])
-    if fill:
+    if count < centres.shape[0]:
         centres[count, 0] = x + 0.5 * size
         centres[count, 1] = y + 0.5 * size
         centres[count, 2] = z + 0.5 * size
@@ -931,13 +931,13 @@ def _emit(centres, sizes, values, totals, fill, x, y, z, size, value):
 
 @njit(cache=True, nogil=True, inline="always")
 def _emit_block(cell_mean, cell_weight, off, bs, x0, y0, z0, resolution, l_min, merge, pyramid, group, centres, sizes,
-                values, totals, fill):
+                values, totals):
     """walk_leaves for one block: every observed cell, or with `merge` each free cube of cells as one leaf."""
     nb = 8 >> bs
     if not merge or nb == 1:
         for i in range(nb * nb * nb):
             if cell_weight[off + i] > 0:
-                _emit(centres, sizes, values, totals, fill, (x0 + (i % nb << bs)) * resolution,
+                _emit(centres, sizes, values, totals, (x0 + (i % nb << bs)) * resolution,
                       (y0 + ((i // nb) % nb << bs)) * resolution, (z0 + (i // (nb * nb) << bs)) * resolution,
                       (1 << bs) * resolution, decode_mean(cell_mean[off + i], l_min) * cell_weight[off + i])
         return
@@ -963,7 +963,7 @@ def _emit_block(cell_mean, cell_weight, off, bs, x0, y0, z0, resolution, l_min, 
                 continue
             v = decode_mean(cell_mean[i], l_min) * cell_weight[i]
         cells = 1 << (bs + level)  # voxels per edge of this cube
-        _emit(centres, sizes, values, totals, fill, (x0 + gi * cells) * resolution, (y0 + gj * cells) * resolution,
+        _emit(centres, sizes, values, totals, (x0 + gi * cells) * resolution, (y0 + gj * cells) * resolution,
               (z0 + gk * cells) * resolution, cells * resolution, v)
 
 
@@ -1060,11 +1060,11 @@ def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, c
 
     With `merge`, every aligned cube whose leaves and cells are all observed free is one leaf holding
     the largest (least free) of their log-odds: the same state for every voxel in far fewer leaves.
-    `high` is subtree_bounds' largest log-odds per node (used only when merging). When `centres`
-    (N x 3), `sizes` and `values` (log-odds) are large enough they are filled too, so callers count
-    first and then fill arrays of the exact size.
+    `high` is subtree_bounds' largest log-odds per node (used only when merging). The first leaves, as
+    many as `centres` (N x 3), `sizes` and `values` (log-odds) have room for, are stored in them: a
+    caller that knows about how many to expect (the last walk's count) fills arrays of that size in
+    one walk, and walks again only when the count came out larger.
     """
-    fill = centres.shape[0] > 0
     totals = np.zeros(3)
     depth = 8 * (ROOT_SCALE - BLOCK_SCALE + 1) + 1
     st_node = np.empty(depth, np.int64)
@@ -1086,13 +1086,13 @@ def walk_leaves(node_child, node_mean, node_weight, block_offset, block_scale, c
             whole = merge and high[n] < 0.0
             if whole or (c < 0 and node_weight[n] > 0):
                 value = high[n] if whole else node_mean[n] * node_weight[n]
-                _emit(centres, sizes, values, totals, fill, x0 * resolution, y0 * resolution, z0 * resolution,
+                _emit(centres, sizes, values, totals, x0 * resolution, y0 * resolution, z0 * resolution,
                       (1 << s) * resolution, value)
             elif c >= 0 and s > BLOCK_SCALE:
                 top = _push_children(st_node, st_scale, st_corner, top, c, s, x0, y0, z0, 1 << (s - 1))
             elif c >= 0:
                 _emit_block(cell_mean, cell_weight, block_offset[c], np.int64(block_scale[c]), x0, y0, z0, resolution,
-                            l_min, merge, pyramid, group, centres, sizes, values, totals, fill)
+                            l_min, merge, pyramid, group, centres, sizes, values, totals)
     return np.int64(totals[0]), totals[1], totals[2]
 
 

@@ -96,6 +96,7 @@ class OccupancyMap:
         self._root_codes = np.empty(0, np.int64)
         self._root_nodes = np.empty(0, np.int64)
         self._bounds = None  # subtree_bounds() of this state, until the map changes
+        self._leaf_counts = {}  # merge_free -> leaves the last walk found, shared with copies (see _walk_leaves)
 
     def copy(self) -> "OccupancyMap":
         """An independent copy, cheap next to a walk of the leaves: readers (publishing, saving) take
@@ -106,6 +107,7 @@ class OccupancyMap:
         other._root_codes = self._root_codes.copy()
         other._root_nodes = self._root_nodes.copy()
         other._bounds = self._bounds
+        other._leaf_counts = self._leaf_counts
         return other
 
     def memory_bytes(self) -> int:
@@ -362,16 +364,23 @@ class OccupancyMap:
         corners = _decode_roots(self._root_codes) * _ROOT_VOXELS
         args = (*self._arrays, self._root_nodes, corners, self.config.resolution, self.config.l_min, merge_free,
                 self.subtree_bounds()[1] if merge_free else np.empty(1, np.float32))
-        count, free, occupied = kernels.walk_leaves(*args, np.empty((0, 3)), np.empty(0), np.empty(0, np.float32))
         if not fill:
-            return free, occupied
-        if records:
-            rows = np.empty((count, 5), np.float32)
-            kernels.walk_leaves(*args, rows[:, :3], rows[:, 3], rows[:, 4])
-            return rows
-        out = np.empty((count, 3)), np.empty(count), np.empty(count, np.float32)
-        kernels.walk_leaves(*args, *out)
-        return out
+            return kernels.walk_leaves(*args, np.empty((0, 3)), np.empty(0), np.empty(0, np.float32))[1:]
+        # Room for the last walk's count and an eighth more: a map grows little between two walks (a
+        # publisher's), so one walk fills the arrays instead of a walk to count and one to fill.
+        last = self._leaf_counts.get(merge_free)
+        capacity = 0 if last is None else last + last // 8 + 1024
+        while True:
+            if records:
+                rows = np.empty((capacity, 5), np.float32)
+                out = rows[:, :3], rows[:, 3], rows[:, 4]
+            else:
+                out = np.empty((capacity, 3)), np.empty(capacity), np.empty(capacity, np.float32)
+            count = int(kernels.walk_leaves(*args, *out)[0])
+            self._leaf_counts[merge_free] = count
+            if count <= capacity:
+                return rows[:count] if records else tuple(a[:count] for a in out)
+            capacity = count
 
     def leaves(self, merge_free: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Every observed leaf: centres (N x 3), edge lengths (N) in metres and log-odds (N, float32).
