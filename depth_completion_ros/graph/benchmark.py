@@ -214,6 +214,10 @@ def realtime(args) -> dict:
         "view_lag_ms_mean": round(mapper.get("view_lag_ms_total", 0) / mapper["views_fused"]) if mapper.get("views_fused") else None,
         "view_lag_ms_max": mapper.get("view_lag_ms_max"),
         "mapper_scans_fused": d.get("occupancy_mapper", {}).get("scans_fused", 0),
+        # How fresh the published map stays: maps sent a second in the window, and what the last one took.
+        "maps_published_per_s": round((d_end.get("occupancy_mapper", {}).get("maps_out", 0)
+                                       - d_start.get("occupancy_mapper", {}).get("maps_out", 0)) / span, 2),
+        "map_publish_ms_last": d_end.get("occupancy_mapper", {}).get("last_map_publish_ms"),
     }
 
 
