@@ -508,3 +508,54 @@ def test_map_voxels_rows_go_out_as_they_lie_and_read_back_as_leaves(types):
     assert update[3] == pytest.approx(8.32) and np.array_equal(update[2], rows[:, 4])
     with pytest.raises(ValueError, match="N x 5"):
         records_to_cloud(rows[:, :4], "map", 0, types)
+
+
+def _markers_as_messages(centres, sizes, resolution, tree_depth, frame_id, stamp_ns, colour, by_height):
+    """The MarkerArray leaves_to_markers serialises, built field by field as rclpy messages (the way it
+    was built before it wrote CDR itself)."""
+    from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
+    from std_msgs.msg import ColorRGBA
+    from visualization_msgs.msg import Marker, MarkerArray
+
+    from depth_completion_ros.msgs.markers import height_colours, leaf_depths
+
+    depths = leaf_depths(sizes, resolution, tree_depth)
+    rgb = height_colours(centres[:, 2]) if by_height else None
+    markers = []
+    for depth in range(tree_depth + 1):
+        at = np.flatnonzero(depths == depth)
+        size = resolution * 2.0 ** (tree_depth - depth)
+        marker = Marker(header=make_header(frame_id, stamp_ns, RCLPY), ns="map", id=depth, type=Marker.CUBE_LIST,
+                        action=Marker.ADD if len(at) else Marker.DELETE, pose=Pose(orientation=Quaternion(w=1.0)),
+                        scale=Vector3(x=size, y=size, z=size), color=ColorRGBA(r=colour[0], g=colour[1], b=colour[2], a=colour[3]))
+        marker.points = [Point(x=x, y=y, z=z) for x, y, z in centres[at].tolist()]
+        if rgb is not None:
+            marker.colors = [ColorRGBA(r=r, g=g, b=b, a=1.0) for r, g, b in rgb[at].tolist()]
+        markers.append(marker)
+    return MarkerArray(markers=markers)
+
+
+@pytest.mark.parametrize("leaves, by_height", [(0, True), (1, False), (500, True), (500, False)])
+def test_marker_array_cdr_reads_back_as_the_messages_it_stands_for(leaves, by_height):
+    """What leaves_to_markers writes, read by rclpy's own deserialiser and by rosbags', is the MarkerArray
+    built message by message: every field, cube and colour (float32 colours exactly)."""
+    from visualization_msgs.msg import MarkerArray
+
+    from depth_completion_ros.msgs.markers import leaves_to_markers
+
+    rng = np.random.default_rng(leaves)
+    res, depth = 0.065, 10
+    sizes = res * 2.0 ** rng.integers(0, 4, leaves)
+    centres = rng.uniform(-30, 30, (leaves, 3))
+    colour = (0.0, 1.0, 0.0, 0.3)
+    cdr = leaves_to_markers(centres, sizes, res, depth, "map_é", STAMP_NS, colour, by_height)
+    assert isinstance(cdr, bytes)
+    built = _markers_as_messages(centres, sizes, res, depth, "map_é", STAMP_NS, colour, by_height)
+    expected = deserialize_message(serialize_message(built), MarkerArray)  # its float32 fields rounded as sent
+    assert deserialize_message(cdr, MarkerArray) == expected
+    theirs = JAZZY.deserialize_cdr(cdr, "visualization_msgs/msg/MarkerArray")
+    assert [m.id for m in theirs.markers] == list(range(depth + 1)) and theirs.markers[0].header.frame_id == "map_é"
+    points = [np.array([[p.x, p.y, p.z] for p in m.points]).reshape(-1, 3) for m in theirs.markers]
+    np.testing.assert_array_equal(np.concatenate(points), np.concatenate(
+        [np.array([[p.x, p.y, p.z] for p in m.points]).reshape(-1, 3) for m in expected.markers]))
+    assert sum(len(m.colors) for m in theirs.markers) == (leaves if by_height else 0)

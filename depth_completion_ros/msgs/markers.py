@@ -8,11 +8,10 @@ all in one colour.
 
 from __future__ import annotations
 
+import struct
+
 import numpy as np
 from matplotlib.colors import hsv_to_rgb
-
-from .stamp import make_header
-from .types import MessageTypes
 
 MARKER_NAMESPACE = "map"
 CUBE_LIST, ADD, DELETE = 6, 0, 2  # visualization_msgs/Marker constants
@@ -31,27 +30,74 @@ def leaf_depths(sizes: np.ndarray, resolution: float, tree_depth: int) -> np.nda
 
 
 def leaves_to_markers(centres: np.ndarray, sizes: np.ndarray, resolution: float, tree_depth: int, frame_id: str,
-                      stamp_ns: int, types: MessageTypes, colour=(0.0, 0.0, 1.0, 1.0), by_height: bool = True):
-    """A MarkerArray with one CUBE_LIST per depth 0..tree_depth of the given leaves."""
+                      stamp_ns: int, colour=(0.0, 0.0, 1.0, 1.0), by_height: bool = True) -> bytes:
+    """A MarkerArray with one CUBE_LIST per depth 0..tree_depth of the given leaves, serialised (CDR, what
+    a publisher sends and a bag stores). It is written with numpy: built as messages, every cube was a
+    Point object and every colour a ColorRGBA, 9 s for the 1.4 M occupied leaves of a 55 s map."""
     centres = np.asarray(centres, dtype=float).reshape(-1, 3)
     depths = leaf_depths(sizes, resolution, tree_depth)
     if np.any(depths < 0) or np.any(depths > tree_depth):
         raise ValueError(f"leaf sizes must be the voxel {resolution} m times 2^0..2^{tree_depth}")
-    rgb = height_colours(centres[:, 2]) if by_height else None
-    point_cls = type(types.new("geometry_msgs/msg/Point"))
-    colour_cls = type(types.new("std_msgs/msg/ColorRGBA"))
-    header = make_header(frame_id, stamp_ns, types)
-    markers = []
+    rgba = None
+    if by_height:
+        rgba = np.ones((len(centres), 4), np.float32)
+        rgba[:, :3] = height_colours(centres[:, 2])
+    order = np.argsort(depths, kind="stable")
+    bounds = np.searchsorted(depths[order], np.arange(tree_depth + 2))
+    sec, nanosec = divmod(int(stamp_ns), 1_000_000_000)
+    out = _Cdr()
+    out.scalars("<I", tree_depth + 1)
     for depth in range(tree_depth + 1):
-        at_depth = np.flatnonzero(depths == depth)
+        at_depth = order[bounds[depth]:bounds[depth + 1]]
         size = resolution * 2.0 ** (tree_depth - depth)
-        fields = dict(header=header, ns=MARKER_NAMESPACE, id=depth, type=CUBE_LIST, action=ADD if len(at_depth) else DELETE,
-                      pose=types.new("geometry_msgs/msg/Pose", orientation=types.new("geometry_msgs/msg/Quaternion", w=1.0)),
-                      scale=types.new("geometry_msgs/msg/Vector3", x=size, y=size, z=size),
-                      color=colour_cls(r=float(colour[0]), g=float(colour[1]), b=float(colour[2]), a=float(colour[3])))
-        if len(at_depth):
-            fields["points"] = [point_cls(x=x, y=y, z=z) for x, y, z in centres[at_depth].tolist()]
-            if rgb is not None:
-                fields["colors"] = [colour_cls(r=r, g=g, b=b, a=1.0) for r, g, b in rgb[at_depth].tolist()]
-        markers.append(types.new("visualization_msgs/msg/Marker", **fields))
-    return types.new("visualization_msgs/msg/MarkerArray", markers=markers)
+        out.scalars("<iI", sec, nanosec)
+        out.string(frame_id)
+        out.string(MARKER_NAMESPACE)
+        out.scalars("<iii", depth, CUBE_LIST, ADD if len(at_depth) else DELETE)
+        out.scalars("<7d", 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)  # pose: identity
+        out.scalars("<3d", size, size, size)  # scale
+        out.scalars("<4f", *colour)
+        out.scalars("<iI?", 0, 0, False)  # lifetime (forever), frame_locked
+        out.sequence(centres[at_depth].astype("<f8"), 8)  # points
+        out.sequence(rgba[at_depth] if rgba is not None else np.empty((0, 4), "<f4"), 4)  # colors
+        out.string("")  # texture_resource
+        out.scalars("<iI", 0, 0)  # texture: header stamp, frame_id, format, data
+        out.string("")
+        out.string("")
+        out.scalars("<II", 0, 0)  # texture data, uv_coordinates
+        out.string("")  # text
+        out.string("")  # mesh_resource
+        out.string("")  # mesh_file: filename, data
+        out.scalars("<I?", 0, False)  # mesh_use_embedded_materials
+    return out.bytes()
+
+
+class _Cdr:
+    """Little-endian CDR (XCDR1, what ROS 2 sends): each value aligned to its own size, counted from the
+    end of the 4-byte encapsulation header; a sequence is its uint32 length, then its elements."""
+
+    def __init__(self):
+        self.chunks, self.offset = [b"\x00\x01\x00\x00"], 0
+
+    def _put(self, data: bytes, align: int):
+        pad = -self.offset % align
+        self.chunks.append(bytes(pad) + data if pad else data)
+        self.offset += pad + len(data)
+
+    def scalars(self, fmt: str, *values):
+        """Values of one struct format ("<iI", ...): each field aligned to its size, as a struct packs them
+        when the first one is aligned (the formats here keep the larger fields first)."""
+        self._put(struct.pack(fmt, *values), struct.calcsize("<" + fmt.lstrip("<0123456789")[0]))
+
+    def string(self, text: str):
+        data = text.encode() + b"\x00"
+        self._put(struct.pack("<I", len(data)) + data, 4)
+
+    def sequence(self, rows: np.ndarray, align: int):
+        """A sequence of structs of one primitive type, one struct a row of `rows` (as it lies in memory)."""
+        self.scalars("<I", len(rows))
+        if len(rows):
+            self._put(np.ascontiguousarray(rows).tobytes(), align)
+
+    def bytes(self) -> bytes:
+        return b"".join(self.chunks)

@@ -486,8 +486,8 @@ class OccupancyMapper(Node):
             else:
                 keep = occupied if name == "occupied_cells_vis_array" else log_odds < 0
                 colour = (0.0, 0.0, 1.0, 1.0) if name == "occupied_cells_vis_array" else (0.0, 1.0, 0.0, 0.3)
-                msg = leaves_to_markers(centres[keep], sizes[keep], res, ROOT_SCALE, frame, stamp, self.types,
-                                        colour, self.p["colour_by_height"] and name == "occupied_cells_vis_array")
+                msg = leaves_to_markers(centres[keep], sizes[keep], res, ROOT_SCALE, frame, stamp, colour,
+                                        self.p["colour_by_height"] and name == "occupied_cells_vis_array")
             self.map_publishers[name].publish(msg)
             self.published[name] = version
             if name == "map_voxels":  # so a client can tell when the planner holds the newest map
