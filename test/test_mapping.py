@@ -708,6 +708,8 @@ def test_bench_map_command_writes_the_comparison(tmp_path, room_maps):
     assert consumers["map_voxels_mb"] == pytest.approx(20 * consumers["merged_leaves"] / 1e6)  # 5 float32 a leaf
     assert consumers["safe_cells"] > 0 and 0 < consumers["map_voxels_s"] and 0 < consumers["planner_rebuild_s"]
     assert consumers["box_queries_s"] > 0 and 0 < consumers["boxes_known_free"] < 1  # robot-sized boxes at leaves
+    assert consumers["occupied_leaves"] == int((room_maps[0].leaves(merge_free=True)[2] > 0).sum()) > 0
+    assert consumers["markers_s"] > 0
     for key in ("scan64_s", "scan64_octomap_s", "scan64_speedup", "scan16_s", "scan16_octomap_s", "scan16_speedup",
                 "depth_image_s", "memory_mb", "octomap_memory_mb", "free_volume_ratio", "scan16_to_scan64",
                 "scan64_carve_s", "scan64_update_s", "scan16_cells_updated", "scan16_cells_tested"):

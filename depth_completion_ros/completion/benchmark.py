@@ -143,21 +143,20 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
                   "peak_memory_mb": (_status_kb("VmHWM") - rss_before) / 1024.0,
                   "multiply_adds": multiply_adds(auto.net, height, width)}
         calls = {"auto": lambda: auto.complete(image, sparse)}
-        names = []
-        for candidate in candidates(int8=auto.int8_model is not None):
+        runtimes = candidates(int8=auto.int8_model is not None)
+        for candidate in runtimes:
             fixed = DepthCompleter(net, device="cpu", backend=candidate.backend, precision=candidate.precision,
                                    int8_model=twin)
             calls[candidate.name] = lambda fixed=fixed: fixed.complete(image, sparse)
             calls[f"{candidate.name} network"] = _network_call(fixed, image, sparse)
-            names.append(candidate.name)
         calls["float32 matmul"], matmul_multiply_adds = float32_matmul()
         times = interleaved_times(calls, warmup, repeats)
         rates = {name: 1.0 / float(np.median(seconds)) for name, seconds in times.items()}
         # The ceiling is what the CPU did at its best; each runtime is rated by its median round.
         result["float32_matmul_rate"] = matmul_multiply_adds / min(times["float32 matmul"])
         result["cpu_hz"] = rates["auto"]
-        result["backends"] = {name: rates[name] for name in names}
-        result["network_hz"] = {name: rates[f"{name} network"] for name in names}
+        result["backends"] = {c.name: rates[c.name] for c in runtimes}
+        result["network_hz"] = {c.name: rates[f"{c.name} network"] for c in runtimes}
     result["cpu_hz_torch_float32"] = result["backends"]["torch/float32"]
     result["cuda_hz"] = result["cuda_peak_memory_mb"] = None
     if torch.cuda.is_available():

@@ -30,14 +30,17 @@ def register(subparsers):
 def consumers(path: Path, robot_radius: float = 0.3) -> dict:
     """What a saved map costs its consumers, as the nodes do it: the mapper copies the map, refreshes
     every node's least and largest log-odds and walks its merged leaves into a map_voxels cloud (DDS
-    then sends its one buffer); the planner reads the cloud back and builds its collision checker.
-    And 10,000 robot-sized box queries ("known free?") around free leaves, on the tree. Wall seconds of each (the best of
-    three), and the leaf counts."""
+    then sends its one buffer); the planner reads the cloud back and builds its collision checker; a
+    viewer such as RViz gets the occupied leaves as occupied_cells_vis_array markers. And 10,000
+    robot-sized box queries ("known free?") around free leaves, on the tree. Wall seconds of each (the
+    best of three), and the leaf counts."""
     import numpy as np
 
+    from ..mapping.kernels import ROOT_SCALE
     from ..mapping.octree import OccupancyMap
     from ..msgs import RclpyTypes, cloud_to_leaves
     from ..msgs.map_voxels import records_to_cloud
+    from ..msgs.markers import leaves_to_markers
     from ..planning.safe_space import SafeSpace
 
     occ_map = OccupancyMap.load(path / "map.npz" if path.is_dir() else path)
@@ -57,6 +60,9 @@ def consumers(path: Path, robot_radius: float = 0.3) -> dict:
         cloud = timed("cloud_s", lambda: records_to_cloud(rows, "map", 0, types))
         received = timed("read_cloud_s", lambda: cloud_to_leaves(cloud))
         space = timed("checker_s", lambda: SafeSpace(*received, float(received[1].min()), robot_radius))
+        occupied = rows[:, 4] > 0
+        timed("markers_s", lambda: leaves_to_markers(rows[occupied, :3], rows[occupied, 3], occ_map.config.resolution,
+                                                     ROOT_SCALE, "map", 0))
     free = np.flatnonzero(rows[:, 4] < 0)  # a planner asks about boxes around free space
     picked = np.random.default_rng(0).choice(free, min(10_000, len(free)), replace=False)
     centres = rows[picked, :3].astype(np.float64)
@@ -66,7 +72,7 @@ def consumers(path: Path, robot_radius: float = 0.3) -> dict:
     best = {name: float(min(values)) for name, values in timings.items()}
     stored = occ_map.leaves()
     result = {"leaves": len(stored[1]), "finest_leaves": int(np.sum(stored[1] <= occ_map.config.resolution * 1.001)),
-              "merged_leaves": len(rows), "map_voxels_mb": len(cloud.data) / 1e6, "safe_cells": space.safe_cells,
+              "merged_leaves": len(rows), "occupied_leaves": int(np.sum(rows[:, 4] > 0)), "map_voxels_mb": len(cloud.data) / 1e6, "safe_cells": space.safe_cells,
               "memory_mb": occ_map.memory_bytes() / 1e6, **best,
               "boxes_known_free": float(np.mean(box_high < 0)),
               "map_voxels_s": best["copy_s"] + best["subtree_bounds_s"] + best["merged_leaves_s"] + best["cloud_s"],
@@ -76,7 +82,8 @@ def consumers(path: Path, robot_radius: float = 0.3) -> dict:
           f"(copy {best['copy_s']:.3f}, node bounds {best['subtree_bounds_s']:.3f}, leaves {best['merged_leaves_s']:.2f}, "
           f"cloud {best['cloud_s']:.2f}); planner rebuild {result['planner_rebuild_s']:.2f} s ({result['safe_cells']} safe "
           f"cells, robot radius {robot_radius} m); {len(lo)} box queries {best['box_queries_s'] * 1e3:.1f} ms "
-          f"({100 * result['boxes_known_free']:.0f} % known free)")
+          f"({100 * result['boxes_known_free']:.0f} % known free); occupied_cells_vis_array of its "
+          f"{result['occupied_leaves']} occupied leaves {best['markers_s']:.2f} s")
     return result
 
 
