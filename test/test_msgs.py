@@ -527,7 +527,8 @@ def _markers_as_messages(centres, sizes, resolution, tree_depth, frame_id, stamp
         size = resolution * 2.0 ** (tree_depth - depth)
         marker = Marker(header=make_header(frame_id, stamp_ns, RCLPY), ns="map", id=depth, type=Marker.CUBE_LIST,
                         action=Marker.ADD if len(at) else Marker.DELETE, pose=Pose(orientation=Quaternion(w=1.0)),
-                        scale=Vector3(x=size, y=size, z=size), color=ColorRGBA(r=colour[0], g=colour[1], b=colour[2], a=colour[3]))
+                        scale=Vector3(x=size, y=size, z=size),
+                        color=ColorRGBA(r=colour[0], g=colour[1], b=colour[2], a=colour[3]))
         marker.points = [Point(x=x, y=y, z=z) for x, y, z in centres[at].tolist()]
         if rgb is not None:
             marker.colors = [ColorRGBA(r=r, g=g, b=b, a=1.0) for r, g, b in rgb[at].tolist()]
