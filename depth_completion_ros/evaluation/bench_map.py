@@ -72,7 +72,7 @@ def consumers(path: Path, robot_radius: float = 0.3) -> dict:
     best = {name: float(min(values)) for name, values in timings.items()}
     stored = occ_map.leaves()
     result = {"leaves": len(stored[1]), "finest_leaves": int(np.sum(stored[1] <= occ_map.config.resolution * 1.001)),
-              "merged_leaves": len(rows), "occupied_leaves": int(np.sum(rows[:, 4] > 0)),
+              "merged_leaves": len(rows), "occupied_leaves": int(occupied.sum()),
               "map_voxels_mb": len(cloud.data) / 1e6, "safe_cells": space.safe_cells,
               "memory_mb": occ_map.memory_bytes() / 1e6, **best,
               "boxes_known_free": float(np.mean(box_high < 0)),
