@@ -484,6 +484,45 @@ def test_map_voxels_updates_carry_whole_changed_tiles_and_rebuild_the_map(types)
     assert sorted(assembler.leaves()[2].tolist()) == [-5.0] * 8 and assembler.stamp_ns == 30
 
 
+def test_map_voxels_updates_name_every_changed_tile_as_a_per_tile_comparison_does():
+    from depth_completion_ros.msgs.map_voxels import MapVoxelsDiff, tile_keys
+
+    rng = np.random.default_rng(7)
+    tile, voxel = 0.8, 0.1  # eight voxels a tile edge
+    cells = np.unique(rng.integers(-40, 40, (3000, 3)), axis=0)
+    rng.shuffle(cells)  # leaves in no particular order, as another producer might send them
+    centres, sizes = (cells + 0.5) * voxel, np.full(len(cells), voxel)
+    before = rng.choice(np.array([-2.0, -0.5, 1.5], np.float32), len(cells))
+    after = before.copy()
+    touched = rng.choice(len(cells), 40, replace=False)
+    after[touched] = np.where(after[touched] > 0, -1.0, 2.5).astype(np.float32)
+    kept = np.ones(len(cells), bool)
+    kept[rng.choice(len(cells), 25, replace=False)] = False  # leaves that became unknown
+
+    def key(c):  # the tile of a point, one at a time
+        return tuple(int(np.floor(x / tile)) for x in c)
+
+    np.testing.assert_array_equal(np.unique(tile_keys(centres, tile), return_inverse=True)[1],
+                                  np.unique([key(c) for c in centres], axis=0, return_inverse=True)[1].ravel())
+
+    def content(c, s, v):
+        tiles = {}
+        for centre, size, value in zip(c, s, v):
+            tiles.setdefault(key(centre), set()).add((*np.float32(centre), np.float32(size), np.float32(value)))
+        return tiles
+
+    old, new = content(centres, sizes, before), content(centres[kept], sizes[kept], after[kept])
+    changed = {k for k in new if new[k] != old.get(k)}
+    emptied = set(old) - set(new)
+    diff = MapVoxelsDiff(tile)
+    diff.changes(centres, sizes, before)
+    got_c, got_s, got_v = diff.changes(centres[kept], sizes[kept], after[kept])
+    unknown = got_v == 0
+    assert {key(c) for c in got_c[unknown]} == emptied and np.all(got_s[unknown] == tile)
+    assert content(got_c[~unknown], got_s[~unknown], got_v[~unknown]) == {k: new[k] for k in changed}
+    assert len(changed) > 0 and len(emptied) > 0
+
+
 def test_map_voxels_update_malformed_raises(types):
     from depth_completion_ros.msgs.map_voxels import MAP_UPDATE_DTYPE, cloud_to_update, leaves_to_cloud
 

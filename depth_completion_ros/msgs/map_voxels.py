@@ -16,6 +16,7 @@ subscriber's side: the latched full map, then every newer update.
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from .pointcloud import array_to_cloud, cloud_to_array
 from .types import MessageTypes
@@ -99,8 +100,21 @@ def split_to_tiles(centres: np.ndarray, sizes: np.ndarray, log_odds: np.ndarray,
 
 def tile_keys(centres: np.ndarray, tile: float) -> np.ndarray:
     """One int64 per point naming the tile that holds it."""
-    k = np.floor(np.asarray(centres) / tile).astype(np.int64) + (1 << (_KEY_BITS - 1))
-    return (k[:, 0] << (2 * _KEY_BITS)) | (k[:, 1] << _KEY_BITS) | k[:, 2]
+    return _tile_keys(np.ascontiguousarray(centres, np.float64).reshape(-1, 3), float(tile))
+
+
+@njit(cache=True, nogil=True)
+def _tile_keys(centres, tile):
+    """tile_keys in one pass: numpy's floor, shift and or over N x 3 temporaries took 46-172 ms for the
+    2.3 M leaves of a 55 s map, and the publisher pays it at every map_voxels_updates."""
+    half = np.int64(1) << (_KEY_BITS - 1)
+    keys = np.empty(centres.shape[0], np.int64)
+    for i in range(centres.shape[0]):
+        kx = np.int64(np.floor(centres[i, 0] / tile)) + half
+        ky = np.int64(np.floor(centres[i, 1] / tile)) + half
+        kz = np.int64(np.floor(centres[i, 2] / tile)) + half
+        keys[i] = (kx << (2 * _KEY_BITS)) | (ky << _KEY_BITS) | kz
+    return keys
 
 
 def _key_centres(keys: np.ndarray, tile: float) -> np.ndarray:
@@ -111,13 +125,23 @@ def _key_centres(keys: np.ndarray, tile: float) -> np.ndarray:
 
 def _leaf_hashes(centres, sizes, log_odds) -> np.ndarray:
     """A 64-bit hash per leaf of its float32 centre, size and value (what the cloud carries)."""
-    words = np.column_stack([np.asarray(centres, np.float32), np.asarray(sizes, np.float32),
-                             np.asarray(log_odds, np.float32)]).view(np.uint32).astype(np.uint64)
-    h = np.full(len(words), 0xCBF29CE484222325, np.uint64)
-    for column in words.T:
-        h = (h ^ column) * np.uint64(0x100000001B3)
-        h ^= h >> np.uint64(29)
-    return h
+    words = np.empty((len(sizes), 5), np.float32)
+    words[:, :3], words[:, 3], words[:, 4] = centres, sizes, log_odds
+    return _hash_rows(words.view(np.uint32))
+
+
+@njit(cache=True, nogil=True)
+def _hash_rows(words):
+    """FNV-1a over each row's words with a final xor-shift per word, in one pass (numpy's five
+    vectorised passes took 146-303 ms on a 55 s map)."""
+    hashes = np.empty(words.shape[0], np.uint64)
+    for i in range(words.shape[0]):
+        h = np.uint64(0xCBF29CE484222325)
+        for j in range(words.shape[1]):
+            h = (h ^ np.uint64(words[i, j])) * np.uint64(0x100000001B3)
+            h ^= h >> np.uint64(29)
+        hashes[i] = h
+    return hashes
 
 
 class MapVoxelsDiff:
@@ -140,7 +164,7 @@ class MapVoxelsDiff:
         keys = keys[order]
         starts = np.flatnonzero(np.r_[True, keys[1:] != keys[:-1]]) if len(keys) else np.empty(0, np.int64)
         tiles = keys[starts]
-        digests = np.add.reduceat(_leaf_hashes(c[order], s[order], v[order]), starts) if len(keys) else self.digests[:0]
+        digests = np.add.reduceat(_leaf_hashes(c, s, v)[order], starts) if len(keys) else self.digests[:0]
         at = np.clip(np.searchsorted(self.keys, tiles), 0, max(len(self.keys) - 1, 0))
         same = np.zeros(len(tiles), bool) if everything or not len(self.keys) else (
             (self.keys[at] == tiles) & (self.digests[at] == digests))
