@@ -222,12 +222,13 @@ def test_dcr_experiments_writes_every_table_from_dcr_commands_and_reuses_them(si
     assert main(["dataset", "--out", str(tmp_path / "campus_test"), "--rig", "ncd", "--seeds", "100", "--samples", "2"]) == 0
     args = ["experiments", "--out", str(tmp_path / "reports"), "--work", str(tmp_path / "work"), "--bag", str(bag.root),
             "--campus-test", str(tmp_path / "campus_test"), "--kitti", str(tmp_path / "no_kitti"),
-            "--kitti-test", str(tmp_path / "no_kitti_test"), "--kitti-bag", str(tmp_path / "no_kitti_bag"), "--rhos", "2,1000", "--plan-runs", "2", "--skip-runtime"]
+            "--kitti-test", str(tmp_path / "no_kitti_test"), "--kitti-bag", str(tmp_path / "no_kitti_bag"),
+            "--kitti-val-bag", str(tmp_path / "no_kitti_val_bag"), "--rhos", "2,1000", "--plan-runs", "2", "--skip-runtime"]
     assert main(args) == 0
     results = json.loads((tmp_path / "reports" / "experiments.json").read_text())
     assert set(results["table_1"]["campus"]) >= {"linear", "ipbasic", "default", "default_raw_sigma"}
     assert results["table_1"]["campus"]["default"]["n_frames"] == 2 and "skipped" in results["table_1"]["kitti_real"]
-    assert "skipped" in results["kitti_maps"]
+    assert "skipped" in results["kitti_maps"] and "skipped" in results["kitti_validation_maps"]
     maps = results["table_2"]
     assert set(maps) == {"sparse16", "sparse64", "completed_only_mono", "completed_only_3cam", "raw16", "raw64", "completed_3cam"}
     assert maps["completed_only_3cam"]["camera_frames"] == 3 * maps["completed_only_mono"]["camera_frames"] > 0

@@ -104,6 +104,10 @@ def test_band_index_and_band_stats_against_counts_by_hand():
     # The gate: sigma <= 2 sigma(d): 0.1 <= 2 * 0.06; 1.0 > 2 * 0.26; 0.5 <= 2 * 0.2 is false; 0.2 <= 0.4.
     assert 2 * linear_sigma(np.array([1.0]))[0] == pytest.approx(0.12)
     assert [r[b]["pass_rho"] for b in r] == [100.0, 0.0, 0.0, 100.0]
+    # Errors within the gate's own bound 2 sigma(d) (sigma(d) is sigma_max, 0.2 m, from 3.33 m on):
+    # 0.05 <= 0.12 and 0.25 <= 0.4; 0.5 > 0.4; 1.2 > 0.4; 0.1 <= 0.4.
+    assert 2 * linear_sigma(np.array([4.99, 30.0])) == pytest.approx([0.4, 0.4])
+    assert [r[b]["within_gate"] for b in r] == [100.0, 0.0, 0.0, 100.0]
     assert r["0-5 m"]["share_pct"] == pytest.approx(40.0)
 
 

@@ -166,9 +166,10 @@ def fit_calibration(depth: np.ndarray, sigma: np.ndarray, error: np.ndarray, fit
 
 class BandStats:
     """Per band of predicted depth: the share of pixels, the share within 1, 2 and 3 sigma (where the
-    error is known) and the share that passes the map's rho gate, sigma <= rho sigma(d) with the linear
-    model `sigma_model` (the map's defaults unless given). Depths beyond `max_range` are not integrated
-    and not counted."""
+    error is known), the share that passes the map's rho gate, sigma <= rho sigma(d) with the linear
+    model `sigma_model` (the map's defaults unless given), and the share whose error is within rho
+    sigma(d): what a sigma that knew every error could let through the gate. Depths beyond
+    `max_range` are not integrated and not counted."""
 
     def __init__(self, rho: float = 2.0, max_range: float = 50.0, edges=BAND_EDGES_M, sigma_model=linear_sigma):
         self.rho, self.max_range, self.edges, self.sigma_model = float(rho), float(max_range), edges, sigma_model
@@ -177,6 +178,7 @@ class BandStats:
         self.scored = np.zeros(n, np.int64)
         self.within = np.zeros((3, n), np.int64)
         self.passing = np.zeros(n, np.int64)
+        self.fitting = np.zeros(n, np.int64)
 
     def add(self, depth: np.ndarray, sigma: np.ndarray, error: np.ndarray | None = None) -> None:
         depth, sigma = (np.asarray(a, dtype=np.float64).ravel() for a in (depth, sigma))
@@ -186,13 +188,14 @@ class BandStats:
         bands = band_index(depth, self.edges)
         n = len(self.edges) - 1
         self.pixels += np.bincount(bands, minlength=n)
+        bound = self.rho * self.sigma_model(depth)
         if error is not None:
             error = np.abs(np.asarray(error, dtype=np.float64).ravel()[inside])
             self.scored += np.bincount(bands, minlength=n)
             for k in range(3):
                 self.within[k] += np.bincount(bands, weights=error <= (k + 1) * sigma, minlength=n).astype(np.int64)
-        gate = sigma <= self.rho * self.sigma_model(depth)
-        self.passing += np.bincount(bands, weights=gate, minlength=n).astype(np.int64)
+            self.fitting += np.bincount(bands, weights=error <= bound, minlength=n).astype(np.int64)
+        self.passing += np.bincount(bands, weights=sigma <= bound, minlength=n).astype(np.int64)
 
     def result(self) -> dict:
         total = max(int(self.pixels.sum()), 1)
@@ -203,5 +206,6 @@ class BandStats:
             within = (lambda count: None if m == 0 else float(100.0 * count / m))
             rows[label] = {"pixels": n, "share_pct": float(100.0 * n / total),
                            "within_1sigma": within(self.within[0, b]), "within_2sigma": within(self.within[1, b]),
-                           "within_3sigma": within(self.within[2, b]), "pass_rho": share(self.passing[b])}
+                           "within_3sigma": within(self.within[2, b]), "pass_rho": share(self.passing[b]),
+                           "within_gate": within(self.fitting[b])}
         return rows

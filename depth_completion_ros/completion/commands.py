@@ -168,11 +168,15 @@ def _frames(args):
 
 
 def print_band_table(title: str, bands: dict) -> None:
-    print(f"{title}\n{'band':>9} {'pixels %':>9} {'<1sig %':>8} {'<2sig %':>8} {'<3sig %':>8} {'pass rho %':>10}")
+    """Per band: pixels, errors within 1-3 sigma, the gate's pass share, and the errors within the
+    gate's own bound rho sigma(d) (the most a sigma could pass with no error beyond it)."""
+    print(f"{title}\n{'band':>9} {'pixels %':>9} {'<1sig %':>8} {'<2sig %':>8} {'<3sig %':>8} {'pass rho %':>10} "
+          f"{'|e|<rho sig(d) %':>16}")
     for label, r in bands.items():
-        cells = [r[k] for k in ("within_1sigma", "within_2sigma", "within_3sigma", "pass_rho")]
+        cells = [r.get(k) for k in ("within_1sigma", "within_2sigma", "within_3sigma", "pass_rho", "within_gate")]
         print(f"{label:>9} {r['share_pct']:9.1f} " + " ".join("       -" if v is None else f"{v:8.1f}" for v in cells[:3])
-              + ("          -" if cells[3] is None else f" {cells[3]:10.1f}"))
+              + ("          -" if cells[3] is None else f" {cells[3]:10.1f}")
+              + ("                -" if cells[4] is None else f" {cells[4]:16.1f}"))
 
 
 def run_eval_depth(args) -> int:

@@ -31,6 +31,7 @@ RHOS = (1.0, 1.5, 2.0, 3.0, 4.0, 1000.0)  # 1000: no rejection (rho must stay fi
 HELD_OUT_BAG = ["--rig", "maths3cam", "--seed", "205", "--duration", "55", "--camera-rate", "5"]
 CAMPUS_TEST = ["--rig", "ncd", "--seeds", "100", "--samples", "48"]  # the Makefile's test split
 KITTI_TEST_FRAMES = "30-39"  # frames 0-19 trained the real uncertainty stage, 20-29 chose it
+KITTI_VALIDATION_FRAMES = "20-29"
 PAPER_MAPS = {  # Table II as the paper measures it: depth images in the cameras' view
     "sparse16": ["--input", "sparse16", "--cameras", "all"],
     "sparse64": ["--input", "sparse64", "--cameras", "all"],
@@ -78,6 +79,8 @@ def register(sub):
     p.add_argument("--kitti-test", type=Path, default=Path("data/kitti_real_test"), help="made from --kitti if missing")
     p.add_argument("--kitti-bag", type=Path, default=Path("bags/kitti_real_test"),
                    help="the KITTI test frames as a bag (imported from --kitti if missing)")
+    p.add_argument("--kitti-val-bag", type=Path, default=Path("bags/kitti_real_val"),
+                   help="the KITTI validation frames as a bag (imported from --kitti if missing)")
     p.add_argument("--rhos", default=",".join(f"{r:g}" for r in RHOS), help="rho values of the ablation (1000: none)")
     p.add_argument("--plan-runs", type=int, default=PLAN_RUNS, help="RRT* seeds per map")
     p.add_argument("--skip-runtime", action="store_true", help="leave out the runtime benchmarks")
@@ -130,7 +133,13 @@ def run(args) -> int:
         maps.setdefault(f"{ABLATED}_rho_{rho:g}", maps[ABLATED] if rho == 2.0 else held_out / "maps" / f"{ABLATED}_rho_{rho:g}")
     results["rho_ablation"] = {str(rho): map_step(steps, args.bag, gt, maps[f"{ABLATED}_rho_{rho:g}"],
                                                   [*MAPS[ABLATED], "--rho", rho]) for rho in rhos}
-    results["kitti_maps"] = kitti_maps(args, steps, work / "kitti_maps", rhos)
+    test_runs = {"raw16": ["--input", "raw16"], **KITTI_PAPER_RUNS, "completed": ["--input", "completed", "--model", "kitti"],
+                 **{f"completed_only_rho_{rho:g}": ["--input", "completed_only", "--model", "kitti", "--rho", rho] for rho in rhos}}
+    results["kitti_maps"] = kitti_maps(args, steps, work / "kitti_maps", test_runs, KITTI_TEST_FRAMES, args.kitti_bag)
+    results["kitti_validation_maps"] = kitti_maps(
+        args, steps, work / "kitti_validation_maps",
+        {**KITTI_PAPER_RUNS, "completed_only_rho_2": ["--input", "completed_only", "--model", "kitti", "--rho", 2.0]},
+        KITTI_VALIDATION_FRAMES, args.kitti_val_bag)
     results["planning"] = {key: plan_step(steps, gt, maps[key], held_out / "plan" / key, args.plan_runs) for key in MAPS}
     results["passage_query"] = passage_coverage(gt, float(HELD_OUT_BAG[HELD_OUT_BAG.index("--duration") + 1]))
     if not args.skip_runtime:
@@ -191,21 +200,34 @@ def map_step(steps: Steps, bag: Path, gt: Path, map_dir: Path, extra: list) -> d
             "completed_pixels_by_band": summary.get("completed_pixels_by_band")}
 
 
-def kitti_maps(args, steps: Steps, work: Path, rhos: list[float]) -> dict:
-    """The real test frames mapped in both protocols (the kitti model; completed_only at each rho), every
-    free-space class counted inside image_02's view against the 360-degree raw 64 map (no survey exists)."""
-    if not (args.kitti / "calib.yaml").is_file() and not (args.kitti_bag / "metadata.yaml").is_file():
+KITTI_PAPER_RUNS = {"sparse16": ["--input", "sparse16"], "sparse64": ["--input", "sparse64"]}
+
+
+def kitti_maps(args, steps: Steps, work: Path, runs: dict, frames: str, bag: Path) -> dict:
+    """The real `frames` mapped as `runs` says (the kitti model), every free-space class counted inside
+    image_02's view against the 360-degree raw 64 map of the same frames (no survey exists)."""
+    if not (args.kitti / "calib.yaml").is_file() and not (bag / "metadata.yaml").is_file():
         return {"skipped": f"no real KITTI sample at {args.kitti}"}
-    steps.dcr(["import-kitti", "--raw", args.kitti, "--frames", KITTI_TEST_FRAMES, "--out", args.kitti_bag],
-              args.kitti_bag / "metadata.yaml")
-    runs = {"raw16": ["--input", "raw16"], "raw64": ["--input", "raw64"], "sparse16": ["--input", "sparse16"],
-            "sparse64": ["--input", "sparse64"], "completed": ["--input", "completed", "--model", "kitti"]}
-    runs.update({f"completed_only_rho_{rho:g}": ["--input", "completed_only", "--model", "kitti", "--rho", rho] for rho in rhos})
-    for name, extra in runs.items():
-        steps.dcr(["map", "--bag", args.kitti_bag, *extra, "--out", work / name], work / name / "summary.json")
+    steps.dcr(["import-kitti", "--raw", args.kitti, "--frames", frames, "--out", bag], bag / "metadata.yaml")
+    for name, extra in {"raw64": ["--input", "raw64"], **runs}.items():
+        steps.dcr(["map", "--bag", bag, *extra, "--out", work / name], work / name / "summary.json")
     return {name: read(steps.dcr(["eval-map", "--map", work / name, "--reference", work / "raw64", "--in-view", "front",
                                   "--json", work / name / "evaluation.json"], work / name / "evaluation.json"))
-            for name in runs if name != "raw64"}
+            for name in runs}
+
+
+def _validation_contradictions(validation: dict) -> str:
+    """The contradicted shares of the validation frames' maps, in words: where the reference lidar itself,
+    projected into the camera, stands against sparse 16 (nothing is chosen on them here)."""
+    if "skipped" in validation:
+        return ""
+    names = {"sparse64": "sparse 64 (the reference lidar itself, in the cameras' view)", "sparse16": "sparse 16",
+             "completed_only_rho_2": "completed only (ρ 2)"}
+    shares = [f"{names[key]} {r['free_contradicted_pct']:.2f} % ({100 * (1 - r['free_contradicted_inside_m3'] / r['free_contradicted_m3']):.0f} % "
+              f"of it on the boundary; away from it {r['free_contradicted_inside_pct']:.2f} %)"
+              for key, r in validation.items() if r["free_contradicted_m3"] > 0]
+    return (f"On the validation frames {KITTI_VALIDATION_FRAMES}, mapped the same way, raw 64 calls occupied: "
+            + ", ".join(shares) + ".")
 
 
 def passage_coverage(gt: Path, bag_duration_s: float) -> dict:
@@ -437,10 +459,9 @@ def markdown(results: dict, figures: list[Path], args, took_s: float) -> str:
                      "No survey exists for real data: `dcr eval-map --reference` counts the free space the 64-beam map of the "
                      "same frames confirms, calls occupied (certainly wrong) and never saw. The kitti model. *Away from the "
                      "boundary*: the occupied voxels none of whose faces touch raw 64's free space. Most contradicted voxels "
-                     "lie on that boundary, where two maps of the same lidar already disagree by a voxel: on the validation "
-                     "frames 20-29, sparse 64 (the reference lidar itself, in the cameras' view) is contradicted on 1.64 % of "
-                     "its free space and sparse 16 on 1.04 %, 59-60 % of it on the boundary, so the share grows with the free "
-                     "space carved near surfaces, whichever sensor carves it.\n\n" + _table(
+                     "lie on that boundary, where two maps of the same lidar already disagree by a voxel, so the share grows "
+                     "with the free space carved near surfaces, whichever sensor carves it. "
+                     + _validation_contradictions(results["kitti_validation_maps"]) + "\n\n" + _table(
                          ["map", "free m³", "confirmed m³", "x sparse 16 confirmed", "raw 64 calls occupied",
                           "away from the boundary", "raw 64 never saw m³"],
                          [[labels.get(key) or f"completed only, ρ {_rho_cell(key.rsplit('_', 1)[1])}",
