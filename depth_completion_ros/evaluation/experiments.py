@@ -223,8 +223,9 @@ def _validation_contradictions(validation: dict) -> str:
         return ""
     names = {"sparse64": "sparse 64 (the reference lidar itself, in the cameras' view)", "sparse16": "sparse 16",
              "completed_only_rho_2": "completed only (ρ 2)"}
-    shares = [f"{names[key]} {r['free_contradicted_pct']:.2f} % ({100 * (1 - r['free_contradicted_inside_m3'] / r['free_contradicted_m3']):.0f} % "
-              f"of it on the boundary; away from it {r['free_contradicted_inside_pct']:.2f} %)"
+    shares = [f"{names[key]} {r['free_contradicted_pct']:.2f} % "
+              f"({100 * (1 - r['free_contradicted_inside_m3'] / r['free_contradicted_m3']):.0f} % of it on the boundary; "
+              f"away from it {r['free_contradicted_inside_pct']:.2f} %)"
               for key, r in validation.items() if r["free_contradicted_m3"] > 0]
     return (f"On the validation frames {KITTI_VALIDATION_FRAMES}, mapped the same way, raw 64 calls occupied: "
             + ", ".join(shares) + ".")
