@@ -85,8 +85,10 @@ def export_onnx(net, path: Path, height: int, width: int, dynamic: bool = False)
 
 # Layers int8 would move too far from float32 (chosen on training frames of the default model: with
 # them quantized, sigma moved 5-9 % median, against 2.2 % with them in float32): the stems that read
-# the raw image and sparse depth, the encoder's first four stages, the uncertainty decoder and both
-# heads. Patterns match the exported graph's node names, for every architecture.
+# the raw image and sparse depth, FastDepth*'s first four encoder stages (`/encoder.N/`), the
+# uncertainty decoder and both heads. The patterns match the exported graph's node names; S2D's and
+# U-S2D's ResNet stages (`/encoder/stages.N/`) match none of them, so their encoders are quantized
+# whole: on a briefly trained U-S2D that moved sigma 0.81 %, and the uncertainty decoder in int8 too 10.3 %.
 INT8_KEPT_FLOAT = (".*stem.*", "/encoder.[0-3]/.*", ".*unc_decoder.*", ".*head.*")
 INT8_DIGEST_KEY = "depth_completion_ros_model_digest"
 
