@@ -172,11 +172,10 @@ def print_band_table(title: str, bands: dict) -> None:
     gate's own bound rho sigma(d) (the most a sigma could pass with no error beyond it)."""
     print(f"{title}\n{'band':>9} {'pixels %':>9} {'<1sig %':>8} {'<2sig %':>8} {'<3sig %':>8} {'pass rho %':>10} "
           f"{'|e|<rho sig(d) %':>16}")
+    columns = (("within_1sigma", 8), ("within_2sigma", 8), ("within_3sigma", 8), ("pass_rho", 10), ("within_gate", 16))
     for label, r in bands.items():
-        cells = [r.get(k) for k in ("within_1sigma", "within_2sigma", "within_3sigma", "pass_rho", "within_gate")]
-        print(f"{label:>9} {r['share_pct']:9.1f} " + " ".join("       -" if v is None else f"{v:8.1f}" for v in cells[:3])
-              + ("          -" if cells[3] is None else f" {cells[3]:10.1f}")
-              + ("                -" if cells[4] is None else f" {cells[4]:16.1f}"))
+        print(f"{label:>9} {r['share_pct']:9.1f} "
+              + " ".join(f"{'-':>{width}}" if r[key] is None else f"{r[key]:{width}.1f}" for key, width in columns))
 
 
 def run_eval_depth(args) -> int:

@@ -32,6 +32,7 @@ HELD_OUT_BAG = ["--rig", "maths3cam", "--seed", "205", "--duration", "55", "--ca
 CAMPUS_TEST = ["--rig", "ncd", "--seeds", "100", "--samples", "48"]  # the Makefile's test split
 KITTI_TEST_FRAMES = "30-39"  # frames 0-19 trained the real uncertainty stage, 20-29 chose it
 KITTI_VALIDATION_FRAMES = "20-29"
+KITTI_PAPER_RUNS = {"sparse16": ["--input", "sparse16"], "sparse64": ["--input", "sparse64"]}
 PAPER_MAPS = {  # Table II as the paper measures it: depth images in the cameras' view
     "sparse16": ["--input", "sparse16", "--cameras", "all"],
     "sparse64": ["--input", "sparse64", "--cameras", "all"],
@@ -133,13 +134,13 @@ def run(args) -> int:
         maps.setdefault(f"{ABLATED}_rho_{rho:g}", maps[ABLATED] if rho == 2.0 else held_out / "maps" / f"{ABLATED}_rho_{rho:g}")
     results["rho_ablation"] = {str(rho): map_step(steps, args.bag, gt, maps[f"{ABLATED}_rho_{rho:g}"],
                                                   [*MAPS[ABLATED], "--rho", rho]) for rho in rhos}
-    test_runs = {"raw16": ["--input", "raw16"], **KITTI_PAPER_RUNS, "completed": ["--input", "completed", "--model", "kitti"],
-                 **{f"completed_only_rho_{rho:g}": ["--input", "completed_only", "--model", "kitti", "--rho", rho] for rho in rhos}}
+    test_runs = {"raw16": ["--input", "raw16"], **KITTI_PAPER_RUNS, "completed": ["--input", "completed", "--model", "kitti"]}
+    for rho in rhos:
+        test_runs.update(kitti_completed_only(rho))
     results["kitti_maps"] = kitti_maps(args, steps, work / "kitti_maps", test_runs, KITTI_TEST_FRAMES, args.kitti_bag)
-    results["kitti_validation_maps"] = kitti_maps(
-        args, steps, work / "kitti_validation_maps",
-        {**KITTI_PAPER_RUNS, "completed_only_rho_2": ["--input", "completed_only", "--model", "kitti", "--rho", 2.0]},
-        KITTI_VALIDATION_FRAMES, args.kitti_val_bag)
+    results["kitti_validation_maps"] = kitti_maps(args, steps, work / "kitti_validation_maps",
+                                                  {**KITTI_PAPER_RUNS, **kitti_completed_only(2.0)},
+                                                  KITTI_VALIDATION_FRAMES, args.kitti_val_bag)
     results["planning"] = {key: plan_step(steps, gt, maps[key], held_out / "plan" / key, args.plan_runs) for key in MAPS}
     results["passage_query"] = passage_coverage(gt, float(HELD_OUT_BAG[HELD_OUT_BAG.index("--duration") + 1]))
     if not args.skip_runtime:
@@ -200,7 +201,9 @@ def map_step(steps: Steps, bag: Path, gt: Path, map_dir: Path, extra: list) -> d
             "completed_pixels_by_band": summary.get("completed_pixels_by_band")}
 
 
-KITTI_PAPER_RUNS = {"sparse16": ["--input", "sparse16"], "sparse64": ["--input", "sparse64"]}
+def kitti_completed_only(rho: float) -> dict:
+    """The `dcr map` run of completed depth alone at `rho` on a KITTI bag, by the name its map goes under."""
+    return {f"completed_only_rho_{rho:g}": ["--input", "completed_only", "--model", "kitti", "--rho", rho]}
 
 
 def kitti_maps(args, steps: Steps, work: Path, runs: dict, frames: str, bag: Path) -> dict:
