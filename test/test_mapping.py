@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from depth_completion_ros.mapping import MapConfig, OccupancyMap, inverse_sensor_model
+from depth_completion_ros.mapping import MapConfig, OccupancyMap, inverse_sensor_model, pixel_model
 from depth_completion_ros.mapping.kernels import CELL_STEPS, ROOT_SCALE, decode_mean, encode_mean
 from depth_completion_ros.mapping.mesh import occupancy_mesh
 from depth_completion_ros.mapping.octree import _encode_roots as encode_roots
@@ -266,19 +266,65 @@ def test_one_ray_free_then_occupied_band_then_unknown():
 def test_a_cells_edge_range_is_interpolated_in_inverse_range_toward_the_nearest_return():
     """Hand-computed: halfway to a neighbour one pixel away, an eighth of the way to one four rows
     away (a 16-beam scan's next kept ring), across the seam of a lidar's columns only when they
-    wrap; a farther neighbour or none leaves the pixel's own range."""
-    from depth_completion_ros.mapping.sensor_model import nearest_edge_range
-
+    wrap; a farther neighbour or none leaves the pixel's own range. The edge range is the free end
+    plus 3 sigma."""
     nan = np.nan
-    row = np.array([10.0, 5.0, nan], np.float32)
-    np.testing.assert_allclose(nearest_edge_range(row, 1, 3, False)[:2], [1 / 0.15, 5.0], rtol=1e-6)
-    assert np.isnan(nearest_edge_range(row, 1, 3, False)[2])
-    column = np.array([20.0, nan, nan, nan, 10.0], np.float32)
-    np.testing.assert_allclose(nearest_edge_range(column, 5, 1, False)[[0, 4]], [1 / (0.05 + 0.05 / 8), 10.0],
-                               rtol=1e-6)
-    seam = np.array([10.0, nan, nan, 5.0], np.float32)
-    assert nearest_edge_range(seam, 1, 4, True)[0] == pytest.approx(1 / 0.15, rel=1e-6)
-    assert nearest_edge_range(seam, 1, 4, False)[0] == pytest.approx(1 / (0.1 + 0.1 / 6), rel=1e-6)
+    config = MapConfig()
+
+    def edge_range(image, height, width, wrap):
+        pm = pixel_model(np.asarray(image, np.float32).reshape(height, width), None, config, 0.0, 50.0, wrap)
+        return pm.free_end + 3 * pm.sigma
+
+    row = np.array([10.0, 5.0, nan])
+    np.testing.assert_allclose(edge_range(row, 1, 3, False)[:2], [1 / 0.15, 5.0], rtol=1e-6)
+    assert np.isnan(edge_range(row, 1, 3, False)[2])
+    column = np.array([20.0, nan, nan, nan, 10.0])
+    np.testing.assert_allclose(edge_range(column, 5, 1, False)[[0, 4]], [1 / (0.05 + 0.05 / 8), 10.0], rtol=1e-6)
+    seam = np.array([10.0, nan, nan, 5.0])
+    assert edge_range(seam, 1, 4, True)[0] == pytest.approx(1 / 0.15, rel=1e-6)
+    assert edge_range(seam, 1, 4, False)[0] == pytest.approx(1 / (0.1 + 0.1 / 6), rel=1e-6)
+
+
+def test_pixel_model_matches_its_rules_pixel_by_pixel():
+    """Against the rules in numpy on random images with every kind of bad pixel (NaN, inf, negative,
+    beyond range, a sigma that is NaN, inf, zero or beyond rho sigma(d)): which pixels cast a ray,
+    their sigma and thickness, and their free end from a per-pixel search of the four neighbours."""
+    rng = np.random.default_rng(7)
+    config = MapConfig(rejection_ratio=1.5)
+    height, width = 9, 13
+    for wrap, min_range in ((False, 0.0), (True, 0.6)):
+        depth = rng.uniform(0.1, 60.0, (height, width)).astype(np.float32)
+        depth.flat[rng.choice(depth.size, 40, replace=False)] = [np.nan, np.inf, -1.0, 0.0] * 10
+        sigma = rng.uniform(0.0, 0.5, depth.shape).astype(np.float32)
+        sigma.flat[rng.choice(sigma.size, 12, replace=False)] = [np.nan, np.inf, 0.0] * 4
+        for predicted in (None, sigma):
+            pm = pixel_model(depth, predicted, config, min_range, 50.0, wrap)
+            d = depth.reshape(-1).astype(np.float64)
+            linear = np.clip(config.k_sigma * d, config.sigma_min, config.sigma_max)
+            with np.errstate(invalid="ignore"):
+                valid = np.isfinite(d) & (d > 0) & (d >= min_range) & (d <= 50.0)
+                s = linear if predicted is None else predicted.reshape(-1).astype(np.float64)
+                valid &= np.isfinite(s) & (s > 0) & (s <= config.rejection_ratio * linear)
+            assert np.array_equal(np.isfinite(pm.measurement), valid)
+            np.testing.assert_allclose(pm.measurement[valid], d[valid], rtol=1e-7)
+            np.testing.assert_allclose(pm.sigma[valid], s[valid], rtol=1e-6)
+            np.testing.assert_allclose(pm.tau[valid], np.clip(config.k_tau * d[valid], config.tau_min, config.tau_max),
+                                       rtol=1e-6)
+            assert np.all(np.isnan(pm.sigma[~valid]) & np.isnan(pm.tau[~valid]) & np.isnan(pm.free_end[~valid]))
+            grid = np.where(valid, d, np.nan).reshape(height, width)
+            for r, c in zip(*np.nonzero(valid.reshape(height, width))):
+                nearest = 1 / grid[r, c]
+                for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+                    for g in range(1, 5):
+                        rr, cc = r + dr * g, c + dc * g
+                        cc = cc % width if wrap else cc
+                        if not (0 <= rr < height and 0 <= cc < width):
+                            break
+                        if np.isfinite(grid[rr, cc]):
+                            nearest = max(nearest, 1 / grid[r, c] + (1 / grid[rr, cc] - 1 / grid[r, c]) / (2 * g))
+                            break
+                i = r * width + c
+                assert pm.free_end[i] == pytest.approx(1 / nearest - 3 * s[i], rel=1e-5, abs=1e-5)
 
 
 def test_grazing_rings_free_nothing_below_the_floor_they_hit():

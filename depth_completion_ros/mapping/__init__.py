@@ -13,7 +13,6 @@ _EXPORTS = {
     "inverse_sensor_model": ".sensor_model",
     "linear_sigma": ".sensor_model",
     "pixel_model": ".sensor_model",
-    "surface_thickness": ".sensor_model",
 }
 __all__ = sorted(_EXPORTS)
 

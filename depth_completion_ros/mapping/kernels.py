@@ -146,8 +146,10 @@ def _azimuth_turns(x, y):
 
 
 @njit(cache=True, nogil=True)
-def build_pyramid(front, back, height, width):
-    """Anisotropic pooling pyramid of the per-pixel front (min) and back (max) bounds.
+def build_pyramid(measurement, tau, free_end, height, width):
+    """Anisotropic pooling pyramid of the per-pixel front (min) and back (max) bounds: a pixel's
+    front is its free end, everything nearer in its cell certainly free, and its back measurement +
+    tau, nothing farther updated (sensor_model.PixelModel); both -inf for a pixel without a ray.
 
     Level (kr, kc) pools tiles of 2^kr rows by 2^kc columns of the image padded to powers of two
     (padding is neutral: +inf front, -inf back).
@@ -168,8 +170,10 @@ def build_pyramid(front, back, height, width):
         for c in range(wp):
             i = r * wp + c
             if r < height and c < width:
-                fp[i] = front[r * width + c]
-                bp[i] = back[r * width + c]
+                j = r * width + c
+                ray = measurement[j] == measurement[j]
+                fp[i] = free_end[j] if ray else -np.inf
+                bp[i] = measurement[j] + tau[j] if ray else -np.inf
             else:
                 fp[i] = np.inf
                 bp[i] = -np.inf
@@ -550,6 +554,7 @@ def update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean
         step = (1 << s) * resolution
         if kind == PINHOLE:
             count = _pinhole_cells(cell_offsets[s], origin, sp, row_rays, scratch, cells, pixels, ranges)
+            count = _in_front_of_band_end(count, cells, pixels, ranges, rays)
         else:
             n_picked = _bands_in_view(bands, picked, s, origin, rot, step)
             if n_picked == 0:
@@ -560,6 +565,25 @@ def update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean
             updated += _update_cell(cell_mean, cell_weight, off + cells[k], ranges[k], rays, pixels[k], l_min, cap,
                                     inverse_counts)
     return updated
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _in_front_of_band_end(count, cells, pixels, ranges, rays):
+    """Keep of the listed cells those in front of their pixel's band end (measurement + tau; none where
+    the pixel casts no ray), the cells _update_cell can change, packed in order without a branch.
+    Of a completed view's cells only about a third are: its untrusted pixels cast no ray, and
+    most of a block straddling a surface lies behind it (its update took 19 % less CPU so, on a
+    held-out bag's views on the AMD EPYC). A lidar scan's listed cells mostly are, so scans skip
+    the pass. Returns how many."""
+    kept = 0
+    for k in range(count):
+        pix = pixels[k]
+        m = ranges[k]
+        cells[kept] = cells[k]
+        pixels[kept] = pix
+        ranges[kept] = m
+        kept += np.int64(m - rays[pix, 0] < rays[pix, 1])  # the test _update_cell makes first; False for NaN
+    return kept
 
 
 @njit(cache=True, nogil=True, inline="always")

@@ -212,7 +212,7 @@ class OccupancyMap:
             return
         self._bounds = None
         reach = float(np.max(pm.measurement[valid] + pm.tau[valid])) * ray_factor
-        fp, bp, offsets = kernels.build_pyramid(pm.front, pm.back, height, width)
+        fp, bp, offsets = kernels.build_pyramid(pm.measurement, pm.tau, pm.free_end, height, width)
         roots, corners = self._roots_around(T_world_sensor[:3, 3], reach)
         T_sw = invert(T_world_sensor)
         res, l_min, cap = self.config.resolution, self.config.l_min, self.config.weight_cap

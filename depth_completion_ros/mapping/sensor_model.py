@@ -3,7 +3,7 @@
 `inverse_sensor_model` is the scalar function the integration kernels call for every voxel;
 `pixel_model` turns one depth or range image (and an optional predicted sigma) into the per-pixel
 sigma and surface thickness, with invalid and rejected pixels marked NaN so no ray is cast there,
-and how far the pixel's whole angular cell is known free (`nearest_edge_range`).
+and how far the pixel's whole angular cell is known free (`_nearest_edge_inverse`).
 """
 
 from __future__ import annotations
@@ -48,19 +48,15 @@ def linear_sigma(d: np.ndarray, config: MapConfig) -> np.ndarray:
     return sigma_model.linear_sigma(d, config.k_sigma, config.sigma_min, config.sigma_max)
 
 
-def surface_thickness(d: np.ndarray, config: MapConfig) -> np.ndarray:
-    """tau(d) = clamp(k_tau * d, tau_min, tau_max): how far behind the surface stays occupied."""
-    return np.clip(config.k_tau * np.asarray(d, dtype=np.float32), config.tau_min, config.tau_max).astype(np.float32)
-
-
 # How far (pixels) along its row and its column a pixel looks for the returns that bound its cell's
 # surface: past the three dropped rings between two kept rings of a 16-beam scan stored as 64.
 EDGE_SEARCH_PIXELS = 4
 
 
-@njit(cache=True, nogil=True)
-def nearest_edge_range(measurement, height, width, wrap):
-    """The nearest range (or depth) the surface reaches at the four edges of each pixel's cell.
+@njit(cache=True, nogil=True, inline="always")
+def _nearest_edge_inverse(inverse, i, height, width, wrap):
+    """The nearest inverse range (or depth) the surface reaches at the four edges of pixel i's cell, from
+    every pixel's inverse range (NaN: no ray; each divided once, not at every read).
 
     A pixel's cell is wider than its ray: a 16-beam ring's cell is 0.53 deg tall, 0.28 m at 30 m.
     Freeing the whole cell up to the pixel's own range carves through what the cell's edge sees
@@ -72,30 +68,23 @@ def nearest_edge_range(measurement, height, width, wrap):
     pixel's own range bounds that edge.
     `wrap`: columns wrap around (a spinning lidar). NaN for a pixel without a ray.
     """
-    out = np.empty(height * width, np.float32)
-    for r in range(height):
-        for c in range(width):
-            i = r * width + c
-            m = measurement[i]
-            if not m == m:
-                out[i] = np.nan
-                continue
-            inverse = 1.0 / m
-            nearest = inverse
-            for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1)):
-                for g in range(1, EDGE_SEARCH_PIXELS + 1):
-                    rr = r + dr * g
-                    cc = c + dc * g
-                    if wrap:
-                        cc %= width
-                    if rr < 0 or rr >= height or cc < 0 or cc >= width:
-                        break
-                    n = measurement[rr * width + cc]
-                    if n == n:
-                        nearest = max(nearest, inverse + (1.0 / n - inverse) / (2.0 * g))
-                        break
-            out[i] = 1.0 / nearest
-    return out
+    own = inverse[i]
+    nearest = own
+    if own == own:
+        r, c = i // width, i % width
+        for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+            for g in range(1, EDGE_SEARCH_PIXELS + 1):
+                rr = r + dr * g
+                cc = c + dc * g
+                if wrap:
+                    cc %= width
+                if rr < 0 or rr >= height or cc < 0 or cc >= width:
+                    break
+                n = inverse[rr * width + cc]
+                if n == n:
+                    nearest = max(nearest, own + (n - own) / (2.0 * g))
+                    break
+    return nearest
 
 
 @dataclass
@@ -111,20 +100,6 @@ class PixelModel:
     tau: np.ndarray
     free_end: np.ndarray
 
-    @property
-    def front(self) -> np.ndarray:
-        """free_end: everything nearer in the pixel's cell is certainly free (-inf if no ray)."""
-        out = self.free_end.copy()
-        out[~np.isfinite(out)] = -np.inf
-        return out
-
-    @property
-    def back(self) -> np.ndarray:
-        """measurement + tau: nothing farther along the ray is updated (-inf if no ray)."""
-        out = self.measurement + self.tau
-        out[~np.isfinite(out)] = -np.inf
-        return out
-
 
 def pixel_model(measurement: np.ndarray, sigma: np.ndarray | None, config: MapConfig,
                 min_range: float, max_range: float, wrap: bool = False) -> PixelModel:
@@ -136,17 +111,38 @@ def pixel_model(measurement: np.ndarray, sigma: np.ndarray | None, config: MapCo
     sigma(d) or sigma_p is not positive and finite; otherwise sigma_p is used as is.
     """
     height, width = np.shape(measurement)
-    m = np.asarray(measurement, dtype=np.float32).reshape(-1)
-    with np.errstate(invalid="ignore"):
-        valid = np.isfinite(m) & (m > 0) & (m >= min_range) & (m <= max_range)
-        s_lin = linear_sigma(np.where(valid, m, 1.0), config)
-        if sigma is None:
-            s = s_lin
-        else:
-            s = np.asarray(sigma, dtype=np.float32).reshape(-1)
-            valid &= np.isfinite(s) & (s > 0) & (s <= config.rejection_ratio * s_lin)
-    m = np.where(valid, m, np.nan).astype(np.float32)
-    s = np.where(valid, s, np.nan).astype(np.float32)
-    tau = np.where(valid, surface_thickness(np.where(valid, m, 1.0), config), np.nan).astype(np.float32)
-    free_end = (nearest_edge_range(m, height, width, wrap) - 3.0 * s).astype(np.float32)
-    return PixelModel(m, s, tau, free_end)
+    m = np.ascontiguousarray(measurement, dtype=np.float32).reshape(-1)
+    s = np.ascontiguousarray(m if sigma is None else sigma, dtype=np.float32).reshape(-1)
+    thresholds = np.array([config.k_sigma, config.sigma_min, config.sigma_max, config.rejection_ratio, config.k_tau,
+                           config.tau_min, config.tau_max, min_range, max_range], np.float32)
+    return PixelModel(*_pixel_arrays(m, s, sigma is not None, thresholds, height, width, wrap))
+
+
+@njit(cache=True, nogil=True)
+def _pixel_arrays(m, s, predicted, thresholds, height, width, wrap):
+    """pixel_model's arrays in two passes over the pixels, float32 as numpy computed them (which took
+    13-14 ms for an 848x480 image on the AMD EPYC, in a dozen passes): the rays and their sigma and
+    thickness, then each one's free end. `s` is the predicted sigma where `predicted`. The surface
+    thickness is tau(d) = clamp(k_tau * d, tau_min, tau_max): how far behind the surface stays occupied."""
+    k_sigma, sigma_min, sigma_max, ratio, k_tau, tau_min, tau_max, min_range, max_range = thresholds
+    n = m.shape[0]
+    measurement = np.empty(n, np.float32)
+    sigma = np.empty(n, np.float32)
+    tau = np.empty(n, np.float32)
+    inverse = np.empty(n, np.float64)
+    for i in range(n):
+        d = m[i]
+        valid = d > 0 and d >= min_range and d <= max_range  # False for NaN; +inf is beyond max_range
+        linear = min(max(k_sigma * d, sigma_min), sigma_max)
+        own = s[i] if predicted else linear
+        if predicted:
+            valid = valid and own > 0 and own <= ratio * linear  # False for NaN; +inf is beyond the bound
+        measurement[i] = d if valid else np.nan
+        sigma[i] = own if valid else np.nan
+        tau[i] = min(max(k_tau * d, tau_min), tau_max) if valid else np.nan
+        inverse[i] = 1.0 / d if valid else np.nan
+    free_end = np.empty(n, np.float32)
+    for i in range(n):
+        edge = np.float32(1.0 / _nearest_edge_inverse(inverse, i, height, width, wrap))
+        free_end[i] = edge - np.float32(3.0) * sigma[i]
+    return measurement, sigma, tau, free_end
