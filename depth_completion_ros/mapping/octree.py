@@ -226,10 +226,11 @@ class OccupancyMap:
         t_update = time.perf_counter()
         cumulative_cells = np.cumsum((8 >> self._arrays[4][jobs].astype(np.int64)) ** 3)
         rays = kernels.pixel_rays(pm.measurement, pm.sigma, pm.tau, pm.free_end, l_min)
+        touched = np.zeros(len(jobs), np.uint8)
         updated = self._update_blocks(jobs, job_corner, cumulative_cells,
-                                      sensor + (rays, l_min, cap, row_rays))
+                                      sensor + (rays, l_min, cap, row_rays, touched))
         t_release = time.perf_counter()
-        kernels.release_blocks(jobs, job_node, *self._arrays, self._counts, first_block, first_cell, l_min)
+        kernels.release_blocks(jobs, job_node, touched, *self._arrays, self._counts, first_block, first_cell, l_min)
         kernels.prune(*self._arrays[:3], self._counts, parents, l_min)
         self.last_integration = IntegrationStats(t_update - t_carve, t_release - t_update,
                                                  time.perf_counter() - t_release, len(jobs),
