@@ -120,8 +120,8 @@ def pixel_model(measurement: np.ndarray, sigma: np.ndarray | None, config: MapCo
 
 @njit(cache=True, nogil=True)
 def _pixel_arrays(m, s, predicted, thresholds, height, width, wrap):
-    """pixel_model's arrays in two passes over the pixels, float32 as numpy computed them (which took
-    13-14 ms for an 848x480 image on the AMD EPYC, in a dozen passes): the rays and their sigma and
+    """pixel_model's arrays in two passes over the pixels, float32 as numpy computed them (in a dozen
+    passes, 9.2 ms against 4.1-4.4 for an 848x480 image on one thread of the AMD EPYC): the rays, their sigma and
     thickness, then each one's free end. `s` is the predicted sigma where `predicted`. The surface
     thickness is tau(d) = clamp(k_tau * d, tau_min, tau_max): how far behind the surface stays occupied."""
     k_sigma, sigma_min, sigma_max, ratio, k_tau, tau_min, tau_max, min_range, max_range = thresholds
