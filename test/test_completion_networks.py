@@ -10,7 +10,7 @@ from depth_completion_ros.completion.checkpoint import load_network, read_checkp
 from depth_completion_ros.completion.inference import (
     MODELS_DIR, DepthCompleter, fold_batchnorm, make_completer, resolve_checkpoint, resolve_precision,
 )
-from depth_completion_ros.completion.networks import ARCHS, UNCERTAINTY_MODULE, build_network
+from depth_completion_ros.completion.networks import ARCHS, UNCERTAINTY_MODULE, build_network, conv_bn
 
 
 pytestmark = pytest.mark.usefixtures("torch_one_thread")
@@ -35,6 +35,23 @@ def test_any_size_gives_full_size_depth_and_positive_sigma(arch, size):
     sigma = torch.exp(0.5 * log_var)
     assert torch.all(depth > 0) and torch.all(torch.isfinite(depth))
     assert torch.all(sigma > 0) and torch.all(torch.isfinite(sigma))
+
+
+@pytest.mark.parametrize("kernel", [3, 5])
+def test_upsampling_layer_is_zero_unpooling_then_a_convolution(kernel):
+    # The reference, written out: each input at the top-left of its 2 x 2 block, zeros elsewhere,
+    # then an ordinary k x k convolution with zero padding k // 2.
+    torch.manual_seed(3)
+    layer = conv_bn(6, 4, kernel, upsample=True, relu=False)[0]
+    x = torch.randn(2, 6, 5, 7)
+    unpooled = torch.zeros(2, 6, 10, 14)
+    unpooled[..., ::2, ::2] = x
+    kernel_weights = layer.weight.detach().flip(-2, -1).transpose(0, 1)  # cout x cin x k x k
+    reference = torch.nn.functional.conv2d(unpooled, kernel_weights, padding=kernel // 2)
+    with torch.no_grad():
+        out = layer(x)
+    assert out.shape == (2, 4, 10, 14)
+    torch.testing.assert_close(out, reference, rtol=1e-5, atol=1e-5)
 
 
 def test_depth_output_can_reach_sky():

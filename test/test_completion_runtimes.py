@@ -258,8 +258,9 @@ def test_bench_net_times_every_runtime_in_turn_a_call_of_each_per_round(monkeypa
 @pytest.mark.parametrize("arch", ARCHS)
 def test_bench_net_counts_a_frames_multiply_adds_as_its_convolutions_do(arch):
     """The ceiling's yardstick: torch's FLOP counter against each convolution's output size times
-    its kernel's reach (input channels per group x kernel area), summed with forward hooks, at a
-    size the stride pads (61 x 97 -> 64 x 128)."""
+    its kernel's reach (input channels per group x kernel area), and each transposed convolution's
+    input size times its kernel's spread (output channels per group x kernel area), summed with
+    forward hooks, at a size the stride pads (61 x 97 -> 64 x 128)."""
     from depth_completion_ros.completion.benchmark import multiply_adds
 
     net = build_network(arch).eval()
@@ -268,6 +269,9 @@ def test_bench_net_counts_a_frames_multiply_adds_as_its_convolutions_do(arch):
         if isinstance(module, torch.nn.Conv2d):
             reach = module.in_channels // module.groups * module.kernel_size[0] * module.kernel_size[1]
             module.register_forward_hook(lambda m, i, out, reach=reach: counted.append(out.numel() * reach))
+        elif isinstance(module, torch.nn.ConvTranspose2d):
+            spread = module.out_channels // module.groups * module.kernel_size[0] * module.kernel_size[1]
+            module.register_forward_hook(lambda m, i, out, spread=spread: counted.append(i[0].numel() * spread))
     with torch.inference_mode():
         net.logits(torch.zeros(1, 1, 64, 128), torch.zeros(1, 1, 64, 128))
     expected = sum(counted)

@@ -65,15 +65,16 @@ def resolve_precision(precision: str, device: torch.device) -> torch.dtype:
 
 
 def fold_batchnorm(model: nn.Module) -> nn.Module:
-    """Copy of an eval-mode model with every Conv -> BatchNorm pair folded into one convolution."""
+    """Copy of an eval-mode model with every Conv -> BatchNorm pair (transposed or not) folded into one
+    convolution."""
     model = copy.deepcopy(model).eval()
     for seq in model.modules():
         if not isinstance(seq, nn.Sequential):
             continue
         for i in range(len(seq) - 1):
             conv, bn = seq[i], seq[i + 1]
-            if isinstance(conv, nn.Conv2d) and isinstance(bn, nn.BatchNorm2d):
-                seq[i] = fuse_conv_bn_eval(conv, bn)
+            if isinstance(conv, (nn.Conv2d, nn.ConvTranspose2d)) and isinstance(bn, nn.BatchNorm2d):
+                seq[i] = fuse_conv_bn_eval(conv, bn, transpose=isinstance(conv, nn.ConvTranspose2d))
                 seq[i + 1] = nn.Identity()
     return model
 

@@ -31,20 +31,19 @@ LOG_VAR_RANGE = (-14.0, 12.0)
 def conv_bn(cin, cout, kernel, stride=1, groups=1, relu=True, upsample=False) -> nn.Sequential:
     """Convolution + BatchNorm (+ ReLU) as one Sequential, so inference can fold the BN away.
 
-    With `upsample`, the layer doubles the size the fast way Laina et al. describe: zero-unpooling
-    followed by a k x k convolution (k = 3 or 5) equals a 3 x 3 convolution at the low resolution
-    with four outputs per channel, interleaved by a pixel shuffle. On CPU this is several times faster
-    than the transposed convolution it replaces.
+    With `upsample`, the layer doubles the size as Laina et al. and Ma et al. do: zero-unpooling (each
+    input at the top-left of its 2 x 2 block) followed by a k x k convolution, which is a stride-2
+    transposed convolution. It touches only the taps that meet an input, 9 per four outputs at k = 3
+    and 25 at k = 5 (a low-resolution 3 x 3 convolution with four outputs per channel and a pixel
+    shuffle, which this replaced, took 36): U-S2D's decoders need a quarter of the multiply-adds.
     """
     pad = kernel // 2
     if upsample:
-        layers = [nn.Conv2d(cin, 4 * cout, 3, 1, 1, bias=False), nn.BatchNorm2d(4 * cout)]
+        layers = [nn.ConvTranspose2d(cin, cout, kernel, 2, pad, output_padding=1, bias=False), nn.BatchNorm2d(cout)]
     else:
         layers = [nn.Conv2d(cin, cout, kernel, stride, pad, groups=groups, bias=False), nn.BatchNorm2d(cout)]
     if relu:
         layers.append(nn.ReLU(inplace=True))
-    if upsample:
-        layers.append(nn.PixelShuffle(2))
     return nn.Sequential(*layers)
 
 
