@@ -117,7 +117,12 @@ class GraphListener:
         self.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diagnostics, 100)
         self.node.create_subscription(Header, "/integrated", self._on_integrated, RELAY_QOS)
         self.node.create_subscription(Clock, "/clock", self._on_clock, 100)
-        self.executor = rclpy.executors.MultiThreadedExecutor(num_threads=2, context=self.context)
+        # Not the nodes' EventsExecutor: in rclpy 7.1.6 it fails on a callback that takes the message info
+        # ("SystemError: null argument to internal routine"), which the latencies need. Nor a
+        # MultiThreadedExecutor: hearing the player's /clock (a tick per bag message, 90 a second) it
+        # took a whole core on an idle host and 0.20-0.22 of the AMD EPYC's two beside the graph it
+        # measures; this one takes about 0.1 on the idle host.
+        self.executor = rclpy.executors.SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         self.spinner = threading.Thread(target=self.executor.spin, daemon=True)
         self.spinner.start()
