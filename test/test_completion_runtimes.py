@@ -298,3 +298,49 @@ def test_inference_threads_set_torch_opencv_and_numba_alike():
         torch.set_num_threads(before[0])
         cv2.setNumThreads(before[1])
         numba.set_num_threads(before[2])
+
+
+@pytest.mark.parametrize("backend", ["torch", "onnxruntime", "openvino"])
+def test_a_completer_completes_from_two_threads_at_once_as_from_one(backend, tmp_path, monkeypatch):
+    """The completion node's workers share one completer: frames completed by two threads at once
+    come out exactly as one thread completes them (OpenVINO gives each thread its own request)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    monkeypatch.setenv("DCR_CACHE_DIR", str(tmp_path))
+    completer = DepthCompleter("default", device="cpu", precision="float32", backend=backend)
+    rng = np.random.default_rng(3)
+    frames = [(rng.integers(0, 255, (64, 96), dtype=np.uint8),
+               np.where(rng.random((64, 96)) < 0.05, rng.uniform(1, 20, (64, 96)), 0).astype(np.float32))
+              for _ in range(8)]
+    alone = [completer.complete(*frame) for frame in frames]
+    with ThreadPoolExecutor(2) as pool:
+        together = list(pool.map(lambda frame: completer.complete(*frame), frames * 3))
+    for (depth, sigma), (expected_depth, expected_sigma) in zip(together, alone * 3):
+        np.testing.assert_array_equal(depth, expected_depth)
+        np.testing.assert_array_equal(sigma, expected_sigma)
+
+
+def test_threads_that_complete_a_new_size_at_once_wait_for_one_choice(tmp_path, monkeypatch):
+    import threading
+    import time
+
+    from depth_completion_ros.completion import inference
+
+    monkeypatch.setenv("DCR_CACHE_DIR", str(tmp_path))
+    calls = []
+
+    def slow_choose(*args, **kwargs):
+        calls.append(threading.get_ident())
+        time.sleep(0.2)  # long enough for the other thread to come while the first one chooses
+        return runtimes.choose(*args, **kwargs)
+
+    monkeypatch.setattr(inference, "choose", slow_choose)
+    completer = DepthCompleter("default", device="cpu", precision="float32")
+    frame = (np.full((48, 64), 90, np.uint8), np.where(np.arange(48)[:, None] % 4 == 0, 5.0, 0).astype(np.float32)
+             * np.ones((1, 64), np.float32))
+    threads = [threading.Thread(target=completer.complete, args=frame) for _ in range(2)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert len(calls) == 1 and len(completer.chosen) == 1

@@ -251,7 +251,7 @@ def test_completion_node_completes_every_camera_and_counts_what_it_drops(ros, sp
 
     types = RclpyTypes()
     node = DepthCompletion(context=ros, parameter_overrides=[Parameter("camera_namespaces", value=["/a", "/b"]),
-                                                            Parameter("device", value="cpu")])
+                                                            Parameter("device", value="cpu"), Parameter("workers", value=2)])
     rng = np.random.default_rng(0)
     image = rng.integers(0, 255, (48, 64), dtype=np.uint8)
     sparse = np.where(rng.random((48, 64)) < 0.05, rng.uniform(2, 8, (48, 64)), 0).astype(np.float32)
@@ -837,6 +837,39 @@ def test_the_robot_plans_from_where_it_stands_on_the_map_of_its_first_scans(ros,
         core.integrate_scan(*scan_arrays(array_to_cloud(crafted_scan(), "os1_lidar", T0 + t * MS, types)), moving_pose(T0 + t * MS))
     result = plan(core.map, moving_pose(T0 + 500 * MS)[:3, 3], moving_pose(T0 + 100 * MS)[:3, 3], iterations=800, start_tolerance=0.0)
     assert result.outcome == "invalid_start"
+
+
+def test_completion_node_workers_complete_at_once_and_each_camera_in_order(ros, spin_until, torch_one_thread):
+    """Two workers, two cameras, three frames each kept (as in lockstep): every frame is completed
+    once, each on its own camera's topic in stamp order, though the workers finish in any order."""
+    from rclpy.parameter import Parameter
+    from sensor_msgs.msg import Image
+
+    from depth_completion_ros.msgs import RclpyTypes, array_to_image
+    from depth_completion_ros.nodes.common import RELAY_QOS
+    from depth_completion_ros.nodes.depth_completion import DepthCompletion
+
+    types = RclpyTypes()
+    node = DepthCompletion(context=ros, parameter_overrides=[
+        Parameter("camera_namespaces", value=["/a", "/b"]), Parameter("device", value="cpu"),
+        Parameter("workers", value=2), Parameter("pending_per_camera", value=3)])
+    assert len(node.workers) == 2
+    rng = np.random.default_rng(1)
+    image = rng.integers(0, 255, (48, 64), dtype=np.uint8)
+    sparse = np.where(rng.random((48, 64)) < 0.05, rng.uniform(2, 8, (48, 64)), 0).astype(np.float32)
+    with graph(ros, node) as (tester, executor):
+        pubs = {(ns, kind): tester.create_publisher(Image, f"{ns}/{kind}", RELAY_QOS)
+                for ns in ("/a", "/b") for kind in ("image_sync", "sparse_depth")}
+        depths = {ns: inbox(tester, Image, f"{ns}/depth") for ns in ("/a", "/b")}
+        spin_until(executor, lambda: all(p.get_subscription_count() for p in pubs.values()))
+        for k in range(3):
+            for ns in ("/a", "/b"):
+                pubs[(ns, "sparse_depth")].publish(array_to_image(sparse, "32FC1", "cam", T0 + k * MS, types))
+                pubs[(ns, "image_sync")].publish(array_to_image(image, "mono8", "cam", T0 + k * MS, types))
+        spin_until(executor, lambda: all(len(d) == 3 for d in depths.values()))
+        for ns in ("/a", "/b"):
+            assert [d.header.stamp.nanosec for d in depths[ns]] == [k * MS for k in range(3)]
+        assert node.diagnostics.counts["completed"] == 6 and node.diagnostics.counts["dropped"] == 0
 
 
 def test_completion_node_keeps_to_its_target_rate_per_camera(ros, spin_until, torch_one_thread):

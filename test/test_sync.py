@@ -146,34 +146,60 @@ def _poses(n=20):
     return stamps, poses
 
 
+def served_by_one(rr):
+    """What a single worker takes next from a NewestRoundRobin: it hands each item back when done."""
+    taken = rr.pop()
+    if taken is not None:
+        rr.done(taken[0])
+    return taken
+
+
 def test_round_robin_serves_every_camera_in_turn_with_its_newest_frame():
     rr = NewestRoundRobin(["a", "b", "c"])
-    assert rr.pop() is None
+    assert served_by_one(rr) is None
     # Camera a floods: only its newest frame waits, each replaced one is a drop.
     assert [rr.offer("a", k) for k in range(4)] == [False, True, True, True]
     rr.offer("c", 10)
-    assert rr.pop() == ("a", 3) and len(rr) == 1
+    assert served_by_one(rr) == ("a", 3) and len(rr) == 1
     # a comes again at once, but c, after it in turn, goes first; then b, which never came, is skipped.
     rr.offer("a", 4)
     rr.offer("b", 20)
-    assert [rr.pop() for _ in range(4)] == [("b", 20), ("c", 10), ("a", 4), None]
+    assert [served_by_one(rr) for _ in range(4)] == [("b", 20), ("c", 10), ("a", 4), None]
     # However fast one camera offers, another waits at most one frame of each other camera.
     served = []
     rr.offer("c", 11)
     for k in range(5):
         rr.offer("a", 100 + k)
         rr.offer("b", 200 + k)
-        served.append(rr.pop()[0])
+        served.append(served_by_one(rr)[0])
     assert served[:3] == ["b", "c", "a"] and "c" not in served[3:]
     # Lockstep keeps as many as it lets be in flight, each camera's oldest first: none is lost.
     rr = NewestRoundRobin(["a", "b"], depth=2)
     assert [rr.offer(s, k) for s, k in (("a", 1), ("b", 1), ("a", 2), ("b", 2))] == [False] * 4
-    assert [rr.pop() for _ in range(5)] == [("a", 1), ("b", 1), ("a", 2), ("b", 2), None]
-    assert [rr.offer("a", k) for k in (3, 4, 5)] == [False, False, True] and rr.pop() == ("a", 4)
+    assert [served_by_one(rr) for _ in range(5)] == [("a", 1), ("b", 1), ("a", 2), ("b", 2), None]
+    assert [rr.offer("a", k) for k in (3, 4, 5)] == [False, False, True] and served_by_one(rr) == ("a", 4)
     with pytest.raises(ValueError, match="unknown source"):
         rr.offer("d", 0)
     with pytest.raises(ValueError, match="distinct"):
         NewestRoundRobin(["a", "a"])
+
+
+def test_round_robin_never_hands_out_two_items_of_one_camera_at_once():
+    """Two workers: while one completes camera a's frame, a's next waits and the other worker takes
+    b's; once a's is done, a's next is handed out, so a's results leave in a's order."""
+    rr = NewestRoundRobin(["a", "b"], depth=2)
+    for k in (1, 2):
+        rr.offer("a", k)
+    assert rr.pop() == ("a", 1)
+    assert rr.pop() is None  # a's second frame waits for its first
+    rr.offer("b", 10)
+    assert rr.pop() == ("b", 10)
+    rr.done("a")
+    assert rr.pop() == ("a", 2) and rr.pop() is None and len(rr) == 0
+    rr.done("b")
+    rr.done("a")
+    rr.offer("b", 11)
+    assert served_by_one(rr) == ("b", 11)
 
 
 def test_every_nth_scan_counts_from_the_first_and_afresh_when_stamps_go_back():

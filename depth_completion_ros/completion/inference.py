@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import copy
 import os
+import threading
 from pathlib import Path
 
 import cv2
@@ -146,20 +147,24 @@ class DepthCompleter:
                              "`dcr quantize`")
         self.backend, self.precision = backend, precision
         self.runtimes: dict[tuple[int, int], tuple] = {}  # padded size -> (Candidate, runner)
+        self.choosing = threading.Lock()
 
     def runtime(self, image: torch.Tensor, sparse: torch.Tensor):
-        """The logits runner for this frame's size, chosen (and logged) the first time the size comes."""
+        """The logits runner for this frame's size, chosen (and logged) the first time the size comes.
+        Threads that complete at once wait for one choice: each timing the candidates beside the
+        others would measure them slow and choose twice."""
         size = tuple(image.shape[-2:])
-        if size not in self.runtimes:
-            if self.device.type != "cpu" or self.backend == "torch" and self.precision != "auto":
-                self.runtimes[size] = (Candidate("torch", str(self.dtype).removeprefix("torch.")),
-                                       TorchLogits(self.net, self.device, self.dtype))
-            else:
-                pool = candidates(self.backend, self.precision, int8=self.int8_model is not None)
-                candidate, runner, _ = choose(RuntimeFactory(self.net, int8_model=self.int8_model), pool,
-                                              self.net.prepare, self.net.finish, (image[:1], sparse[:1]))
-                self.runtimes[size] = (candidate, runner)
-        return self.runtimes[size]
+        with self.choosing:
+            if size not in self.runtimes:
+                if self.device.type != "cpu" or self.backend == "torch" and self.precision != "auto":
+                    self.runtimes[size] = (Candidate("torch", str(self.dtype).removeprefix("torch.")),
+                                           TorchLogits(self.net, self.device, self.dtype))
+                else:
+                    pool = candidates(self.backend, self.precision, int8=self.int8_model is not None)
+                    candidate, runner, _ = choose(RuntimeFactory(self.net, int8_model=self.int8_model), pool,
+                                                  self.net.prepare, self.net.finish, (image[:1], sparse[:1]))
+                    self.runtimes[size] = (candidate, runner)
+            return self.runtimes[size]
 
     def complete(self, image: np.ndarray, sparse: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Dense depth and sigma (float32 H x W, metres) from a grey uint8 image and sparse depth."""

@@ -18,6 +18,7 @@ import logging
 import math
 import os
 import platform
+import threading
 import time
 import warnings
 from dataclasses import dataclass
@@ -174,7 +175,9 @@ class OnnxRuntimeLogits:
 
 class OpenVinoLogits:
     """OpenVINO on the exported ONNX model (float32, bfloat16), or on the int8 model of quantize_int8
-    (reshaped to the frame's size; its float layers in float32)."""
+    (reshaped to the frame's size; its float layers in float32). Each calling thread infers on its own
+    request: the compiled model's own call shares one request and blocks every other caller while it
+    runs, so the completion node's workers would take turns."""
 
     def __init__(self, model_path: Path, precision: str, threads: int, size: tuple[int, int] | None = None):
         import openvino
@@ -187,9 +190,13 @@ class OpenVinoLogits:
         if size is not None:
             model.reshape({name: [1, 1, *size] for name in ("image", "depth")})
         self.compiled = core.compile_model(model, "CPU", config)
+        self.requests = threading.local()
 
     def __call__(self, image: torch.Tensor, depth: torch.Tensor):
-        outputs = [self.compiled([i[None].numpy(), d[None].numpy()]) for i, d in zip(image, depth)]
+        if not hasattr(self.requests, "request"):
+            self.requests.request = self.compiled.create_infer_request()
+        request = self.requests.request
+        outputs = [request.infer([i[None].numpy(), d[None].numpy()]) for i, d in zip(image, depth)]
         return tuple(torch.from_numpy(np.concatenate([np.asarray(o[k]) for o in outputs])) for k in range(2))
 
 

@@ -113,13 +113,16 @@ class NewestRoundRobin:
     Each source keeps its newest `depth` items (1: only the newest; lockstep replay, which bounds the
     frames in flight, keeps that many so none is lost) and hands them out oldest first. `offer`
     returns whether it pushed out an older item (a drop); `pop` returns (source, item) of the next
-    source in `sources` order, after the one served last, that holds an item, or None."""
+    source in `sources` order, after the one served last, that holds an item and has none out, or
+    None; `done(source)` hands that source's item back in. So several workers never hold two items
+    of one source at once, and each source's results leave in its own order."""
 
     def __init__(self, sources, depth: int = 1):
         self.sources = list(sources)
         if len(set(self.sources)) != len(self.sources) or not self.sources or depth < 1:
             raise ValueError(f"sources must be distinct and at least one, and depth >= 1, got {self.sources}, {depth}")
         self.pending = {source: deque(maxlen=depth) for source in self.sources}
+        self.out: set = set()  # the sources whose item a worker holds
         self.next_index = 0
 
     def offer(self, source, item) -> bool:
@@ -133,11 +136,15 @@ class NewestRoundRobin:
     def pop(self):
         for k in range(len(self.sources)):
             index = (self.next_index + k) % len(self.sources)
-            kept = self.pending[self.sources[index]]
-            if kept:
+            source = self.sources[index]
+            if self.pending[source] and source not in self.out:
                 self.next_index = index + 1
-                return self.sources[index], kept.popleft()
+                self.out.add(source)
+                return source, self.pending[source].popleft()
         return None
+
+    def done(self, source):
+        self.out.discard(source)
 
     def __len__(self) -> int:
         return sum(len(kept) for kept in self.pending.values())

@@ -174,7 +174,8 @@ def camera_extrinsics(namespaces: list[str], flat, calibration_file: str) -> dic
 
 class Diagnostics:
     """Counters (in, out, dropped, malformed, ...) and latency of a node, published on /diagnostics
-    once a second; each kind of bad input is logged once, then only counted."""
+    once a second; each kind of bad input is logged once, then only counted. Safe to call from the
+    node's worker threads beside its executor."""
 
     def __init__(self, node, period_s: float = 1.0):
         self.node = node
@@ -182,34 +183,41 @@ class Diagnostics:
         self.latencies: list[float] = []
         self.busy_s = 0.0  # total processing time since start, for throughput accounting
         self._warned: set[str] = set()
+        self._lock = threading.Lock()
         self._publisher = node.create_publisher(DiagnosticArray, "/diagnostics", 10)
         node.create_timer(period_s, self.publish)
 
     def count(self, key: str, n: int = 1):
-        self.counts[key] += n
+        with self._lock:
+            self.counts[key] += n
 
     def gauge(self, key: str, value: int):
         """A value reported as it stands (a stamp, a version), not summed."""
-        self.counts[key] = value
+        with self._lock:
+            self.counts[key] = value
 
     def latency(self, seconds: float):
-        self.latencies.append(seconds)
-        self.busy_s += seconds
+        with self._lock:
+            self.latencies.append(seconds)
+            self.busy_s += seconds
 
     def malformed(self, kind: str, error: Exception | str):
         """Count a rejected input; log the first of its kind as a warning, the rest are counted."""
-        self.counts["malformed"] += 1
-        self.counts[f"malformed_{kind}"] += 1
-        if kind not in self._warned:
+        with self._lock:
+            self.counts["malformed"] += 1
+            self.counts[f"malformed_{kind}"] += 1
+            first = kind not in self._warned
             self._warned.add(kind)
+        if first:
             self.node.get_logger().warning(f"rejected {kind}: {error} (further ones are only counted in /diagnostics)")
 
     def publish(self):
-        values = dict(self.counts, busy_s=self.busy_s, cpu_s=time.process_time())  # cpu_s: the whole process
-        if self.latencies:
-            values["latency_mean_ms"] = 1e3 * sum(self.latencies) / len(self.latencies)
-            values["latency_max_ms"] = 1e3 * max(self.latencies)
-            self.latencies.clear()
+        with self._lock:
+            values = dict(self.counts, busy_s=self.busy_s, cpu_s=time.process_time())  # cpu_s: the whole process
+            if self.latencies:
+                values["latency_mean_ms"] = 1e3 * sum(self.latencies) / len(self.latencies)
+                values["latency_max_ms"] = 1e3 * max(self.latencies)
+                self.latencies.clear()
         status = DiagnosticStatus(level=DiagnosticStatus.OK, name=self.node.get_fully_qualified_name(),
                                   message="running", hardware_id="depth_completion_ros",
                                   values=[KeyValue(key=k, value=f"{v:.4g}" if isinstance(v, float) else str(v))

@@ -10,11 +10,13 @@ holds only its newest pair (`pending_per_camera` of them in lockstep), and the c
 one frame at a time, in turn (msgs.sync.NewestRoundRobin): when pairs come faster than the network
 completes them, the older ones are dropped and counted, no queue grows, no camera starves, and every
 view leaves one network step after it was taken up (a batch of all the cameras would hold each back
-for the others, for about 5 % more frames a second on a CPU).
+for the others, for about 5 % more frames a second on a CPU). `workers` threads complete at once,
+each its own camera's frame, so a camera's views leave in order.
 """
 
 from __future__ import annotations
 
+import os
 import threading
 import time
 
@@ -34,6 +36,9 @@ PARAMETERS = {
     "backend": ("auto", "network runtime: auto (the fastest measured here that matches torch) | torch | onnxruntime | openvino"),
     "threads": (0, "CPU threads for the network (0: half of this computer's cores, the rest left to the mapper, as dcr "
                    "map does; see completion.inference.use_inference_threads)"),
+    "workers": (0, "frames completed at once, each by a thread of its own on `threads` threads (0: as many as "
+                   "this computer's cores hold, at most one per camera; 2 on 2 cores): a worker that the mapper "
+                   "preempts holds up only its own frame, where the threads of one frame wait for each other"),
     "target_rate": (0.0, "Hz per camera to complete at most (sensor time; 0: as fast as the CPU allows): the frames "
                          "between are skipped and counted, leaving the CPU to the mapper"),
     "pending_per_camera": (1, "pairs each camera keeps waiting, completed oldest first (1: only the newest, in realtime; "
@@ -50,6 +55,8 @@ class DepthCompletion(Node):
         from ..completion.inference import make_completer, use_inference_threads  # torch loads here, not at import
 
         threads = use_inference_threads(self.p["threads"])
+        if self.p["workers"] < 0:
+            raise ValueError(f"workers must be >= 0, got {self.p['workers']}")
         self.completer = make_completer(self.p["model"], self.p["device"], self.p["precision"], self.p["backend"])
         self.types = RclpyTypes()
         self.diagnostics = Diagnostics(self)
@@ -68,9 +75,13 @@ class DepthCompletion(Node):
         for ns in self.namespaces:
             self.create_subscription(Image, f"{ns}/image_sync", lambda m, ns=ns: self.on_half(ns, 0, m), RELAY_QOS)
             self.create_subscription(Image, f"{ns}/sparse_depth", lambda m, ns=ns: self.on_half(ns, 1, m), RELAY_QOS)
-        self.worker = threading.Thread(target=self.complete_loop, name="depth_completion", daemon=True)
-        self.worker.start()
-        self.get_logger().info(f"completing {self.namespaces} with {self.p['model']!r} on {threads} threads")
+        workers = self.p["workers"] or max(1, min(len(self.namespaces), len(os.sched_getaffinity(0)) // threads))
+        self.workers = [threading.Thread(target=self.complete_loop, name=f"depth_completion_{k}", daemon=True)
+                        for k in range(workers)]
+        for worker in self.workers:
+            worker.start()
+        self.get_logger().info(f"completing {self.namespaces} with {self.p['model']!r}: {workers} at once, "
+                               f"on {threads} threads each")
 
     def on_half(self, ns: str, which: int, msg: Image):
         stamp = stamp_to_ns(msg.header.stamp)
@@ -121,28 +132,37 @@ class DepthCompletion(Node):
             taken = self.next_frame()
             if taken is None:
                 continue
-            ns, (stamp, image_msg, image, sparse) = taken
-            t0 = time.perf_counter()
             try:
-                depth, sigma = self.completer.complete(image, sparse)
-            except (ValueError, RuntimeError) as exc:  # the network refusing a frame must not stop the node
-                self.diagnostics.malformed("frame", exc)
-                continue
-            if not self.context.ok():
-                return
-            depth, sigma = completion_for_map(depth, sigma, sparse, self.p["fuse_untrusted"])
-            frame = image_msg.header.frame_id
-            depth_pub, sigma_pub = self.publishers_[ns]
-            depth_pub.publish(array_to_image(depth, "32FC1", frame, stamp, self.types))
-            sigma_pub.publish(array_to_image(sigma, "32FC1", frame, stamp, self.types))
-            self.diagnostics.count("completed")
-            self.diagnostics.latency(time.perf_counter() - t0)
+                self.complete_and_publish(*taken)
+            finally:
+                with self.condition:
+                    self.newest.done(taken[0])
+                    self.condition.notify_all()
+
+    def complete_and_publish(self, ns: str, pair: tuple):
+        stamp, image_msg, image, sparse = pair
+        t0 = time.perf_counter()
+        try:
+            depth, sigma = self.completer.complete(image, sparse)
+        except (ValueError, RuntimeError) as exc:  # the network refusing a frame must not stop the node
+            self.diagnostics.malformed("frame", exc)
+            return
+        if not self.context.ok():
+            return
+        depth, sigma = completion_for_map(depth, sigma, sparse, self.p["fuse_untrusted"])
+        frame = image_msg.header.frame_id
+        depth_pub, sigma_pub = self.publishers_[ns]
+        depth_pub.publish(array_to_image(depth, "32FC1", frame, stamp, self.types))
+        sigma_pub.publish(array_to_image(sigma, "32FC1", frame, stamp, self.types))
+        self.diagnostics.count("completed")
+        self.diagnostics.latency(time.perf_counter() - t0)
 
     def destroy_node(self):
         with self.condition:
             self.running = False
             self.condition.notify_all()
-        self.worker.join(timeout=10)
+        for worker in self.workers:
+            worker.join(timeout=10)
         return super().destroy_node()
 
 
