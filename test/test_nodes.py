@@ -239,31 +239,51 @@ def test_sync_node_projects_the_kept_beams_with_the_motion_between_scan_and_imag
         assert counts["pairs_without_motion_compensation"] == 1  # only the first, before any odometry
 
 
+def random_completion_frame(seed: int):
+    """A 64 x 48 grey image and sparse depth (5 % of the pixels, 2-8 m) for the completion node."""
+    rng = np.random.default_rng(seed)
+    image = rng.integers(0, 255, (48, 64), dtype=np.uint8)
+    sparse = np.where(rng.random((48, 64)) < 0.05, rng.uniform(2, 8, (48, 64)), 0).astype(np.float32)
+    return image, sparse
+
+
+def completion_input(tester, executor, spin_until, namespaces):
+    """publish(ns, stamp, image, sparse, encoding) of the completion node's input pairs, once it listens."""
+    from sensor_msgs.msg import Image
+
+    from depth_completion_ros.msgs import RclpyTypes, array_to_image
+    from depth_completion_ros.nodes.common import RELAY_QOS
+
+    types = RclpyTypes()
+    pubs = {(ns, kind): tester.create_publisher(Image, f"{ns}/{kind}", RELAY_QOS)
+            for ns in namespaces for kind in ("image_sync", "sparse_depth")}
+    spin_until(executor, lambda: all(p.get_subscription_count() for p in pubs.values()))
+
+    def publish(ns, stamp, image, sparse, encoding="mono8"):
+        pubs[(ns, "sparse_depth")].publish(array_to_image(sparse, "32FC1", "cam", stamp, types))
+        pubs[(ns, "image_sync")].publish(array_to_image(image, encoding, "cam", stamp, types))
+
+    return publish
+
+
 def test_completion_node_completes_every_camera_and_counts_what_it_drops(ros, spin_until, torch_one_thread):
     from rclpy.parameter import Parameter
     from sensor_msgs.msg import Image
 
     from depth_completion_ros.completion.inference import DepthCompleter
-    from depth_completion_ros.msgs import RclpyTypes, array_to_image, image_to_array
-    from depth_completion_ros.nodes.common import RELAY_QOS
+    from depth_completion_ros.msgs import image_to_array
     from depth_completion_ros.nodes.depth_completion import DepthCompletion
     from depth_completion_ros.pipeline import trusted_pixels
 
-    types = RclpyTypes()
     node = DepthCompletion(context=ros, parameter_overrides=[Parameter("camera_namespaces", value=["/a", "/b"]),
                                                             Parameter("device", value="cpu"), Parameter("workers", value=2)])
-    rng = np.random.default_rng(0)
-    image = rng.integers(0, 255, (48, 64), dtype=np.uint8)
-    sparse = np.where(rng.random((48, 64)) < 0.05, rng.uniform(2, 8, (48, 64)), 0).astype(np.float32)
+    image, sparse = random_completion_frame(0)
     with graph(ros, node) as (tester, executor):
-        pubs = {(ns, kind): tester.create_publisher(Image, f"{ns}/{kind}", RELAY_QOS)
-                for ns in ("/a", "/b") for kind in ("image_sync", "sparse_depth")}
         outs = {(ns, kind): inbox(tester, Image, f"{ns}/{kind}") for ns in ("/a", "/b") for kind in ("depth", "depth_uncertainty")}
-        spin_until(executor, lambda: all(p.get_subscription_count() for p in pubs.values()))
+        publish = completion_input(tester, executor, spin_until, ("/a", "/b"))
 
         def send(ns, stamp, img=image, encoding="mono8"):
-            pubs[(ns, "sparse_depth")].publish(array_to_image(sparse, "32FC1", "cam", stamp, types))
-            pubs[(ns, "image_sync")].publish(array_to_image(img, encoding, "cam", stamp, types))
+            publish(ns, stamp, img, sparse, encoding)
 
         send("/a", T0)
         send("/b", T0)
@@ -845,27 +865,19 @@ def test_completion_node_workers_complete_at_once_and_each_camera_in_order(ros, 
     from rclpy.parameter import Parameter
     from sensor_msgs.msg import Image
 
-    from depth_completion_ros.msgs import RclpyTypes, array_to_image
-    from depth_completion_ros.nodes.common import RELAY_QOS
     from depth_completion_ros.nodes.depth_completion import DepthCompletion
 
-    types = RclpyTypes()
     node = DepthCompletion(context=ros, parameter_overrides=[
         Parameter("camera_namespaces", value=["/a", "/b"]), Parameter("device", value="cpu"),
         Parameter("workers", value=2), Parameter("pending_per_camera", value=3)])
     assert len(node.workers) == 2
-    rng = np.random.default_rng(1)
-    image = rng.integers(0, 255, (48, 64), dtype=np.uint8)
-    sparse = np.where(rng.random((48, 64)) < 0.05, rng.uniform(2, 8, (48, 64)), 0).astype(np.float32)
+    image, sparse = random_completion_frame(1)
     with graph(ros, node) as (tester, executor):
-        pubs = {(ns, kind): tester.create_publisher(Image, f"{ns}/{kind}", RELAY_QOS)
-                for ns in ("/a", "/b") for kind in ("image_sync", "sparse_depth")}
         depths = {ns: inbox(tester, Image, f"{ns}/depth") for ns in ("/a", "/b")}
-        spin_until(executor, lambda: all(p.get_subscription_count() for p in pubs.values()))
+        publish = completion_input(tester, executor, spin_until, ("/a", "/b"))
         for k in range(3):
             for ns in ("/a", "/b"):
-                pubs[(ns, "sparse_depth")].publish(array_to_image(sparse, "32FC1", "cam", T0 + k * MS, types))
-                pubs[(ns, "image_sync")].publish(array_to_image(image, "mono8", "cam", T0 + k * MS, types))
+                publish(ns, T0 + k * MS, image, sparse)
         spin_until(executor, lambda: all(len(d) == 3 for d in depths.values()))
         for ns in ("/a", "/b"):
             assert [d.header.stamp.nanosec for d in depths[ns]] == [k * MS for k in range(3)]
