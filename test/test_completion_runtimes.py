@@ -300,6 +300,19 @@ def test_inference_threads_set_torch_opencv_and_numba_alike():
         numba.set_num_threads(before[2])
 
 
+def test_inference_threads_hold_in_a_fresh_process():
+    """The first call in a process launches numba's threading layer, which must not reset torch's
+    count afterwards (with the OpenMP layer it did: one thread asked for, two run)."""
+    import subprocess
+    import sys
+
+    code = ("import cv2, numba, torch\n"
+            "from depth_completion_ros.completion.inference import use_inference_threads\n"
+            "print(use_inference_threads(1), torch.get_num_threads(), cv2.getNumThreads(), numba.get_num_threads())")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    assert out == ["1", "1", "1", "1"]
+
+
 @pytest.mark.parametrize("backend", ["torch", "onnxruntime", "openvino"])
 def test_a_completer_completes_from_two_threads_at_once_as_from_one(backend, tmp_path, monkeypatch):
     """The completion node's workers share one completer: frames completed by two threads at once
@@ -307,7 +320,7 @@ def test_a_completer_completes_from_two_threads_at_once_as_from_one(backend, tmp
     from concurrent.futures import ThreadPoolExecutor
 
     monkeypatch.setenv("DCR_CACHE_DIR", str(tmp_path))
-    completer = DepthCompleter("default", device="cpu", precision="float32", backend=backend)
+    completer = DepthCompleter("default", device="cpu", precision="float32", backend=backend, streams=2)
     rng = np.random.default_rng(3)
     frames = [(rng.integers(0, 255, (64, 96), dtype=np.uint8),
                np.where(rng.random((64, 96)) < 0.05, rng.uniform(1, 20, (64, 96)), 0).astype(np.float32))
@@ -318,6 +331,9 @@ def test_a_completer_completes_from_two_threads_at_once_as_from_one(backend, tmp
     for (depth, sigma), (expected_depth, expected_sigma) in zip(together, alone * 3):
         np.testing.assert_array_equal(depth, expected_depth)
         np.testing.assert_array_equal(sigma, expected_sigma)
+    if backend == "openvino":  # two streams, so the two threads' requests run at once
+        runner = next(iter(completer.runtimes.values()))[1]
+        assert runner.compiled.get_property("NUM_STREAMS") == 2
 
 
 def test_threads_that_complete_a_new_size_at_once_wait_for_one_choice(tmp_path, monkeypatch):

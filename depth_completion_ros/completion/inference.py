@@ -114,11 +114,12 @@ class DepthCompleter:
     (`int8_model`, by default the checkpoint's NAME.int8.xml); "float32", "bfloat16" or "int8" fix
     it. CUDA runs torch.
     A checkpoint's sigma calibration (see calibration.py) is applied to every runtime's sigma unless
-    `calibrated` is False (the raw sigma, e.g. to fit a calibration).
+    `calibrated` is False (the raw sigma, e.g. to fit a calibration). `streams` threads may complete
+    at once (the completion node's workers), each frame on the torch thread count.
     """
 
     def __init__(self, model: str | Path | CompletionNet = "default", device: str = "auto", precision: str = "auto",
-                 backend: str = "auto", calibrated: bool = True, int8_model: Path | None = None):
+                 backend: str = "auto", calibrated: bool = True, int8_model: Path | None = None, streams: int = 1):
         self.calibration = None
         if isinstance(model, CompletionNet):
             net, self.name = model, model.arch
@@ -145,7 +146,9 @@ class DepthCompleter:
         if precision == "int8" and self.int8_model is None:
             raise ValueError(f"precision int8 needs the model's int8 twin ({int8_model or 'none given'}); make it with "
                              "`dcr quantize`")
-        self.backend, self.precision = backend, precision
+        if streams < 1:
+            raise ValueError(f"streams must be >= 1, got {streams}")
+        self.backend, self.precision, self.streams = backend, precision, streams
         self.runtimes: dict[tuple[int, int], tuple] = {}  # padded size -> (Candidate, runner)
         self.choosing = threading.Lock()
 
@@ -161,8 +164,8 @@ class DepthCompleter:
                                            TorchLogits(self.net, self.device, self.dtype))
                 else:
                     pool = candidates(self.backend, self.precision, int8=self.int8_model is not None)
-                    candidate, runner, _ = choose(RuntimeFactory(self.net, int8_model=self.int8_model), pool,
-                                                  self.net.prepare, self.net.finish, (image[:1], sparse[:1]))
+                    factory = RuntimeFactory(self.net, int8_model=self.int8_model, streams=self.streams)
+                    candidate, runner, _ = choose(factory, pool, self.net.prepare, self.net.finish, (image[:1], sparse[:1]))
                     self.runtimes[size] = (candidate, runner)
             return self.runtimes[size]
 
@@ -205,19 +208,23 @@ def use_inference_threads(threads: int = 0) -> int:
     on one thread, beside a busy graph. So do numba's kernels (the prior, the output transform), for the
     calling thread only (numba counts per thread), so the thread that completes calls this: with the
     other core busy, a `fast` frame took 87-96 ms on one numba thread against 105-113 ms on two.
+    Numba's threads are set first: launching its OpenMP layer sets OpenMP's thread count to all the
+    cores, which torch shares, so torch set before it ran on two threads in a fresh process asked for one.
     Returns the thread count."""
     if threads < 0:
         raise ValueError(f"threads must be >= 0, got {threads}")
-    torch.set_num_threads(threads or max(1, len(os.sched_getaffinity(0)) // 2))
-    cv2.setNumThreads(torch.get_num_threads())
-    numba.set_num_threads(min(torch.get_num_threads(), numba.config.NUMBA_NUM_THREADS))
+    threads = threads or max(1, len(os.sched_getaffinity(0)) // 2)
+    numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+    torch.set_num_threads(threads)
+    cv2.setNumThreads(threads)
     return torch.get_num_threads()
 
 
 def make_completer(name: str, device: str = "auto", precision: str = "auto", backend: str = "auto",
-                   calibrated: bool = True):
+                   calibrated: bool = True, streams: int = 1):
     """Anything with `.complete(image, sparse) -> (depth, sigma)` by name: "linear", "ipbasic",
     "prior" (the lidar ring prior the networks refine), a bundled network ("default", "fast", "kitti") or a
-    checkpoint path."""
+    checkpoint path; `streams`: threads that may complete at once."""
     baselines = {cls.name: cls for cls in (LinearInterpolation, IPBasic, RingPrior)}
-    return baselines[name]() if name in baselines else DepthCompleter(name, device, precision, backend, calibrated)
+    return (baselines[name]() if name in baselines
+            else DepthCompleter(name, device, precision, backend, calibrated, streams=streams))

@@ -175,17 +175,20 @@ class OnnxRuntimeLogits:
 
 class OpenVinoLogits:
     """OpenVINO on the exported ONNX model (float32, bfloat16), or on the int8 model of quantize_int8
-    (reshaped to the frame's size; its float layers in float32). Each calling thread infers on its own
-    request: the compiled model's own call shares one request and blocks every other caller while it
-    runs, so the completion node's workers would take turns."""
+    (reshaped to the frame's size; its float layers in float32). `streams` frames run at once, each
+    on `threads` threads, each calling thread on its own infer request: the compiled model's own call
+    shares one request and blocks every other caller, and one stream runs one request at a time (two
+    threads inferring the `default` model at once on one stream got 1.08x one's frames a second on
+    a 2-core AMD EPYC, on two streams 1.76x)."""
 
-    def __init__(self, model_path: Path, precision: str, threads: int, size: tuple[int, int] | None = None):
+    def __init__(self, model_path: Path, precision: str, threads: int, size: tuple[int, int] | None = None,
+                 streams: int = 1):
         import openvino
 
         core = openvino.Core()
         core.set_property({"CACHE_DIR": str(cache_dir() / "openvino")})
         config = {"INFERENCE_PRECISION_HINT": "bf16" if precision == "bfloat16" else "f32",
-                  "INFERENCE_NUM_THREADS": threads, "PERFORMANCE_HINT": "LATENCY"}
+                  "INFERENCE_NUM_THREADS": threads * streams, "NUM_STREAMS": streams, "PERFORMANCE_HINT": "LATENCY"}
         model = core.read_model(str(model_path))
         if size is not None:
             model.reshape({name: [1, 1, *size] for name in ("image", "depth")})
@@ -239,13 +242,14 @@ def candidates(backend: str = "auto", precision: str = "auto", int8: bool = Fals
 
 class RuntimeFactory:
     """Builds the logits runner of a candidate for one stride-padded size, exporting (and re-exporting
-    a corrupt cached file) as needed."""
+    a corrupt cached file) as needed; `streams`: frames it runs at once, each on `threads` threads."""
 
-    def __init__(self, net, threads: int | None = None, int8_model: Path | None = None):
+    def __init__(self, net, threads: int | None = None, int8_model: Path | None = None, streams: int = 1):
         self.net = net
         self.threads = threads or torch.get_num_threads()
         self.digest = model_digest(net)
         self.int8_model = int8_model
+        self.streams = streams
 
     def onnx_path(self, height: int, width: int) -> Path:
         return cache_dir() / "onnx" / f"{self.net.arch}_{self.digest}_{height}x{width}.onnx"
@@ -254,12 +258,12 @@ class RuntimeFactory:
         if candidate.backend == "torch":
             return TorchLogits(self.net, torch.device("cpu"), getattr(torch, candidate.precision))
         if candidate.precision == "int8":
-            return OpenVinoLogits(self.int8_model, "float32", self.threads, (height, width))
+            return OpenVinoLogits(self.int8_model, "float32", self.threads, (height, width), self.streams)
         path = self.onnx_path(height, width)
         if not path.is_file():
             export_onnx(self.net, path, height, width)
         runner = OnnxRuntimeLogits if candidate.backend == "onnxruntime" else OpenVinoLogits
-        args = (self.threads,) if candidate.backend == "onnxruntime" else (candidate.precision, self.threads)
+        args = (self.threads,) if candidate.backend == "onnxruntime" else (candidate.precision, self.threads, None, self.streams)
         try:
             return runner(path, *args)
         except Exception as exc:  # a truncated or corrupt cached export: rebuild it, never trust it

@@ -57,10 +57,12 @@ class DepthCompletion(Node):
         threads = use_inference_threads(self.p["threads"])
         if self.p["workers"] < 0:
             raise ValueError(f"workers must be >= 0, got {self.p['workers']}")
-        self.completer = make_completer(self.p["model"], self.p["device"], self.p["precision"], self.p["backend"])
+        self.namespaces = list(self.p["camera_namespaces"])
+        workers = self.p["workers"] or max(1, min(len(self.namespaces), len(os.sched_getaffinity(0)) // threads))
+        self.completer = make_completer(self.p["model"], self.p["device"], self.p["precision"], self.p["backend"],
+                                        streams=workers)
         self.types = RclpyTypes()
         self.diagnostics = Diagnostics(self)
-        self.namespaces = list(self.p["camera_namespaces"])
         self.pairs = {ns: ExactPairs(PAIR_BUFFER) for ns in self.namespaces}  # image_sync + sparse_depth
         if self.p["pending_per_camera"] < 1:
             raise ValueError(f"pending_per_camera must be >= 1, got {self.p['pending_per_camera']}")
@@ -75,7 +77,6 @@ class DepthCompletion(Node):
         for ns in self.namespaces:
             self.create_subscription(Image, f"{ns}/image_sync", lambda m, ns=ns: self.on_half(ns, 0, m), RELAY_QOS)
             self.create_subscription(Image, f"{ns}/sparse_depth", lambda m, ns=ns: self.on_half(ns, 1, m), RELAY_QOS)
-        workers = self.p["workers"] or max(1, min(len(self.namespaces), len(os.sched_getaffinity(0)) // threads))
         self.workers = [threading.Thread(target=self.complete_loop, name=f"depth_completion_{k}", daemon=True)
                         for k in range(workers)]
         for worker in self.workers:
