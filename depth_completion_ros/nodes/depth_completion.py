@@ -7,7 +7,7 @@ publishing `<ns>/depth` and `<ns>/depth_uncertainty` (32FC1, metres; sigma) as t
 sensor's sigma, and, unless `fuse_untrusted`, sigma infinite where the completion is not trusted
 (pixels the lidar does not bracket, pixels on depth edges), so the map rejects them. Each camera
 holds only its newest pair (`pending_per_camera` of them in lockstep), and the cameras are served
-one frame at a time, in turn (msgs.sync.NewestRoundRobin): when pairs come faster than the network
+a frame at a time to each worker, in turn (msgs.sync.NewestRoundRobin): when pairs come faster than the network
 completes them, the older ones are dropped and counted, no queue grows, no camera starves, and every
 view leaves one network step after it was taken up (a batch of all the cameras would hold each back
 for the others, for about 5 % more frames a second on a CPU). `workers` threads complete at once,
