@@ -395,6 +395,25 @@ def test_launch_niceness_defaults_to_the_launcher_table_and_refuses_bad_values(t
             node_niceness(config, "occupancy_mapper")
 
 
+def test_graph_parameters_put_the_command_lines_over_the_configs_as_yaml(tmp_path):
+    """What the nodes get, and so what bench-graph's offline peer completes with (`-p model:=fast`
+    must not time `fast` in the graph against `default` offline)."""
+    import pytest
+
+    from depth_completion_ros.graph.launch import graph_parameters
+
+    config = tmp_path / "rig.yaml"
+    config.write_text("depth_completion:\n  ros__parameters:\n    model: default\n"
+                      "occupancy_mapper:\n  ros__parameters:\n    rejection_ratio: 2.0\n")
+    params, overrides = graph_parameters(config, ["model:=fast", "workers:=2", "fuse_untrusted:=true"])
+    assert params == {"model": "fast", "rejection_ratio": 2.0, "workers": 2, "fuse_untrusted": True}
+    assert overrides == {"model": "fast", "workers": 2, "fuse_untrusted": True}
+    with pytest.raises(ValueError, match="must read NAME:=VALUE"):
+        graph_parameters(config, ["model=fast"])
+    with pytest.raises(FileNotFoundError, match="no parameter file"):
+        graph_parameters(tmp_path / "missing.yaml", [])
+
+
 def test_realtime_memory_is_the_median_of_the_first_and_last_minute_and_plotted(tmp_path):
     from depth_completion_ros.graph.benchmark import plot_memory, steady_memory
 

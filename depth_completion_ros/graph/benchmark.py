@@ -22,7 +22,7 @@ import numpy as np
 
 from ..pipeline import INPUTS
 from .session import GraphListener
-from .launch import NODES
+from .launch import NODES, graph_parameters
 
 
 def register(sub):
@@ -98,8 +98,13 @@ def run(args) -> int:
 def lockstep(args) -> dict:
     from ..evaluation.mapping_run import build_map
 
+    # The offline peer completes with the graph's network, runtime and rho (the config's, or -p's).
+    params, _ = graph_parameters(args.config.resolve(), args.param)
     with tempfile.TemporaryDirectory() as tmp:
-        offline = build_map(args.bag, Path(tmp), args.input, cameras="all", until_s=args.until)
+        offline = build_map(args.bag, Path(tmp), args.input, cameras="all", until_s=args.until,
+                            model=str(params.get("model", "default")), backend=str(params.get("backend", "auto")),
+                            rho=float(params.get("rejection_ratio", 2.0)),
+                            fuse_untrusted=bool(params.get("fuse_untrusted", False)))
     offline_fps = offline["scans"] / offline["loop_s"]
     listener = GraphListener("dcr_bench_graph")
     extra = ["--exit-on-bag-end"] + (["-p", f"duration:={args.until + 0.05}"] if args.until else [])
@@ -120,7 +125,8 @@ def lockstep(args) -> dict:
     core_s = sum(busy.get(n, 0.0) for n in core_nodes)
     core_cpu_s = sum(cpu.get(n, 0.0) for n in core_nodes)
     return {
-        "bag": str(args.bag), "input": args.input, "offline_frames": offline["scans"],
+        "bag": str(args.bag), "input": args.input, "model": str(params.get("model", "default")),
+        "offline_frames": offline["scans"],
         "offline_frames_per_s": round(offline_fps, 3), "graph_frames": len(stamps),
         "graph_frames_per_s": round(graph_fps, 3), "graph_over_offline": round(graph_fps / offline_fps, 3),
         "graph_wall_s (first to last frame)": round(graph_s, 1), "graph_start_to_exit_s": round(time.monotonic() - started, 1),

@@ -70,6 +70,20 @@ def shared_parameters(config: Path) -> dict:
     return values
 
 
+def graph_parameters(config: Path, items: list[str]) -> tuple[dict, dict]:
+    """(every node's parameters from `config` with the `-p NAME:=VALUE` items over them, the items
+    alone), each value read as YAML, as ROS reads `-p`."""
+    if not config.is_file():
+        raise FileNotFoundError(f"no parameter file at {config}")
+    params, overrides = shared_parameters(config), {}
+    for item in items:
+        if ":=" not in item:
+            raise ValueError(f"-p {item!r} must read NAME:=VALUE")
+        name, value = item.split(":=", 1)
+        params[name] = overrides[name] = yaml.safe_load(value)
+    return params, overrides
+
+
 def node_niceness(config: Path, name: str) -> int:
     """The nice level to start node `name` at: its config section's `niceness`, else NICENESS's."""
     with open(config) as f:
@@ -95,15 +109,7 @@ def plan_graph(args) -> tuple[list[str], list[str], bool]:
     """The nodes to start, the ROS arguments every one of them gets, and whether a bag is replayed
     in lockstep pacing (the command line's pacing or `-p`, else the config's)."""
     config = args.config.resolve()
-    if not config.is_file():
-        raise FileNotFoundError(f"no parameter file at {config}")
-    params = shared_parameters(config)
-    overrides = {}
-    for item in args.param:
-        if ":=" not in item:
-            raise ValueError(f"-p {item!r} must read NAME:=VALUE")
-        name, value = item.split(":=", 1)
-        params[name] = overrides[name] = yaml.safe_load(value)
+    params, overrides = graph_parameters(config, args.param)
     from ..pipeline import PipelineConfig
 
     pipeline = PipelineConfig(input=params.get("input", "completed"))
