@@ -98,13 +98,14 @@ def run(args) -> int:
 def lockstep(args) -> dict:
     from ..evaluation.mapping_run import build_map
 
-    # The offline peer completes with the graph's network, runtime and rho (the config's, or -p's).
+    # The offline peer completes with the graph's network, runtime and rho where the config or -p set
+    # them (build_map's defaults are the nodes' otherwise).
     params, _ = graph_parameters(args.config.resolve(), args.param)
+    peer = {arg: params[name] for arg, name in (("model", "model"), ("backend", "backend"),
+                                                ("rho", "rejection_ratio"), ("fuse_untrusted", "fuse_untrusted"))
+            if name in params}
     with tempfile.TemporaryDirectory() as tmp:
-        offline = build_map(args.bag, Path(tmp), args.input, cameras="all", until_s=args.until,
-                            model=str(params.get("model", "default")), backend=str(params.get("backend", "auto")),
-                            rho=float(params.get("rejection_ratio", 2.0)),
-                            fuse_untrusted=bool(params.get("fuse_untrusted", False)))
+        offline = build_map(args.bag, Path(tmp), args.input, cameras="all", until_s=args.until, **peer)
     offline_fps = offline["scans"] / offline["loop_s"]
     listener = GraphListener("dcr_bench_graph")
     extra = ["--exit-on-bag-end"] + (["-p", f"duration:={args.until + 0.05}"] if args.until else [])
@@ -125,8 +126,7 @@ def lockstep(args) -> dict:
     core_s = sum(busy.get(n, 0.0) for n in core_nodes)
     core_cpu_s = sum(cpu.get(n, 0.0) for n in core_nodes)
     return {
-        "bag": str(args.bag), "input": args.input, "model": str(params.get("model", "default")),
-        "offline_frames": offline["scans"],
+        "bag": str(args.bag), "input": args.input, "model": offline["model"], "offline_frames": offline["scans"],
         "offline_frames_per_s": round(offline_fps, 3), "graph_frames": len(stamps),
         "graph_frames_per_s": round(graph_fps, 3), "graph_over_offline": round(graph_fps / offline_fps, 3),
         "graph_wall_s (first to last frame)": round(graph_s, 1), "graph_start_to_exit_s": round(time.monotonic() - started, 1),
