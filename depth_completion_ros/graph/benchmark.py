@@ -5,7 +5,9 @@ process), their ratio, and the share of the graph's time spent outside the core 
 transport, waiting), from the busy time the nodes report on /diagnostics. Realtime: the graph
 replays the bag in a loop at `--rate` for `--minutes`, sampling every node's resident memory, and
 reports it from the end of the first pass (when the map holds the whole bag) to the end, with the
-drops and the mapper's fused-scan rate over that window.
+drops and the mapper's fused-scan rate over that window; with completed input, the views fused a
+second against half the graph network's whole completion step (`bench-net`'s rate, timed on this
+machine just before and just after the replay, with nothing else running).
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..pipeline import INPUTS
+from ..pipeline import INPUTS, PipelineConfig
 from .session import GraphListener
 from .launch import NODES, graph_parameters
 
@@ -73,6 +75,38 @@ def bag_seconds(bag: Path) -> float:
 
     with open_bag(bag) as reader:
         return reader.duration * 1e-9
+
+
+def camera_size(bag: Path) -> tuple[int, int]:
+    """(width, height) of the bag's first camera_info."""
+    from ..bagio.reader import open_bag, read_messages
+
+    with open_bag(bag) as reader:
+        topics = [c.topic for c in reader.connections if c.msgtype == "sensor_msgs/msg/CameraInfo"]
+        for _, _, _, msg in read_messages(reader, topics):
+            return int(msg.width), int(msg.height)
+    raise ValueError(f"{bag} holds no sensor_msgs/CameraInfo to size the completion step by")
+
+
+def whole_step_peer(args):
+    """A call of no arguments that times the graph's network (its `model` and `backend`) as bench-net
+    does, at the bag's camera size: the peer of the views fused a second."""
+    from ..completion.benchmark import whole_step_rate
+
+    params, _ = graph_parameters(args.config.resolve(), args.param)
+    width, height = camera_size(args.bag)
+    model, backend = str(params.get("model", "default")), str(params.get("backend", "auto"))
+    return lambda: whole_step_rate(model, width, height, backend)
+
+
+def views_against_whole_step(views_per_s: float, before: dict, after: dict) -> dict:
+    """The views fused a second against half the whole-step rate measured before and after the replay
+    (their mean): the issue's goal is at least 1."""
+    half = 0.25 * (before["hz"] + after["hz"])
+    return {"whole_step_runtime": after["runtime"],
+            "whole_step_hz_before_after": [round(before["hz"], 2), round(after["hz"], 2)],
+            "views_fused_per_s": round(views_per_s, 2),
+            "views_fused_over_half_whole_step": round(views_per_s / half, 3)}
 
 
 def launch(args, pacing: str, extra: list[str]) -> subprocess.Popen:
@@ -147,6 +181,8 @@ def lockstep(args) -> dict:
 
 
 def realtime(args) -> dict:
+    peer = whole_step_peer(args) if PipelineConfig(args.input).completes else None
+    peer_before = peer() if peer else None
     listener = GraphListener("dcr_bench_graph")
     launched = time.monotonic()
     proc = launch(args, "realtime", ["-p", f"rate:={args.rate}", "-p", "loop:=true"])
@@ -161,6 +197,7 @@ def realtime(args) -> dict:
             os.killpg(proc.pid, signal.SIGINT)
         proc.wait(timeout=60)
         listener.close()
+    peer_after = peer() if peer else None
     # Memory from the end of the first pass through the bag (the map then holds the whole bag) to the end.
     first_pass_s = bag_seconds(args.bag) / args.rate + 15.0
     steady = [sample for sample in samples if sample[0] - launched >= first_pass_s]
@@ -178,6 +215,9 @@ def realtime(args) -> dict:
     d = listener.numbers()
     mapper = d.get("occupancy_mapper", {})
     kept_per_s = 5.0 * args.rate  # the kept scans of the 10 Hz lidar, in wall time
+    views_by_camera = {k.removeprefix("views_fused_"): (v - d_start.get("occupancy_mapper", {}).get(k, 0)) / span
+                       for k, v in d_end.get("occupancy_mapper", {}).items()
+                       if k.startswith("views_fused_") and k != "views_fused_alone"}  # in the window
     return {
         "bag": str(args.bag), "input": args.input, "rate": args.rate, "minutes": args.minutes,
         "memory_window_s": [round(t_start - launched), round(t_end - launched)],
@@ -215,8 +255,8 @@ def realtime(args) -> dict:
         "mapper_views_too_old": mapper.get("views_too_old", 0),
         "mapper_views_fused": mapper.get("views_fused", 0),
         # Views fused per second by camera in the window, and their lag behind the newest scan (sensor time).
-        "views_fused_per_s_by_camera": {k.removeprefix("views_fused_"): round((v - d_start.get("occupancy_mapper", {}).get(k, 0)) / span, 2)
-                                        for k, v in mapper.items() if k.startswith("views_fused_") and k != "views_fused_alone"},
+        "views_fused_per_s_by_camera": {k: round(v, 2) for k, v in views_by_camera.items()},
+        **(views_against_whole_step(sum(views_by_camera.values()), peer_before, peer_after) if peer else {}),
         "view_lag_ms_mean": round(mapper.get("view_lag_ms_total", 0) / mapper["views_fused"]) if mapper.get("views_fused") else None,
         "view_lag_ms_max": mapper.get("view_lag_ms_max"),
         "mapper_scans_fused": d.get("occupancy_mapper", {}).get("scans_fused", 0),
