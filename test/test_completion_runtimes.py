@@ -3,7 +3,6 @@
 import json
 import logging
 import os
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -361,15 +360,3 @@ def test_threads_that_complete_a_new_size_at_once_wait_for_one_choice(tmp_path, 
     for thread in threads:
         thread.join()
     assert len(calls) == 1 and len(completer.chosen) == 1
-
-
-def test_bench_graphs_peer_times_the_whole_step_afresh_in_a_process_of_its_own():
-    """The peer of bench-graph's views fused a second is bench-net's first row for the graph's model:
-    the runtime it chose, and a rate, measured in a cache of its own (the caller's stays untouched)."""
-    from depth_completion_ros.completion.benchmark import whole_step_rate
-
-    store = Path(os.environ["DCR_CACHE_DIR"]) / "choices.json"
-    before = store.read_text() if store.is_file() else None
-    result = whole_step_rate("default", 64, 48, backend="torch", warmup=1, repeats=2)
-    assert result["model"] == "default" and result["runtime"].startswith("torch/") and result["hz"] > 0
-    assert (store.read_text() if store.is_file() else None) == before

@@ -22,11 +22,8 @@ from __future__ import annotations
 
 import multiprocessing
 import os
-import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor
-from contextlib import contextmanager
-from pathlib import Path
 
 import numpy as np
 import torch
@@ -114,6 +111,9 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
     (cpu_hz, cpu_backend, cpu_precision) and at every runtime and precision here (backends), the
     network alone (network_hz), the peer torch float32, peak resident memory, CUDA, and the yardstick
     of a ceiling: the network's multiply-adds a frame and this CPU's float32 matrix-multiply rate."""
+    import tempfile
+    from pathlib import Path
+
     from .inference import DepthCompleter
     from .networks import build_network
     from .runtimes import candidates, quantize_int8
@@ -123,7 +123,10 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
     rss_before = _status_kb("VmRSS")
     with open("/proc/self/clear_refs", "w") as f:
         f.write("5")  # resets the peak resident size (VmHWM) to the current one
-    with fresh_runtime_cache() as scratch:
+    # Every runtime is measured afresh (its own cache): a choice cached on a busier day is not this run's.
+    # measure_network runs in a process of its own (benchmark_networks), so the setting dies with it.
+    with tempfile.TemporaryDirectory() as scratch:
+        os.environ["DCR_CACHE_DIR"] = str(Path(scratch) / "cache")
         if arch in BUNDLED:
             net, twin = BUNDLED[arch], None
         else:
@@ -131,7 +134,7 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
             folded = DepthCompleter(net, device="cpu", precision="float32", backend="torch").net
             frames = [folded.prepare(torch.tensor(np.roll(image, 97 * k, axis=1))[None, None],
                                      torch.tensor(np.roll(sparse, 97 * k, axis=1))[None, None]) for k in range(4)]
-            twin = quantize_int8(folded, frames, scratch / f"{arch}.int8.xml")
+            twin = quantize_int8(folded, frames, Path(scratch) / f"{arch}.int8.xml")
         auto = DepthCompleter(net, device="cpu", int8_model=twin)
         for _ in range(1 + warmup):
             auto.complete(image, sparse)
@@ -168,37 +171,9 @@ def measure_network(arch: str, width: int, height: int, warmup: int = 2, repeats
 
 def benchmark_networks(archs, width: int, height: int, repeats: int = 5) -> dict[str, dict]:
     """measure_network for each architecture, each in its own spawned process."""
-    return {arch: in_own_process(measure_network, arch, width, height, repeats=repeats) for arch in archs}
-
-
-def whole_step_rate(model: str, width: int, height: int, backend: str = "auto", warmup: int = 2,
-                    repeats: int = 10) -> dict:
-    """bench-net's first row for one model: the whole completion step at the runtime `backend` picks,
-    on every torch thread, the median of `repeats` frames of bench-net's scene, measured afresh in a
-    process of its own. bench-graph's peer: {"model", "runtime", "hz"}."""
-    return in_own_process(_whole_step_rate, model, width, height, backend, warmup, repeats)
-
-
-def _whole_step_rate(model: str, width: int, height: int, backend: str, warmup: int, repeats: int) -> dict:
-    from .inference import DepthCompleter
-
-    image, sparse = scene_frame(height, width)
-    with fresh_runtime_cache():
-        completer = DepthCompleter(model, device="cpu", backend=backend)
-        seconds = interleaved_times({"step": lambda: completer.complete(image, sparse)}, 1 + warmup, repeats)["step"]
-    return {"model": str(model), "runtime": next(iter(completer.chosen.values())), "hz": 1.0 / float(np.median(seconds))}
-
-
-@contextmanager
-def fresh_runtime_cache():
-    """Every runtime measured afresh, in a cache of its own (a scratch folder, yielded): a choice cached
-    on a busier day is not this run's. For a process of its own (in_own_process): the setting dies with it."""
-    with tempfile.TemporaryDirectory() as scratch:
-        os.environ["DCR_CACHE_DIR"] = str(Path(scratch) / "cache")
-        yield Path(scratch)
-
-
-def in_own_process(fn, *args, **kwargs):
-    """fn(*args, **kwargs) in a freshly spawned process: its peak memory, threads and settings its own."""
-    with ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("spawn")) as pool:
-        return pool.submit(fn, *args, **kwargs).result()
+    results = {}
+    context = multiprocessing.get_context("spawn")
+    for arch in archs:
+        with ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
+            results[arch] = pool.submit(measure_network, arch, width, height, repeats=repeats).result()
+    return results

@@ -6,8 +6,8 @@ transport, waiting), from the busy time the nodes report on /diagnostics. Realti
 replays the bag in a loop at `--rate` for `--minutes`, sampling every node's resident memory, and
 reports it from the end of the first pass (when the map holds the whole bag) to the end, with the
 drops and the mapper's fused-scan rate over that window; with completed input, the views fused a
-second against half the graph network's whole completion step (`bench-net`'s rate, timed on this
-machine just before and just after the replay, with nothing else running).
+second against half of `bench-net`'s whole completion step rate for the graph's network, measured
+just before and just after the replay on this machine with nothing else running.
 """
 
 from __future__ import annotations
@@ -89,22 +89,25 @@ def camera_size(bag: Path) -> tuple[int, int]:
 
 
 def whole_step_peer(args):
-    """A call of no arguments that times the graph's network (its `model` and `backend`) as bench-net
-    does, at the bag's camera size: the peer of the views fused a second."""
-    from ..completion.benchmark import whole_step_rate
+    """bench-net's measurement of the graph's network at the bag's camera size, as a call of no
+    arguments (its result: that of `dcr bench-net --arch A`), or None where bench-net has no row for
+    the graph's `model`: the peer of the views fused a second."""
+    from ..completion.benchmark import BUNDLED, benchmark_networks
 
     params, _ = graph_parameters(args.config.resolve(), args.param)
+    arch = {model: arch for arch, model in BUNDLED.items()}.get(str(params.get("model", "default")))
+    if arch is None:
+        return None
     width, height = camera_size(args.bag)
-    model, backend = str(params.get("model", "default")), str(params.get("backend", "auto"))
-    return lambda: whole_step_rate(model, width, height, backend)
+    return lambda: benchmark_networks([arch], width, height)[arch]
 
 
 def views_against_whole_step(views_per_s: float, before: dict, after: dict) -> dict:
-    """The views fused a second against half the whole-step rate measured before and after the replay
-    (their mean): the issue's goal is at least 1."""
-    half = 0.25 * (before["hz"] + after["hz"])
-    return {"whole_step_runtime": after["runtime"],
-            "whole_step_hz_before_after": [round(before["hz"], 2), round(after["hz"], 2)],
+    """The views fused a second against half of bench-net's whole-step rate (its `auto` row, cpu_hz)
+    measured before and after the replay (their mean): issue 25's goal is at least 1."""
+    half = 0.25 * (before["cpu_hz"] + after["cpu_hz"])
+    return {"whole_step_runtime": f"{after['cpu_backend']}/{after['cpu_precision']}",
+            "whole_step_hz_before_after": [round(before["cpu_hz"], 2), round(after["cpu_hz"], 2)],
             "views_fused_per_s": round(views_per_s, 2),
             "views_fused_over_half_whole_step": round(views_per_s / half, 3)}
 
