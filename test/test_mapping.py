@@ -922,3 +922,45 @@ def test_the_robots_protocol_frees_its_body_along_the_trajectory_and_nothing_els
     distance = np.min([np.linalg.norm(grid - p, axis=1) for p in poses], axis=0)
     assert np.all(distance[freed] <= 0.5)
     assert np.all(with_body[distance > 0.5] == without[distance > 0.5])  # elsewhere the map is unchanged
+
+
+def test_a_warmed_up_process_compiles_no_kernel_when_a_mapper_starts_fusing(tmp_path):
+    """In a fresh process (no kernel loaded yet): after OccupancyMap.warm_up, what a mapper node does
+    (a 16-beam scan of float32 points with int64 rings and its body ball, on two threads; a completed
+    848x480 view; a scan projected into a camera; a publication's merged walk; a save, which compacts)
+    adds no signature to any numba kernel of the map, so none compiles mid-run."""
+    import subprocess
+    import sys
+
+    code = f"""
+import numpy as np
+from depth_completion_ros.mapping import MapConfig, OccupancyMap, kernels, sensor_model
+from depth_completion_ros.pipeline import PipelineConfig, ReconstructionPipeline
+from depth_completion_ros.sensors import OS1_64, PinholeCamera, make_pose
+
+def signatures():
+    return {{f"{{m.__name__}}.{{n}}": len(f.signatures) for m in (kernels, sensor_model)
+            for n, f in vars(m).items() if hasattr(f, "signatures")}}
+
+OccupancyMap.warm_up(MapConfig())
+before = signatures()
+rng = np.random.default_rng(0)
+directions = rng.normal(size=(60000, 3))
+xyz = (directions / np.linalg.norm(directions, axis=1, keepdims=True) * rng.uniform(2, 30, (60000, 1))).astype(np.float32)
+rings = OS1_64.ring_from_elevation(xyz.astype(float)).astype(np.int64)
+camera = PinholeCamera.from_intrinsics(848, 480, 430.0, 430.0, 423.5, 239.5)
+T_lidar_cam = np.array([[0.0, 0.0, 1.0, 0.0], [-1.0, 0.0, 0.0, 0.0], [0.0, -1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
+for kind in ("completed", "sparse16"):
+    pipeline = ReconstructionPipeline(OccupancyMap(MapConfig(threads=2)), OS1_64, PipelineConfig(kind))
+    for k in range(2):
+        T = make_pose(np.eye(3), [0.3 * k, 0.0, 0.0])
+        pipeline.integrate_scan(xyz, rings, T, [(camera, T_lidar_cam)] if kind == "sparse16" else [])
+        depth = rng.uniform(3, 20, camera.shape).astype(np.float32)
+        pipeline.fuse_completion(depth, np.full(camera.shape, 0.1, np.float32), camera, T @ T_lidar_cam)
+    pipeline.map.copy().leaf_records(merge_free=True)
+    pipeline.map.save({str(tmp_path / "map.npz")!r})
+after = signatures()
+print(sorted(name for name in after if after[name] != before[name]))
+"""
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=600).stdout
+    assert out.strip().splitlines()[-1] == "[]", out

@@ -21,7 +21,8 @@ apply them; MapVoxelsAssembler does it). Services: `~/save_map`
 start (and published) and, every `autosave_period` seconds when it changed, saved there atomically
 with the stamp of the last scan fused, so a mapper that is killed and started again on the same
 file goes on from its last save: scans up to that stamp (a bag replayed again) are acked as
-already in the map, not fused twice.
+already in the map, not fused twice. Before it subscribes, every map kernel runs once on a throwaway
+map, so that numba compiles (or loads) none of them mid-run, holding up fusion.
 """
 
 from __future__ import annotations
@@ -139,6 +140,7 @@ class OccupancyMapper(Node):
         self.map_publishers["map_voxels_updates"] = self.create_publisher(PointCloud2, "map_voxels_updates", RELAY_QOS)
         self.map_diff = MapVoxelsDiff(p["update_tile"] * config.resolution)
         self.diff_current = False  # whether map_diff holds the last map published (else the next update is whole)
+        self.warm_up_kernels(config)
         # The lidar itself, not a node's relay of it: a scan's way to the map passes no other process.
         self.kept_scans = EveryNthScan(p["every_nth_scan"])
         self.create_subscription(PointCloud2, p["lidar_topic"], self.on_scan, SENSOR_QOS, raw=True)
@@ -177,6 +179,15 @@ class OccupancyMapper(Node):
         self.get_logger().info(f"loaded {path}: {occupancy.num_blocks} blocks, {occupancy.free_volume():.1f} m³ free, "
                                f"{occupancy.occupied_volume():.1f} m³ occupied")
         return occupancy
+
+    def warm_up_kernels(self, config: MapConfig):
+        """Every numba kernel fusion, publication and saving run, compiled or loaded from numba's cache
+        before the first scan (OccupancyMap.warm_up): one compiled mid-run holds the interpreter lock for
+        seconds, and fusion with it."""
+        t0 = time.perf_counter()
+        rows = OccupancyMap.warm_up(config).leaf_records(merge_free=True)
+        MapVoxelsDiff(self.map_diff.tile).changes(rows[:, :3], rows[:, 3], rows[:, 4])
+        self.get_logger().info(f"map kernels ready in {time.perf_counter() - t0:.1f} s")
 
     def autosave_loop(self):
         """Save a changed map into map_file every autosave_period (atomically: never half a file)."""
