@@ -54,8 +54,9 @@ PARAMETERS = {
                             "(empty: refuse to play)"),
     "lidar_frame": ("os1_lidar", "child frame of the Odometry from poses_csv"),
     "exit_on_end": (True, "stop the node when the bag has played"),
-    "wait_for_graph": (30.0, "seconds to wait, before playing, for subscribers on lidar_topic and wait_for_topics "
-                             "(and, for lockstep, the mapper's integrated)"),
+    "wait_for_graph": (120.0, "seconds to wait, before playing, for subscribers on lidar_topic and wait_for_topics "
+                              "(and, for lockstep, the mapper's integrated; a mapper compiling its kernels on a fresh "
+                              "install subscribes about 40 s after it starts)"),
     "wait_for_topics": (None, "more topics that need a subscriber before playing (e.g. the completion's inputs)"),
     **{name: RIG_PARAMETERS[name] for name in ("lidar_topic", "odometry_topic", "map_frame", "every_nth_scan")},
 }

@@ -21,8 +21,8 @@ apply them; MapVoxelsAssembler does it). Services: `~/save_map`
 start (and published) and, every `autosave_period` seconds when it changed, saved there atomically
 with the stamp of the last scan fused, so a mapper that is killed and started again on the same
 file goes on from its last save: scans up to that stamp (a bag replayed again) are acked as
-already in the map, not fused twice. Before it spins, every map kernel runs once on a throwaway map,
-so that numba compiles (or loads) none of them mid-run, holding up fusion.
+already in the map, not fused twice. Before it subscribes, every map kernel runs once on a throwaway
+map, so that numba compiles (or loads) none of them mid-run, holding up fusion.
 """
 
 from __future__ import annotations
@@ -140,6 +140,7 @@ class OccupancyMapper(Node):
         self.map_publishers["map_voxels_updates"] = self.create_publisher(PointCloud2, "map_voxels_updates", RELAY_QOS)
         self.map_diff = MapVoxelsDiff(p["update_tile"] * config.resolution)
         self.diff_current = False  # whether map_diff holds the last map published (else the next update is whole)
+        self.warm_up_kernels(config)
         # The lidar itself, not a node's relay of it: a scan's way to the map passes no other process.
         self.kept_scans = EveryNthScan(p["every_nth_scan"])
         self.create_subscription(PointCloud2, p["lidar_topic"], self.on_scan, SENSOR_QOS, raw=True)
@@ -151,8 +152,6 @@ class OccupancyMapper(Node):
             self.create_subscription(CameraInfo, f"{ns}/camera_info", lambda m, ns=ns: self.on_info(ns, m), SENSOR_QOS)
         self.create_service(Trigger, "~/save_map", self.on_save)
         self.create_service(Empty, "~/reset", self.on_reset)
-        # Subscribed first, so that a lockstep player starts and what comes in the meantime waits in DDS.
-        self.warm_up_kernels(config)
         self.worker = threading.Thread(target=self.integrate_loop, name="occupancy_mapper", daemon=True)
         self.publisher_thread = threading.Thread(target=self.publish_loop, name="map_publisher", daemon=True)
         self.worker.start()
