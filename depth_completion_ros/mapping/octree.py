@@ -99,14 +99,14 @@ class OccupancyMap:
         self._leaf_counts = {}  # merge_free -> leaves the last walk found, shared with copies (see _walk_leaves)
 
     @classmethod
-    def warm_up(cls, config: MapConfig) -> "OccupancyMap":
+    def warm_up(cls, config: MapConfig) -> np.ndarray:
         """A throwaway map of `config` on which every kernel a mapper runs has run once: a lidar scan, the
         body's ball, a depth image with and without sigma, the leaf walks of a publication and a save,
         and a compaction. Numba compiles a kernel at its first call, or loads it from its cache, and
         compiling holds the interpreter lock: with an empty cache (a fresh install, a changed kernel) the
         first scan took 37 s, the first publication's walk 7 s and the first compaction 1 s on two
-        cores, and a mapper's fusion stopped behind each, mid-run. Returns the map (one thread, so it
-        leaves no thread pool behind), for kernels of the caller's own."""
+        cores, and a mapper's fusion stopped behind each, mid-run. One thread, so it leaves no thread
+        pool behind. Returns the map's merged leaf records (leaf_records), for kernels of the caller's own."""
         occ = cls(replace(config, threads=1))
         T = np.eye(4)
         occ.integrate_scan(np.full((_BALL_SENSOR.rings, _BALL_SENSOR.columns), 3.0, np.float32), _BALL_SENSOR, T)
@@ -116,10 +116,10 @@ class OccupancyMap:
         depth = np.full(camera.shape, 2.0, np.float32)
         occ.integrate_depth(depth, np.full(camera.shape, 0.05, np.float32), camera, T_world_cam)
         occ.integrate_depth(depth, None, camera, T_world_cam)
-        occ.copy().leaf_records(merge_free=True)
+        rows = occ.leaf_records(merge_free=True)
         occ.leaves()
         occ._compact()
-        return occ
+        return rows
 
     def copy(self) -> "OccupancyMap":
         """An independent copy, cheap next to a walk of the leaves: readers (publishing, saving) take

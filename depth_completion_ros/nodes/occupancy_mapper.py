@@ -185,7 +185,7 @@ class OccupancyMapper(Node):
         before the first scan (OccupancyMap.warm_up): one compiled mid-run holds the interpreter lock for
         seconds, and fusion with it."""
         t0 = time.perf_counter()
-        rows = OccupancyMap.warm_up(config).leaf_records(merge_free=True)
+        rows = OccupancyMap.warm_up(config)
         MapVoxelsDiff(self.map_diff.tile).changes(rows[:, :3], rows[:, 3], rows[:, 4])
         self.get_logger().info(f"map kernels ready in {time.perf_counter() - t0:.1f} s")
 
