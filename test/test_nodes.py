@@ -859,6 +859,66 @@ def test_the_robot_plans_from_where_it_stands_on_the_map_of_its_first_scans(ros,
     assert result.outcome == "invalid_start"
 
 
+def test_the_planner_takes_a_map_only_when_it_wants_one_and_a_request_waits_for_a_fresh_one(ros, spin_until):
+    """The planner listens to map_voxels only while it wants a map, so a mapper that goes on fusing
+    publishes none for it while it idles between rebuilds; a request after the mapper has fused more
+    waits for a map taken after it came, the one publication made for it, and answers from that."""
+    import time
+
+    from nav_msgs.msg import Odometry
+    from nav_msgs.srv import GetPlan
+    from rclpy.parameter import Parameter
+    from sensor_msgs.msg import PointCloud2
+    from std_msgs.msg import Header
+
+    from depth_completion_ros.msgs import RclpyTypes, array_to_cloud, matrix_to_odometry, matrix_to_pose_stamped
+    from depth_completion_ros.nodes.common import RELAY_QOS
+    from depth_completion_ros.nodes.occupancy_mapper import OccupancyMapper
+    from depth_completion_ros.nodes.rrt_star_planner import RrtStarPlanner
+
+    types = RclpyTypes()
+    rig = [Parameter("input", value="raw16"), Parameter("odometry_topic", value="/odom")]
+    mapper = OccupancyMapper(context=ros, parameter_overrides=[*rig, Parameter("publish_period", value=0.1), *direct_lidar()])
+    planner = RrtStarPlanner(context=ros, parameter_overrides=[  # idles 9999 times as long as a rebuild took
+        rig[1], Parameter("rebuild_share", value=1e-4), Parameter("map_wait", value=30.0),
+        Parameter("iterations", value=300), Parameter("time_budget", value=30.0)])
+    with graph(ros, mapper, planner) as (tester, executor):
+        odom = tester.create_publisher(Odometry, "/odom", 100)
+        scans = tester.create_publisher(PointCloud2, LIDAR_TOPIC, 10)
+        integrated = inbox(tester, Header, "integrated", RELAY_QOS)
+        client = tester.create_client(GetPlan, "plan_path")
+        map_voxels = mapper.map_publishers["map_voxels"]
+        spin_until(executor, lambda: odom.get_subscription_count() == 2 and scans.get_subscription_count() == 1
+                   and client.service_is_ready() and map_voxels.get_subscription_count() == 1)
+        for t in range(0, 620, 20):
+            odom.publish(matrix_to_odometry(moving_pose(T0 + t * MS), "map", "os1_lidar", T0 + t * MS, types))
+        for t in (100, 200):
+            scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + t * MS, types))
+        spin_until(executor, lambda: len(integrated) == 2 and planner.map_stamp_ns is not None)
+        first = planner.map_stamp_ns
+        # Idling: no longer listening, so the mapper fuses on and publishes no map.
+        spin_until(executor, lambda: map_voxels.get_subscription_count() == 0)
+        maps_out = mapper.diagnostics.counts["maps_out"]
+        for t in (300, 400, 500):
+            scans.publish(array_to_cloud(crafted_scan(), "os1_lidar", T0 + t * MS, types))
+        spin_until(executor, lambda: len(integrated) == 5 and planner.integrated_at > planner.taken_at)
+        quiet_until = time.monotonic() + 1.0  # ten publish periods
+        spin_until(executor, lambda: time.monotonic() > quiet_until)
+        assert mapper.diagnostics.counts["maps_out"] == maps_out and planner.map_stamp_ns == first
+        assert mapper.published["map_voxels"] < mapper.version
+
+        request = GetPlan.Request()
+        request.start.header.frame_id = ""  # from where the robot stands
+        request.goal = matrix_to_pose_stamped(moving_pose(T0 + 100 * MS), "map", 0, types)
+        asked_at = time.monotonic()
+        future = client.call_async(request)
+        spin_until(executor, future.done, 60)
+        assert planner.map_stamp_ns != first and planner.taken_at > asked_at
+        assert planner.diagnostics.counts["last_request_map_stamp_ns"] == planner.map_stamp_ns
+        assert mapper.published["map_voxels"] == mapper.version and mapper.diagnostics.counts["maps_out"] == maps_out + 1
+        assert len(future.result().plan.poses) >= 2, planner.diagnostics.counts
+
+
 def test_completion_node_workers_complete_at_once_and_each_camera_in_order(ros, spin_until, torch_one_thread):
     """Two workers, two cameras, three frames each kept (as in lockstep): every frame is completed
     once, each on its own camera's topic in stamp order, though the workers finish in any order."""

@@ -10,7 +10,8 @@ in stamp order, on a worker thread (the map is not thread-safe, so one fuses at 
 the stamp goes out on `integrated`; a scan that cannot be fused, or is fused without any of its
 cameras' views, goes out on `not_integrated` (DiagnosticArray: the scan's stamp and the reason), so
 lockstep replay can stop with the cause instead of waiting. Every `publish_period` seconds, if the map changed and someone
-listens, a publisher thread takes a copy of the map (the only moment it holds up fusion) and
+listens (at once for a listener that has just come, such as a planner that listens only while it wants
+a map), a publisher thread takes a copy of the map (the only moment it holds up fusion) and
 publishes latched: `occupied_cells` (PointCloud2 of occupied voxel centres),
 `occupied_cells_vis_array` (MarkerArray, one CUBE_LIST per octree depth), optionally
 `free_cells_vis_array`, and `map_voxels` (every known leaf, all-free cubes merged, for planners); and,
@@ -60,6 +61,7 @@ from .common import (LATCHED_QOS, POSE_QOS, RELAY_QOS, RIG_PARAMETERS, SENSOR_QO
 
 MAX_BACKLOG = 3  # ready scans beyond which the older are fused without their views (above lockstep's window)
 GIL_SWITCH_S = 0.0005  # the interpreter's switch interval in the mapper's process (Python's default: 0.005)
+PUBLISH_POLL_S = 0.05  # how often the publisher thread looks for a due map topic
 MAX_BACKLOG_SCANS = 40  # ready scans beyond which the oldest are dropped (8 s of the 5 Hz lidar)
 
 PARAMETERS = {
@@ -128,6 +130,7 @@ class OccupancyMapper(Node):
         self.version = 0 if self.pipeline.map.num_blocks == 0 else 1  # a loaded map is published like a fused one
         self.saved_version = self.version
         self.published = {}  # topic -> map version it last carried (none until the first frame)
+        self.published_at = {}  # topic -> monotonic time it last went out
         self.publishing = (0.0, 0.0)  # monotonic start and end (inf while it runs) of the latest publication
         self.running = True
         self.stopping = threading.Event()
@@ -454,20 +457,31 @@ class OccupancyMapper(Node):
             return self.version, occupancy
 
     def publish_loop(self):
-        """Every publish_period, but idle at least twice as long as the last publication took: a large
-        map then costs fusion at most a third of a core, at a lower priority than fusion."""
+        """Publish once a topic is due (stale_listened_topics), then idle at least twice as long as the
+        publication took: a large map then costs fusion at most a third of a core, at a lower priority
+        than fusion."""
         run_in_background()
-        wait_s = self.p["publish_period"]
-        while not self.stopping.wait(wait_s):
+        rest_until = 0.0
+        while not self.stopping.wait(PUBLISH_POLL_S):
             t0 = time.monotonic()
+            if t0 < rest_until or not self.stale_listened_topics(t0, due_only=True):
+                continue
             self.publishing = (t0, math.inf)
             self.publish_map()
-            self.publishing = (t0, time.monotonic())
-            wait_s = max(self.p["publish_period"] - (time.monotonic() - t0), 2.0 * (time.monotonic() - t0))
+            t1 = time.monotonic()
+            self.publishing = (t0, t1)
+            rest_until = t1 + 2.0 * (t1 - t0)
+
+    def stale_listened_topics(self, now: float, due_only: bool = False) -> list[str]:
+        """The map topics someone listens to that do not carry the map's version; with `due_only`, those
+        of them that last went out publish_period ago or more: a listener that comes (a planner listens
+        only while it wants a map) gets a changed map at once, the others one every publish_period."""
+        return [name for name, pub in self.map_publishers.items()
+                if pub.get_subscription_count() > 0 and self.published.get(name, 0) != self.version
+                and (not due_only or now - self.published_at.get(name, -math.inf) >= self.p["publish_period"])]
 
     def publish_map(self):
-        wanted = [name for name, pub in self.map_publishers.items()
-                  if pub.get_subscription_count() > 0 and self.published.get(name, 0) != self.version]
+        wanted = self.stale_listened_topics(time.monotonic())
         if "map_voxels_updates" not in wanted and self.published.get("map_voxels_updates", 0) != self.version:
             self.diff_current = False  # changes go out unseen: the next update must carry every tile
         if not wanted:
@@ -501,6 +515,7 @@ class OccupancyMapper(Node):
                                         self.p["colour_by_height"] and name == "occupied_cells_vis_array")
             self.map_publishers[name].publish(msg)
             self.published[name] = version
+            self.published_at[name] = time.monotonic()
             if name == "map_voxels":  # so a client can tell when the planner holds the newest map
                 self.diagnostics.gauge("map_voxels_stamp_ns", stamp)
                 self.diagnostics.gauge("map_voxels_version", version)

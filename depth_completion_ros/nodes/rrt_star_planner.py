@@ -1,15 +1,20 @@
 """rrt_star_planner: the RRT* planning service on the mapper's known free space.
 
-Subscribes to `map_voxels` (latched) and rebuilds the safe-space checker from the newest map when
-one arrives, never per request, on a background thread at low priority that idles after each
-rebuild so that rebuilding takes at most `rebuild_share` of a core: a mapper that publishes every
-second does not keep a core busy with checkers nobody asks for, and a small map is still rebuilt
-often. After each rebuild the rebuild's memory goes back to the system (machine.release_free_memory),
-so the planner's footprint between rebuilds is its checker, not its largest rebuild. The rig's
-`odometry_topic` gives the robot's latest pose. A request answers from the checker of the newest map
-received: when a newer map has not been turned into a checker yet, it waits for it (at most
-`map_wait` seconds, the idle between rebuilds cut short), and its log line and the diagnostics
-say which map stamp it used. Serves `plan_path`
+Builds its safe-space checker from the mapper's `map_voxels` (latched), never per request, on a
+background thread at low priority that idles after each rebuild so that rebuilding takes at most
+`rebuild_share` of a core. It listens to `map_voxels` only while it wants a map: it takes the first
+map that differs from the one in use (the latched copy of that one is skipped), stops listening,
+builds, idles and listens again. A mapper publishes only to listeners, so one that publishes every
+second walks and sends its map (24 MB, 0.15-0.2 s of CPU for 1.2 M leaves) only when the planner will
+use it, not ten times as often for checkers nobody builds. The listening runs on a helper node of its
+own (`<name>_map_listener`) spun by the rebuild thread, so a request that waits for a map leaves the
+node's executor free. After each rebuild the rebuild's memory goes back to the system
+(machine.release_free_memory), so the planner's footprint between rebuilds is its checker, not its
+largest rebuild. The rig's `odometry_topic` gives the robot's latest pose, and the mapper's
+`integrated` tells it when the mapper has fused a frame since the map in use was taken. A request
+answers from the checker of the newest map: when the mapper has fused since, or a newer map is being
+built, it cuts the idle short and waits (at most `map_wait` seconds) for the checker of a map taken
+after it came; its log line and the diagnostics say which map stamp it used. Serves `plan_path`
 (nav_msgs/srv/GetPlan: an empty start frame means the robot's latest pose, `tolerance` is the goal
 tolerance) and publishes each found path on `planned_path`. No path: an empty plan and one log
 line with the outcome.
@@ -17,19 +22,23 @@ line with the outcome.
 
 from __future__ import annotations
 
+import math
 import threading
 import time
 
 import numpy as np
 from nav_msgs.msg import Odometry, Path
 from nav_msgs.srv import GetPlan
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from sensor_msgs.msg import PointCloud2
+from std_msgs.msg import Header
 
 from ..machine import release_free_memory
 from ..msgs import RclpyTypes, cloud_to_leaves, matrix_to_pose_stamped, pose_msg_to_matrix, stamp_to_ns
 from ..planning import SafeSpace, plan
-from .common import LATCHED_QOS, POSE_QOS, RIG_PARAMETERS, Diagnostics, declare_parameters, run_in_background, spin
+from .common import (LATCHED_QOS, POSE_QOS, RIG_PARAMETERS, SENSOR_QOS, Diagnostics, declare_parameters,
+                     run_in_background, spin)
 
 PARAMETERS = {  # name: (default, description)
     "frame_id": ("map", "frame of the map, the requests and the paths"),
@@ -38,7 +47,8 @@ PARAMETERS = {  # name: (default, description)
     "time_budget": (5.0, "seconds of RRT* per request"),
     "iterations": (0, "stop RRT* after this many iterations if sooner (0: time only); reproducible for a seed"),
     "seed": (0, "OMPL random seed"),
-    "map_wait": (5.0, "seconds a request waits for the checker of a map newer than the one in use"),
+    "map_wait": (5.0, "seconds a request waits for the checker of a map newer than the one in use, when the "
+                      "mapper has fused since that one was taken"),
     "rebuild_share": (0.1, "the share of one core background rebuilds of the checker may take: each idles "
                            "(1 / share - 1) times as long as it took (a request that finds a newer map rebuilds at once)"),
     "start_tolerance": (1.0, "metres the start may move to the nearest valid state: the robot's own pose lies in "
@@ -64,57 +74,87 @@ class RrtStarPlanner(Node):
         self.types = RclpyTypes()
         self.diagnostics = Diagnostics(self)
         self.space: SafeSpace | None = None
-        self.newest_map: PointCloud2 | None = None
-        self.map_arrived = threading.Condition()  # guards newest_map, received_stamp_ns, space, map_stamp_ns
+        self.map_stamp_ns: int | None = None  # of the map the checker in use was built from
+        self.received_stamp_ns: int | None = None  # of the last map taken off map_voxels (built or refused)
+        self.taken_at = -math.inf  # monotonic time it was taken
+        self.building = False  # whether its checker is being built
+        self.integrated_at = -math.inf  # monotonic time of the mapper's last `integrated`
+        self.map_arrived = threading.Condition()  # guards the six above
         self.stopping = threading.Event()
         self.wake = threading.Event()  # a request cuts the idle between rebuilds short
-        self.received_stamp_ns: int | None = None
+        self.map_listener = Node(f"{self.get_name()}_map_listener", namespace=self.get_namespace(), context=self.context,
+                                 start_parameter_services=False, enable_rosout=False)
         self.rebuilder = threading.Thread(target=self.rebuild_loop, name="checker_rebuild", daemon=True)
-        self.rebuilder.start()
-        self.map_stamp_ns: int | None = None
         self.robot_pose: np.ndarray | None = None
         self.path_publisher = self.create_publisher(Path, "planned_path", LATCHED_QOS)
-        self.create_subscription(PointCloud2, "map_voxels", self.on_map, LATCHED_QOS)
         self.create_subscription(Odometry, self.p["odometry_topic"], self.on_odom, POSE_QOS)
+        self.create_subscription(Header, "integrated", self.on_integrated, SENSOR_QOS)
         self.create_service(GetPlan, "plan_path", self.on_plan)
+        self.rebuilder.start()
         self.get_logger().info(f"waiting for map_voxels; robot radius {self.p['robot_radius']} m")
 
-    def on_map(self, msg: PointCloud2):
-        self.diagnostics.count("maps_in")
+    def on_integrated(self, msg: Header):
         with self.map_arrived:
-            self.newest_map = msg
-            self.received_stamp_ns = stamp_to_ns(msg.header.stamp)
-            self.map_arrived.notify_all()
+            self.integrated_at = time.monotonic()
 
     def rebuild_loop(self):
-        """Build the checker from the newest map; the next waits (1 / rebuild_share - 1) times as long
-        as this one took, unless a request cuts the wait short."""
+        """Take a new map off map_voxels and build its checker; the next listening waits (1 / rebuild_share
+        - 1) times as long as this one took, unless a request cuts the wait short."""
         run_in_background()
-        while True:
-            with self.map_arrived:
-                self.map_arrived.wait_for(lambda: self.newest_map is not None or self.stopping.is_set())
+        executor = SingleThreadedExecutor(context=self.context)
+        executor.add_node(self.map_listener)
+        try:
+            while True:
+                msg = self.take_map(executor)
+                if msg is None:
+                    return
+                t0 = time.perf_counter()
+                try:
+                    space, leaves = self.checker_from(msg)
+                except ValueError as exc:
+                    self.diagnostics.malformed("map_voxels", exc)
+                    with self.map_arrived:
+                        self.building = False
+                        self.map_arrived.notify_all()
+                    continue
+                with self.map_arrived:
+                    self.space, self.map_stamp_ns, self.building = space, stamp_to_ns(msg.header.stamp), False
+                    self.map_arrived.notify_all()
+                del msg  # the map and the old checker dropped: their memory goes back to the system until the next rebuild
+                release_free_memory()
+                self.diagnostics.gauge("checker_map_stamp_ns", self.map_stamp_ns)
+                took = time.perf_counter() - t0
+                self.diagnostics.latency(took)
+                self.get_logger().info(f"checker rebuilt from {leaves} leaves in {took:.2f} s ({space.safe_cells} safe cells)")
+                self.wake.wait(took * (1.0 / self.p["rebuild_share"] - 1.0))
+                self.wake.clear()
                 if self.stopping.is_set():
                     return
-                msg, self.newest_map = self.newest_map, None
-            t0 = time.perf_counter()
-            try:
-                space, leaves = self.checker_from(msg)
-            except ValueError as exc:
-                self.diagnostics.malformed("map_voxels", exc)
-                continue
-            with self.map_arrived:
-                self.space, self.map_stamp_ns = space, stamp_to_ns(msg.header.stamp)
-                self.map_arrived.notify_all()
-            del msg  # the map and the old checker dropped: their memory goes back to the system until the next rebuild
-            release_free_memory()
-            self.diagnostics.gauge("checker_map_stamp_ns", self.map_stamp_ns)
-            took = time.perf_counter() - t0
-            self.diagnostics.latency(took)
-            self.get_logger().info(f"checker rebuilt from {leaves} leaves in {took:.2f} s ({space.safe_cells} safe cells)")
-            self.wake.wait(took * (1.0 / self.p["rebuild_share"] - 1.0))
-            self.wake.clear()
-            if self.stopping.is_set():
-                return
+        finally:
+            executor.shutdown()
+
+    def take_map(self, executor) -> PointCloud2 | None:
+        """Listen to map_voxels until a map other than the last one taken comes (None if stopping first)."""
+        taken = []
+
+        def on_map(msg: PointCloud2):
+            if not taken and stamp_to_ns(msg.header.stamp) != self.received_stamp_ns:
+                taken.append(msg)
+
+        subscription = self.map_listener.create_subscription(PointCloud2, "map_voxels", on_map, LATCHED_QOS)
+        try:
+            while not taken and not self.stopping.is_set():
+                executor.spin_once(timeout_sec=0.1)
+        finally:
+            self.map_listener.destroy_subscription(subscription)
+        if not taken:
+            return None
+        self.diagnostics.count("maps_in")
+        with self.map_arrived:
+            self.received_stamp_ns, self.taken_at = stamp_to_ns(taken[0].header.stamp), time.monotonic()
+            self.building = True
+            self.map_arrived.notify_all()
+        return taken[0]
 
     def checker_from(self, msg: PointCloud2) -> tuple[SafeSpace, int]:
         """The safe-space checker of a map_voxels cloud, and its leaf count; ValueError naming what is wrong."""
@@ -128,9 +168,8 @@ class RrtStarPlanner(Node):
     def destroy_node(self):
         self.stopping.set()
         self.wake.set()
-        with self.map_arrived:
-            self.map_arrived.notify()
         self.rebuilder.join(timeout=60)
+        self.map_listener.destroy_node()
         return super().destroy_node()
 
     def on_odom(self, msg: Odometry):
@@ -180,17 +219,19 @@ class RrtStarPlanner(Node):
         return response
 
     def newest_checker(self):
-        """(checker, its map stamp): of the newest map received, waiting at most map_wait for its rebuild;
-        the one in use when the wait runs out (counted)."""
+        """(checker, its map stamp): of the newest map, waiting at most map_wait for the checker of a map
+        taken after the request came when the mapper has fused since the map in use was taken, or for the
+        one being built; the one in use when the wait runs out (counted)."""
+        asked_at = time.monotonic()
         with self.map_arrived:
-            behind = lambda: self.received_stamp_ns is not None and self.map_stamp_ns != self.received_stamp_ns
-            if behind():
+            fresh = self.integrated_at > self.taken_at
+            if fresh or self.building:
                 self.wake.set()
-                if not self.map_arrived.wait_for(lambda: not behind() or self.stopping.is_set(), timeout=self.p["map_wait"]):
+                done = lambda: self.stopping.is_set() or not self.building and (not fresh or self.taken_at > asked_at)
+                if not self.map_arrived.wait_for(done, timeout=self.p["map_wait"]):
                     self.diagnostics.count("requests_on_an_older_map")
-                    self.get_logger().warning(f"plan_path: the checker of map {self.received_stamp_ns} ns is not built "
-                                              f"after map_wait ({self.p['map_wait']} s); answering from map "
-                                              f"{self.map_stamp_ns} ns")
+                    self.get_logger().warning(f"plan_path: the checker of a newer map is not built after map_wait "
+                                              f"({self.p['map_wait']} s); answering from map {self.map_stamp_ns} ns")
             return self.space, self.map_stamp_ns
 
 
