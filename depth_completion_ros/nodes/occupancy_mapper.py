@@ -74,7 +74,8 @@ PARAMETERS = {
                            "publisher's copy of the map (Linux, 1-99; 0: ordinary scheduling): a scan then waits for "
                            "no other process's CPU time, only for the fusion before it; refused without an rtprio "
                            "limit, which is logged, and fusion goes on"),
-    "publish_period": (1.0, "seconds between map publications (when the map changed)"),
+    "publish_period": (1.0, "seconds between a map topic's publications (when the map changed and someone listens; "
+                            "a listener that has just come gets a changed map at once)"),
     "publish_free_cells": (False, "also publish free_cells_vis_array"),
     "update_tile": (32, "voxels: the edge of the tiles map_voxels_updates replaces whole (a power of two)"),
     "colour_by_height": (True, "colour the markers by height (else one colour)"),
