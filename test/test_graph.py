@@ -442,13 +442,14 @@ def test_late_scans_are_told_by_interval_with_the_hosts_steal_share():
     assert 0 <= stolen <= total and total > 0
 
 
-def test_a_scans_latency_runs_from_the_players_clock_at_its_stamp_to_its_integrated_ack():
-    """Hand-timed, by the writers' source timestamps: the player's /clock goes out 10 ms apart; a scan
-    stamped at the third tick is acked 0.25 s after that tick went out. A looping bag starts its
-    clock again: an ack from the pass before is still matched to that pass, and an ack heard before
-    the /clock tick of its own scan (two topics, no order between them) is matched to that tick."""
+def test_a_scans_latency_runs_from_the_player_sending_it_to_its_integrated_ack():
+    """Hand-timed, by the writers' source timestamps: the player's scans go out 10 ms apart; the third
+    is acked 0.25 s after it went out. A looping bag starts its stamps again: an ack from the pass
+    before is still matched to that pass, and an ack heard before its own scan (two topics, no order
+    between them) is matched to that scan."""
     from builtin_interfaces.msg import Time
-    from rosgraph_msgs.msg import Clock
+    from rclpy.serialization import serialize_message
+    from sensor_msgs.msg import PointCloud2
     from std_msgs.msg import Header
 
     from depth_completion_ros.graph import session
@@ -461,8 +462,9 @@ def test_a_scans_latency_runs_from_the_players_clock_at_its_stamp_to_its_integra
     try:
         sent = [100.0]
 
-        def tick(bag_s):
-            listener._on_clock(Clock(clock=stamp(bag_s)), {"source_timestamp": round(sent[0] * 1e9)})
+        def tick(bag_s):  # the player sends a scan stamped bag_s
+            cloud = PointCloud2(header=Header(stamp=stamp(bag_s), frame_id="os1_lidar"))
+            listener._on_scan(serialize_message(cloud), {"source_timestamp": round(sent[0] * 1e9)})
             sent[0] += 0.01
 
         def ack(bag_s, at):
@@ -476,7 +478,7 @@ def test_a_scans_latency_runs_from_the_players_clock_at_its_stamp_to_its_integra
             tick(5.0 + 0.01 * k)  # the loop starts again: 5.00 .. 5.02 sent at 100.27 .. 100.29
         ack(5.08, 100.50)  # a scan of the first pass, acked late
         ack(5.01, 100.31)
-        ack(5.03, 100.36)  # heard before the tick of its scan, which went out at 100.30
+        ack(5.03, 100.36)  # heard before its scan, which went out at 100.30
         tick(5.03)
         latencies = [round(s, 6) for _, s in listener.scan_latency_s]
         assert latencies == [0.25, round(100.50 - 100.08, 6), round(100.31 - 100.28, 6), round(100.36 - 100.30, 6)]

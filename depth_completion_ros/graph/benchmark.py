@@ -186,7 +186,10 @@ def lockstep(args) -> dict:
 def realtime(args) -> dict:
     peer = whole_step_peer(args) if PipelineConfig(args.input).completes else None
     peer_before = peer() if peer else None
-    listener = GraphListener("dcr_bench_graph")
+    from ..nodes.common import RIG_PARAMETERS
+
+    params, _ = graph_parameters(args.config.resolve(), args.param)
+    listener = GraphListener("dcr_bench_graph", params.get("lidar_topic", RIG_PARAMETERS["lidar_topic"][0]))
     launched = time.monotonic()
     proc = launch(args, "realtime", ["-p", f"rate:={args.rate}", "-p", "loop:=true"])
     samples = []

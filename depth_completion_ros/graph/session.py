@@ -90,24 +90,26 @@ class Recorder:
 class GraphListener:
     """A client node in this process, on its own rclpy context and spun on a thread, that hears what
     a running graph reports: the arrival time of every `/integrated` frame, each node's newest
-    /diagnostics values (strings, as published) and the player's `/clock`, which gives every
-    integrated scan's latency from the moment the player published it. `dcr demo` and
-    `dcr bench-graph` both listen so."""
+    /diagnostics values (strings, as published) and, given `lidar_topic`, when the player sent each
+    scan, which gives every integrated scan's latency from that moment. `dcr demo` and
+    `dcr bench-graph` both listen so. The scans are taken raw (only their header is read); the
+    player's `/clock`, which gave the same moments before, ticks at every bag message (about 90 a
+    second), and hearing it cost the listener about 0.08 of the two cores it measured."""
 
-    def __init__(self, name: str):
+    def __init__(self, name: str, lidar_topic: str | None = None):
         import rclpy
         from diagnostic_msgs.msg import DiagnosticArray
-        from rosgraph_msgs.msg import Clock
+        from sensor_msgs.msg import PointCloud2
         from std_msgs.msg import Header
 
-        from ..nodes.common import RELAY_QOS
+        from ..nodes.common import RELAY_QOS, SENSOR_QOS
 
         self.integrated_at: list[float] = []  # time.monotonic() of each /integrated message
-        # Each ack as (time.monotonic() heard, scan stamp, sent), and the player's /clock (bag time,
-        # sent) per pass of the bag: a bag played in a loop starts its clock again, and a scan of the
-        # last pass may still be on its way. "Sent" is the writer's source timestamp (system clock, ns),
-        # so this process's own delays in hearing either do not count, and an ack heard before its
-        # scan's /clock still finds it.
+        # Each ack as (time.monotonic() heard, scan stamp, sent), and the player's scans (stamp, sent)
+        # per pass of the bag: a bag played in a loop starts its stamps again, and a scan of the last
+        # pass may still be on its way. "Sent" is the writer's source timestamp (system clock, ns), so
+        # this process's own delays in hearing either do not count, and an ack heard before its scan
+        # still finds it.
         self._acks: list[tuple[float, int, int]] = []
         self._passes: list[tuple[list[int], list[int]]] = [([], [])]
         self.diagnostics: dict[str, dict[str, str]] = {}
@@ -116,23 +118,26 @@ class GraphListener:
         self.node = rclpy.create_node(name, context=self.context)
         self.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diagnostics, 100)
         self.node.create_subscription(Header, "/integrated", self._on_integrated, RELAY_QOS)
-        self.node.create_subscription(Clock, "/clock", self._on_clock, 100)
+        if lidar_topic:
+            self.node.create_subscription(PointCloud2, lidar_topic, self._on_scan, SENSOR_QOS, raw=True)
         # Not the nodes' EventsExecutor: in rclpy 7.1.6 it fails on a callback that takes the message info
         # ("SystemError: null argument to internal routine"), which the latencies need. Nor a
         # MultiThreadedExecutor: hearing the player's /clock (a tick per bag message, 90 a second) it
         # took a whole core on an idle host and 0.20-0.22 of the AMD EPYC's two beside the graph it
-        # measures; this one takes about 0.1 on the idle host.
+        # measured, this one about 0.08.
         self.executor = rclpy.executors.SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         self.spinner = threading.Thread(target=self.executor.spin, daemon=True)
         self.spinner.start()
 
-    def _on_clock(self, msg, info):
-        clock_ns = stamp_to_ns(msg.clock)
+    def _on_scan(self, cdr: bytes, info):
+        from ..nodes.common import cloud_from_cdr
+
+        stamp_ns = stamp_to_ns(cloud_from_cdr(cdr).header.stamp)
         stamps, _ = self._passes[-1]
-        if stamps and clock_ns < stamps[-1]:
+        if stamps and stamp_ns < stamps[-1]:
             self._passes.append(([], []))
-        self._passes[-1][0].append(clock_ns)
+        self._passes[-1][0].append(stamp_ns)
         self._passes[-1][1].append(info["source_timestamp"])
 
     def _on_integrated(self, msg, info):
@@ -142,14 +147,14 @@ class GraphListener:
     @property
     def scan_latency_s(self) -> list[tuple[float, float]]:
         """(time.monotonic() the ack was heard, seconds from the player's sending the scan to the
-        mapper's sending its ack) of every ack matched to a scan: the latest /clock at or just after the
-        scan's stamp (the first tick of its pass that reached it) that went out before the ack."""
+        mapper's sending its ack) of every ack matched to a scan: of the passes' scans with its stamp,
+        the latest that went out before the ack."""
         latencies = []
         for heard, stamp_ns, acked_ns in self._acks:
             sent = []
             for stamps, sent_ns in self._passes:
                 i = bisect.bisect_left(stamps, stamp_ns)
-                if i < len(stamps) and stamps[i] - stamp_ns < 50_000_000 and sent_ns[i] <= acked_ns:
+                if i < len(stamps) and stamps[i] == stamp_ns and sent_ns[i] <= acked_ns:
                     sent.append(sent_ns[i])
             if sent:
                 latencies.append((heard, (acked_ns - max(sent)) / 1e9))
