@@ -465,7 +465,7 @@ class OccupancyMapper(Node):
         rest_until = 0.0
         while not self.stopping.wait(PUBLISH_POLL_S):
             t0 = time.monotonic()
-            if t0 < rest_until or not self.stale_listened_topics(t0, due_only=True):
+            if t0 < rest_until or not self.stale_listened_topics(due_at=t0):
                 continue
             self.publishing = (t0, math.inf)
             self.publish_map()
@@ -473,16 +473,17 @@ class OccupancyMapper(Node):
             self.publishing = (t0, t1)
             rest_until = t1 + 2.0 * (t1 - t0)
 
-    def stale_listened_topics(self, now: float, due_only: bool = False) -> list[str]:
-        """The map topics someone listens to that do not carry the map's version; with `due_only`, those
-        of them that last went out publish_period ago or more: a listener that comes (a planner listens
-        only while it wants a map) gets a changed map at once, the others one every publish_period."""
+    def stale_listened_topics(self, due_at: float | None = None) -> list[str]:
+        """The map topics someone listens to that do not carry the map's version; with `due_at` (monotonic
+        time), those of them that last went out publish_period before it or earlier: a listener that comes
+        (a planner listens only while it wants a map) gets a changed map at once, the others one every
+        publish_period."""
         return [name for name, pub in self.map_publishers.items()
                 if pub.get_subscription_count() > 0 and self.published.get(name, 0) != self.version
-                and (not due_only or now - self.published_at.get(name, -math.inf) >= self.p["publish_period"])]
+                and (due_at is None or due_at - self.published_at.get(name, -math.inf) >= self.p["publish_period"])]
 
     def publish_map(self):
-        wanted = self.stale_listened_topics(time.monotonic())
+        wanted = self.stale_listened_topics()
         if "map_voxels_updates" not in wanted and self.published.get("map_voxels_updates", 0) != self.version:
             self.diff_current = False  # changes go out unseen: the next update must carry every tile
         if not wanted:

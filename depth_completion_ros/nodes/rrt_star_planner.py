@@ -113,13 +113,14 @@ class RrtStarPlanner(Node):
                     space, leaves = self.checker_from(msg)
                 except ValueError as exc:
                     self.diagnostics.malformed("map_voxels", exc)
-                    with self.map_arrived:
-                        self.building = False
-                        self.map_arrived.notify_all()
-                    continue
+                    space = None
                 with self.map_arrived:
-                    self.space, self.map_stamp_ns, self.building = space, stamp_to_ns(msg.header.stamp), False
+                    if space is not None:
+                        self.space, self.map_stamp_ns = space, stamp_to_ns(msg.header.stamp)
+                    self.building = False
                     self.map_arrived.notify_all()
+                if space is None:
+                    continue
                 del msg  # the map and the old checker dropped: their memory goes back to the system until the next rebuild
                 release_free_memory()
                 self.diagnostics.gauge("checker_map_stamp_ns", self.map_stamp_ns)
