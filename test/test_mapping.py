@@ -648,6 +648,54 @@ def test_load_refuses_bad_files(tmp_path):
         OccupancyMap.load(tmp_path / "dtype.npz")
 
 
+def test_release_folds_exactly_the_uniform_and_the_all_settled_free_blocks_into_leaves():
+    """release_blocks against a brute-force reading of every cell, on blocks whose corners tell and
+    blocks whose corners mislead: uniform corners over a mixed inside, mixed corners over all-free cells."""
+    from depth_completion_ros.mapping.kernels import SETTLED_FREE, release_blocks
+
+    rng = np.random.default_rng(7)
+    settled_step = -SETTLED_FREE * CELL_STEPS  # a cell is settled free at mean * weight <= this
+    corners = [ii + 8 * (jj + 8 * kk) for kk in (0, 7) for jj in (0, 7) for ii in (0, 7)]
+    inside = [i for i in range(512) if i not in corners]
+    blocks = []
+    for kind in ["uniform", "free", "mixed corners", "mixed inside", "free inside", "free, corners differ"] * 4:
+        mean = np.full(512, -CELL_STEPS, np.int16)
+        weight = np.full(512, 20, np.uint8)
+        if kind == "uniform":
+            mean[:], weight[:] = rng.integers(-CELL_STEPS, CELL_STEPS), rng.integers(0, 21)
+        elif kind == "free":
+            mean[:] = rng.integers(-CELL_STEPS, settled_step // 20 + 1, 512)
+        elif kind == "mixed corners":
+            mean[corners[3]], weight[corners[5]] = 0, 0
+        elif kind == "mixed inside":
+            mean[rng.choice(inside)], weight[rng.choice(inside)] = 100, 0
+        elif kind == "free inside":
+            mean[rng.choice(inside, 40)] = -CELL_STEPS // 2
+        else:
+            mean[corners[6]] = -CELL_STEPS + 7
+        blocks.append((kind, mean, weight))
+    n = len(blocks)
+    node_child = np.arange(n, dtype=np.int32)
+    node_mean = np.zeros(n, np.float32)
+    node_weight = np.zeros(n, np.uint8)
+    cell_mean = np.concatenate([m for _, m, _ in blocks])
+    cell_weight = np.concatenate([w for _, _, w in blocks])
+    counts = np.array([n, n, 512 * n, 0, 0, 0, -1], np.int64)
+    release_blocks(np.arange(n), np.arange(n), np.ones(n, np.uint8), node_child, node_mean, node_weight,
+                   np.arange(n, dtype=np.int64) * 512, np.zeros(n, np.int8), cell_mean, cell_weight, counts, n,
+                   512 * n, L_MIN)
+    for b, (kind, mean, weight) in enumerate(blocks):
+        value = mean.astype(np.int64) * weight
+        uniform = np.all(mean == mean[0]) and np.all(weight == weight[0])
+        released = uniform or np.all(value <= settled_step)
+        assert (node_child[b] == -1) == released, kind
+        assert released == (kind in ("uniform", "free", "free inside", "free, corners differ")), kind
+        if released:
+            least = np.argmax(value)
+            assert node_mean[b] == decode_mean(mean[least], L_MIN) and node_weight[b] == weight[least], kind
+    assert counts[4] == sum(node_child == -1)  # the released blocks are garbage now
+
+
 def test_free_updates_clear_a_removed_obstacle_and_prune_its_blocks():
     T = LIDAR_POSES[1]
     occ_map = OccupancyMap()
