@@ -4,6 +4,7 @@ lockstep against `dcr map` on the same bag, and `dcr launch` as users start it."
 import subprocess
 import sys
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -470,8 +471,13 @@ def test_a_scans_latency_runs_from_the_player_sending_it_to_its_integrated_ack()
         def ack(bag_s, at):
             listener._on_integrated(Header(stamp=stamp(bag_s)), {"source_timestamp": round(at * 1e9)})
 
+        assert listener.first_scan_at is None
+        before = time.monotonic()
         for k in range(10):
             tick(5.0 + 0.01 * k)  # bag time 5.00 .. 5.09 sent at 100.00 .. 100.09
+            if k == 0:
+                first = listener.first_scan_at
+                assert before <= first <= time.monotonic()  # bench-graph's replay is timed from here
         ack(5.02, 100.27)
         sent[0] = 100.27
         for k in range(3):
@@ -483,6 +489,7 @@ def test_a_scans_latency_runs_from_the_player_sending_it_to_its_integrated_ack()
         latencies = [round(s, 6) for _, s in listener.scan_latency_s]
         assert latencies == [0.25, round(100.50 - 100.08, 6), round(100.31 - 100.28, 6), round(100.36 - 100.30, 6)]
         assert [heard for heard, _ in listener.scan_latency_s] == listener.integrated_at
+        assert listener.first_scan_at == first  # the loop's second pass does not move it
     finally:
         listener.close()
     assert scan_latencies([0.1, 0.15, 0.3, 0.05, 0.2], 0.2) == {

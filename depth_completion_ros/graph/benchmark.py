@@ -12,6 +12,7 @@ just before and just after the replay on this machine with nothing else running.
 
 from __future__ import annotations
 
+import math
 import os
 import signal
 import subprocess
@@ -35,7 +36,8 @@ def register(sub):
     p.add_argument("--until", type=float, help="seconds of the bag to use (default: all)")
     p.add_argument("--realtime", action="store_true", help="measure memory and drops in a looping realtime replay")
     p.add_argument("--rate", type=float, default=1.0, help="realtime playback speed")
-    p.add_argument("--minutes", type=float, default=3.0, help="how long the realtime replay runs")
+    p.add_argument("--minutes", type=float, default=3.0,
+                   help="how long the realtime replay runs, from the player's first scan")
     p.add_argument("-p", "--param", action="append", default=[], metavar="NAME:=VALUE",
                    help="parameter override for the graph's nodes (as dcr launch -p)")
     p.add_argument("--json", type=Path, help="write the results here")
@@ -183,19 +185,30 @@ def lockstep(args) -> dict:
     }
 
 
+# How long the launch may take before the player's first scan: the player itself waits up to its
+# wait_for_graph (120 s) for the graph's subscribers, then plays anyway.
+PLAYER_START_S = 240.0
+
+
 def realtime(args) -> dict:
     peer = whole_step_peer(args) if PipelineConfig(args.input).completes else None
     peer_before = peer() if peer else None
     from ..nodes.common import RIG_PARAMETERS
 
     params, _ = graph_parameters(args.config.resolve(), args.param)
-    listener = GraphListener("dcr_bench_graph", params.get("lidar_topic", RIG_PARAMETERS["lidar_topic"][0]))
+    listener_topic = params.get("lidar_topic", RIG_PARAMETERS["lidar_topic"][0])
+    listener = GraphListener("dcr_bench_graph", listener_topic)
     launched = time.monotonic()
     proc = launch(args, "realtime", ["-p", f"rate:={args.rate}", "-p", "loop:=true"])
     samples = []
-    deadline = time.monotonic() + args.minutes * 60
     try:
-        while time.monotonic() < deadline and proc.poll() is None:
+        # The replay is timed from the player's first scan: a node that starts slowly holds the player
+        # back (with an empty numba cache, after an install or a kernel's change, the mapper's warm-up
+        # compiles for 39 s on the AMD EPYC's two cores), and timed from the launch such a start-up fell
+        # inside the measured window: 4.19 scans fused a second of 5, every rate too low.
+        while proc.poll() is None and time.monotonic() < (listener.first_scan_at or math.inf) + args.minutes * 60:
+            if listener.first_scan_at is None and time.monotonic() - launched > PLAYER_START_S:
+                raise ValueError(f"the player sent no scan on {listener_topic} within {PLAYER_START_S:.0f} s of the launch")
             time.sleep(5.0)
             samples.append((time.monotonic(), child_rss_mb(proc.pid), listener.numbers(), host_cpu_ticks()))
     finally:
@@ -205,8 +218,10 @@ def realtime(args) -> dict:
         listener.close()
     peer_after = peer() if peer else None
     # Memory from the end of the first pass through the bag (the map then holds the whole bag) to the end.
+    if listener.first_scan_at is None:
+        raise ValueError("the graph stopped before the player sent a scan")
     first_pass_s = bag_seconds(args.bag) / args.rate + 15.0
-    steady = [sample for sample in samples if sample[0] - launched >= first_pass_s]
+    steady = [sample for sample in samples if sample[0] - listener.first_scan_at >= first_pass_s]
     if len(steady) < 4:
         raise ValueError(f"the graph stopped before the measurement was done (run longer than {first_pass_s:.0f} s)")
     (t_start, _, d_start, ticks_start), (t_end, _, d_end, ticks_end) = steady[0], steady[-1]
@@ -215,7 +230,8 @@ def realtime(args) -> dict:
     # histories, allocator arenas reaching their high-water marks) does not.
     half_start, half_end, _ = steady_memory([(t, rss) for t, rss, _, _ in steady if t >= (t_start + t_end) / 2])
     if args.plot:
-        plot_memory([(t - launched, rss) for t, rss, _, _ in samples], first_pass_s, args.plot)
+        plot_memory([(t - launched, rss) for t, rss, _, _ in samples], listener.first_scan_at - launched + first_pass_s,
+                    args.plot)
     span = t_end - t_start
     in_span = [t for t in listener.integrated_at if t_start <= t <= t_end]
     d = listener.numbers()
@@ -226,6 +242,7 @@ def realtime(args) -> dict:
                        if k.startswith("views_fused_") and k != "views_fused_alone"}  # in the window
     return {
         "bag": str(args.bag), "input": args.input, "rate": args.rate, "minutes": args.minutes,
+        "player_started_s": round(listener.first_scan_at - launched, 1),  # from the launch to the first scan
         "memory_window_s": [round(t_start - launched), round(t_end - launched)],
         # Medians over the window's first and last minute: a single sample can land inside a map
         # publication or a checker rebuild, which holds a few hundred MB for a moment.

@@ -105,6 +105,7 @@ class GraphListener:
         from ..nodes.common import RELAY_QOS, SENSOR_QOS
 
         self.integrated_at: list[float] = []  # time.monotonic() of each /integrated message
+        self.first_scan_at: float | None = None  # time.monotonic() the player's first scan was heard
         # Each ack as (time.monotonic() heard, scan stamp, sent), and the player's scans (stamp, sent)
         # per pass of the bag: a bag played in a loop starts its stamps again, and a scan of the last
         # pass may still be on its way. "Sent" is the writer's source timestamp (system clock, ns), so
@@ -134,6 +135,8 @@ class GraphListener:
         from ..nodes.common import cloud_from_cdr
 
         stamp_ns = stamp_to_ns(cloud_from_cdr(cdr).header.stamp)
+        if self.first_scan_at is None:
+            self.first_scan_at = time.monotonic()
         stamps, _ = self._passes[-1]
         if stamps and stamp_ns < stamps[-1]:
             self._passes.append(([], []))
