@@ -496,22 +496,18 @@ def test_a_scans_latency_runs_from_the_player_sending_it_to_its_integrated_ack()
         "scans_integrated_within_period_of_playback_share": 0.8, "scan_latency_ms_p50": 150, "scan_latency_ms_p99": 296}
 
 
-def test_bench_graph_sizes_its_peer_by_the_bags_camera_and_weighs_views_against_half_its_rate(simulated_bags, tmp_path):
+def test_bench_graph_sizes_its_peer_by_the_bags_camera_and_weighs_views_against_half_its_rate(simulated_bags):
     """The camera size from the bag against the rig that made it; bench-net's row for the graph's
     model (none for a network bench-net does not time); the ratio hand-computed: 9 views a second
     against half the mean of 20 and 16 Hz is 1."""
-    from argparse import Namespace
-
     from depth_completion_ros.graph.benchmark import camera_size, views_against_whole_step, whole_step_peer
     from depth_completion_ros.sim.rigs import get_rig
 
     bag = simulated_bags["mcap"]
     camera = get_rig(bag.rig).cameras[0].camera
     assert camera_size(bag.root) == (camera.width, camera.height)
-    config = tmp_path / "rig.yaml"
-    config.write_text("depth_completion:\n  ros__parameters:\n    model: default\n")
-    assert whole_step_peer(Namespace(config=config, param=["model:=kitti"], bag=bag.root)) is None
-    assert whole_step_peer(Namespace(config=config, param=[], bag=bag.root)) is not None
+    assert whole_step_peer("kitti", bag.root) is None
+    assert whole_step_peer("default", bag.root) is not None
     before = {"cpu_hz": 20.0, "cpu_backend": "openvino", "cpu_precision": "float32"}
     after = {"cpu_hz": 16.0, "cpu_backend": "onnxruntime", "cpu_precision": "float32"}
     assert views_against_whole_step(9.0, before, after) == {

@@ -90,17 +90,16 @@ def camera_size(bag: Path) -> tuple[int, int]:
     raise ValueError(f"{bag} holds no sensor_msgs/CameraInfo to size the completion step by")
 
 
-def whole_step_peer(args):
-    """bench-net's measurement of the graph's network at the bag's camera size, as a call of no
+def whole_step_peer(model: str, bag: Path):
+    """bench-net's measurement of the graph's network `model` at the bag's camera size, as a call of no
     arguments (its result: that of `dcr bench-net --arch A`), or None where bench-net has no row for
-    the graph's `model`: the peer of the views fused a second."""
+    that model: the peer of the views fused a second."""
     from ..completion.benchmark import BUNDLED, benchmark_networks
 
-    params, _ = graph_parameters(args.config.resolve(), args.param)
-    arch = {model: arch for arch, model in BUNDLED.items()}.get(str(params.get("model", "default")))
+    arch = {bundled: arch for arch, bundled in BUNDLED.items()}.get(model)
     if arch is None:
         return None
-    width, height = camera_size(args.bag)
+    width, height = camera_size(bag)
     return lambda: benchmark_networks([arch], width, height)[arch]
 
 
@@ -191,11 +190,12 @@ PLAYER_START_S = 240.0
 
 
 def realtime(args) -> dict:
-    peer = whole_step_peer(args) if PipelineConfig(args.input).completes else None
-    peer_before = peer() if peer else None
     from ..nodes.common import RIG_PARAMETERS
 
     params, _ = graph_parameters(args.config.resolve(), args.param)
+    peer = whole_step_peer(str(params.get("model", "default")), args.bag) \
+        if PipelineConfig(args.input).completes else None
+    peer_before = peer() if peer else None
     listener_topic = params.get("lidar_topic", RIG_PARAMETERS["lidar_topic"][0])
     listener = GraphListener("dcr_bench_graph", listener_topic)
     launched = time.monotonic()
