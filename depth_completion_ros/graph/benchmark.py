@@ -217,9 +217,9 @@ def realtime(args) -> dict:
         proc.wait(timeout=60)
         listener.close()
     peer_after = peer() if peer else None
-    # Memory from the end of the first pass through the bag (the map then holds the whole bag) to the end.
     if listener.first_scan_at is None:
         raise ValueError("the graph stopped before the player sent a scan")
+    # Memory from the end of the first pass through the bag (the map then holds the whole bag) to the end.
     first_pass_s = bag_seconds(args.bag) / args.rate + 15.0
     steady = [sample for sample in samples if sample[0] - listener.first_scan_at >= first_pass_s]
     if len(steady) < 4:
