@@ -191,7 +191,7 @@ def test_a_blocks_listed_cells_are_those_whose_centre_lies_in_a_row_with_rays(li
         origin = rng.uniform(-1, 1, 3) * rng.choice([1.0, 8.0, 30.0])
         origin[2] *= 0.2
         n = kernels._bands_in_view(bands, picked, s, tuple(origin), rot, (1 << s) * RES)
-        count = kernels._spherical_cells(offsets[s], tuple(origin), sp, picked, n, scratch, cells, pixels, ranges) \
+        count = kernels._spherical_cells(offsets, s, tuple(origin), sp, picked, n, scratch, cells, pixels, ranges) \
             if n else 0
         idx = np.arange((8 >> s) ** 3)
         ijk = np.stack([idx % (8 >> s), (idx // (8 >> s)) % (8 >> s), idx // (8 >> s) ** 2], 1)

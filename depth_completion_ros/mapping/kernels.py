@@ -442,8 +442,14 @@ def carve(node_child, node_mean, node_weight, block_offset, block_scale, cell_me
         if m_lo >= back:
             continue
         if m_hi < front:
-            _free_subtree(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
-                          counts, n, s, l_min, cap)
+            # Most nodes freed whole are leaves, fused here: a call passes eight arrays, each reference
+            # counted with an atomic instruction (with the kernels' other counted references, 11-13 % of
+            # a fusion's CPU in perf, on one thread).
+            if node_child[n] < 0:
+                _fuse(node_mean, node_weight, n, l_min, cap)
+            else:
+                _free_subtree(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
+                              counts, n, s, l_min, cap)
             continue
         if s > BLOCK_SCALE:
             c = node_child[n]
@@ -554,13 +560,13 @@ def update_blocks(jobs, job_corner, lo, hi, block_offset, block_scale, cell_mean
                   T_sw[2, 0] * wx + T_sw[2, 1] * wy + T_sw[2, 2] * wz + T_sw[2, 3])
         step = (1 << s) * resolution
         if kind == PINHOLE:
-            count = _pinhole_cells(cell_offsets[s], origin, sp, row_rays, scratch, cells, pixels, ranges)
+            count = _pinhole_cells(cell_offsets, s, origin, sp, row_rays, scratch, cells, pixels, ranges)
             count = _in_front_of_band_end(count, cells, pixels, ranges, rays)
         else:
             n_picked = _bands_in_view(bands, picked, s, origin, rot, step)
             if n_picked == 0:
                 continue
-            count = _spherical_cells(cell_offsets[s], origin, sp, picked, n_picked, scratch, cells, pixels, ranges)
+            count = _spherical_cells(cell_offsets, s, origin, sp, picked, n_picked, scratch, cells, pixels, ranges)
         off = block_offset[b]
         in_block = 0
         for k in range(count):
@@ -591,7 +597,7 @@ def _in_front_of_band_end(count, cells, pixels, ranges, rays):
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _pinhole_cells(offsets, origin, sp, row_rays, scratch, cells, pixels, ranges):
+def _pinhole_cells(offsets, s, origin, sp, row_rays, scratch, cells, pixels, ranges):
     """List the block's cells whose centre projects into a pixel (pixel centres at integer
     coordinates) of a row with rays, with their pixel and depth z: every cell projected in one
     vectorised float32 pass (8 lanes; 1e-4 of a pixel at 800), then the listed ones one by one."""
@@ -599,47 +605,45 @@ def _pinhole_cells(offsets, origin, sp, row_rays, scratch, cells, pixels, ranges
     height = np.float32(sp[1])
     fx, fy = np.float32(sp[3]), np.float32(sp[4])
     cx, cy = np.float32(sp[5] + 0.5), np.float32(sp[6] + 0.5)
-    depth, u, v = scratch[0], scratch[1], scratch[2]
     ox, oy, oz = np.float32(origin[0]), np.float32(origin[1]), np.float32(origin[2])
-    dx, dy, dz = offsets[0], offsets[1], offsets[2]
-    ncell = dx.shape[0]
-    for c in range(ncell):
-        x = ox + dx[c]
-        y = oy + dy[c]
-        z = oz + dz[c]
-        depth[c] = z
+    ncell = (8 >> s) ** 3
+    for c in range(ncell):  # scratch rows: depth z, column, row
+        x = ox + offsets[s, 0, c]
+        y = oy + offsets[s, 1, c]
+        z = oz + offsets[s, 2, c]
+        scratch[0, c] = z
         uc = np.floor(fx * x / z + cx)
         vc = np.floor(fy * y / z + cy)
         inside = (z > 0.0) & (uc >= 0.0) & (uc < width) & (vc >= 0.0) & (vc < height)
-        u[c] = uc if inside else np.float32(0.0)
-        v[c] = vc if inside else np.float32(-1.0)
+        scratch[1, c] = uc if inside else np.float32(0.0)
+        scratch[2, c] = vc if inside else np.float32(-1.0)
     count = 0
     for c in range(ncell):
-        row = np.int64(v[c])
+        row = np.int64(scratch[2, c])
         cells[count] = c
         count += np.int64((row >= 0) & (row_rays[max(row, 0)] != 0))
     for k in range(count):
         c = cells[k]
-        ranges[k] = depth[c]
-        pixels[k] = np.int64(v[c]) * np.int64(width) + np.int64(u[c])
+        ranges[k] = scratch[0, c]
+        pixels[k] = np.int64(scratch[2, c]) * np.int64(width) + np.int64(scratch[1, c])
     return count
 
 
 @njit(cache=True, nogil=True)
 def _cell_offsets(rot, resolution):
     """For each block scale s, every cell centre's offset from the block's first cell centre in the
-    sensor frame (3 x (8 >> s)^3, cells x fastest): a scan's rotation is the same for all blocks,
-    and AVX2 has no vector int64-to-double conversion to compute them per cell."""
-    tables = []
+    sensor frame (tables[s, axis, cell] for its (8 >> s)^3 cells, x fastest): a scan's rotation is
+    the same for all blocks, and AVX2 has no vector int64-to-double conversion to compute them per
+    cell. One array read by index, as the scratch rows are: a table taken from a list, or a row as
+    an array of its own, is a reference numba counts with an atomic instruction, every block."""
+    tables = np.zeros((BLOCK_SCALE + 1, 3, 512), np.float32)
     for s in range(BLOCK_SCALE + 1):
         n = 8 >> s
         step = (1 << s) * resolution
-        table = np.empty((3, n ** 3), np.float32)
         for c in range(n ** 3):
             ii, jj, kk = c % n, (c // n) % n, c // (n * n)
             for a in range(3):
-                table[a, c] = step * (rot[3 * a] * ii + rot[3 * a + 1] * jj + rot[3 * a + 2] * kk)
-        tables.append(table)
+                tables[s, a, c] = step * (rot[3 * a] * ii + rot[3 * a + 1] * jj + rot[3 * a + 2] * kk)
     return tables
 
 
@@ -677,7 +681,7 @@ def _bands_in_view(bands, picked, s, origin, rot, step):
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _spherical_cells(offsets, origin, sp, bands, n_bands, scratch, cells, pixels, ranges):
+def _spherical_cells(offsets, s, origin, sp, bands, n_bands, scratch, cells, pixels, ranges):
     """List the block's cells whose centre falls in the band of a lidar row with rays, with their
     pixel and range. Every cell's range, sine of elevation and azimuth column come first, in one
     vectorised float32 pass (8 lanes; far finer than a pixel: 1e-7 of a range, 2e-4 of a column
@@ -685,32 +689,30 @@ def _spherical_cells(offsets, origin, sp, bands, n_bands, scratch, cells, pixels
     go on, one by one."""
     width = np.int64(sp[0])
     columns = np.float32(sp[0])
-    cell_range, sine, column, band = scratch[0], scratch[1], scratch[2], scratch[3]
     ox, oy, oz = np.float32(origin[0]), np.float32(origin[1]), np.float32(origin[2])
-    dx, dy, dz = offsets[0], offsets[1], offsets[2]
-    ncell = dx.shape[0]
-    for c in range(ncell):
-        x = ox + dx[c]
-        y = oy + dy[c]
-        z = oz + dz[c]
+    ncell = (8 >> s) ** 3
+    for c in range(ncell):  # scratch rows: range, sine of elevation, column, band
+        x = ox + offsets[s, 0, c]
+        y = oy + offsets[s, 1, c]
+        z = oz + offsets[s, 2, c]
         m = math.sqrt(x * x + y * y + z * z)
-        cell_range[c] = m
-        sine[c] = z / m  # NaN for a cell at the sensor's centre: in no band
-        column[c] = np.floor(_azimuth_turns(x, y) * columns)
-        band[c] = -1.0
+        scratch[0, c] = m
+        scratch[1, c] = z / m  # NaN for a cell at the sensor's centre: in no band
+        scratch[2, c] = np.floor(_azimuth_turns(x, y) * columns)
+        scratch[3, c] = -1.0
     for k in range(n_bands):
         row, bottom, top = np.float32(bands[k, 0]), np.float32(bands[k, 1]), np.float32(bands[k, 2])
         for c in range(ncell):
-            band[c] = row if (sine[c] >= bottom) & (sine[c] < top) else band[c]
+            scratch[3, c] = row if (scratch[1, c] >= bottom) & (scratch[1, c] < top) else scratch[3, c]
     count = 0
     for c in range(ncell):
         cells[count] = c
-        count += np.int64(band[c] >= 0.0)
+        count += np.int64(scratch[3, c] >= 0.0)
     for k in range(count):
         c = cells[k]
-        ranges[k] = cell_range[c]
-        col = np.int64(column[c])
-        pixels[k] = np.int64(band[c]) * width + (col - width if col >= width else col)
+        ranges[k] = scratch[0, c]
+        col = np.int64(scratch[2, c])
+        pixels[k] = np.int64(scratch[3, c]) * width + (col - width if col >= width else col)
     return count
 
 
