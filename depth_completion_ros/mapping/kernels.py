@@ -635,7 +635,7 @@ def _cell_offsets(rot, resolution):
     sensor frame (tables[s, axis, cell] for its (8 >> s)^3 cells, x fastest): a scan's rotation is
     the same for all blocks, and AVX2 has no vector int64-to-double conversion to compute them per
     cell. One array read by index, as the scratch rows are: a table taken from a list, or a row as
-    an array of its own, is a reference numba counts with an atomic instruction, every block."""
+    an array of its own, is a reference numba counts with an atomic instruction."""
     tables = np.zeros((BLOCK_SCALE + 1, 3, 512), np.float32)
     for s in range(BLOCK_SCALE + 1):
         n = 8 >> s
