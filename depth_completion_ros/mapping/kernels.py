@@ -335,14 +335,12 @@ def _integration_scale(distance, pixel_angle, resolution):
 @njit(cache=True, nogil=True)
 def _free_subtree(node_child, node_mean, node_weight, block_offset, block_scale, cell_mean, cell_weight,
                   counts, n, s, l_min, cap):
-    """Fuse l_min into every leaf and cell under node n, which lies wholly in front of the surface.
+    """Fuse l_min into every leaf and cell under node n, which lies wholly in front of the surface and
+    has children (carve fuses a leaf itself).
 
     Then prune: when everything under n is free, n becomes one leaf holding the least free
     (largest log-odds) of its former leaves, a conservative summary.
     """
-    if node_child[n] < 0:
-        _fuse(node_mean, node_weight, n, l_min, cap)
-        return
     stack_node = np.empty(8 * (s - BLOCK_SCALE + 1) + 1, np.int64)
     stack_scale = np.empty_like(stack_node)
     stack_node[0] = n
@@ -749,6 +747,12 @@ def _update_cell(cell_mean, cell_weight, i, m, rays, pix, l_min, cap, inverse_co
 
 
 @njit(cache=True, nogil=True, inline="always")
+def _unsettled(cell_mean, cell_weight, i):
+    """Whether cell i is not settled free: its mean times its weight above SETTLED_FREE * l_min."""
+    return cell_mean[i] * np.int64(cell_weight[i]) > -SETTLED_FREE * CELL_STEPS
+
+
+@njit(cache=True, nogil=True, inline="always")
 def _corners_mixed(cell_mean, cell_weight, off, n):
     """Whether the block's eight corner cells already show it to be neither uniform nor all settled free
     (release_blocks' two tests), so it stays a block whatever its other cells hold."""
@@ -760,7 +764,7 @@ def _corners_mixed(cell_mean, cell_weight, off, n):
             for ii in (0, last):
                 i = off + ii + n * (jj + n * kk)
                 differ |= cell_weight[i] != cell_weight[off] or cell_mean[i] != cell_mean[off]
-                unsettled |= cell_mean[i] * np.int64(cell_weight[i]) > -SETTLED_FREE * CELL_STEPS
+                unsettled |= _unsettled(cell_mean, cell_weight, i)
     return differ and unsettled
 
 
@@ -799,7 +803,7 @@ def release_blocks(jobs, job_node, touched, node_child, node_mean, node_weight, 
         for i in range(off, off if unread or mixed else off + ncell):
             if cell_weight[i] != cell_weight[off] or cell_mean[i] != cell_mean[off]:
                 uniform = False
-            if cell_mean[i] * np.int64(cell_weight[i]) > -SETTLED_FREE * CELL_STEPS:
+            if _unsettled(cell_mean, cell_weight, i):
                 all_free = False
                 if not uniform:
                     break
